@@ -1,0 +1,1 @@
+//! phong-mtl (placeholder)

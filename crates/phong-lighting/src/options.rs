@@ -1,0 +1,56 @@
+//! How the specular term is evaluated.
+
+/// Which cosine the specular term raises to the power n.
+///
+/// ```text
+/// Reflection:  ks·Il·max(0, R·V)ⁿ,  R = 2(L·N)N − L        (Phong 1975)
+/// HalfVector:  ks·Il·max(0, N·H)ⁿ,  H = (L + V)/‖L + V‖    (Blinn 1977)
+/// ```
+///
+/// Both only where `L·N > 0`. `HalfVector` is what OpenGL's fixed-function
+/// pipeline and the MTL spec use; for the same n its highlight is wider (near
+/// the mirror direction the angle between N and H is about half the angle
+/// between R and V, so `(N·H)^(4n) ≈ (R·V)^n`). Where L, V and N coincide
+/// both give exactly `ks·Il`. `L = −V` has no half vector: that term is 0.
+///
+/// Sources: B. T. Phong, *CACM* 18(6), 1975; J. F. Blinn, "Models of Light
+/// Reflection for Computer Synthesized Pictures", SIGGRAPH 1977.
+/// `Default` is `Reflection`, the lecture's textbook form.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum SpecularModel {
+    /// Phong's `(R·V)ⁿ`.
+    #[default]
+    Reflection,
+    /// Blinn's `(N·H)ⁿ`.
+    HalfVector,
+}
+
+/// How `xⁿ` (x the specular cosine in [0, 1]) is evaluated; see
+/// `specular_power` for the exact definition and the measured error of each.
+///
+/// `Default` is `Powf`, the reference.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum SpecularPower {
+    /// The platform's `powf` (f64: `powf` on f64): within 1 ULP, the reference.
+    #[default]
+    Powf,
+    /// Exponentiation by squaring where n is an integer in [0, 2³²), computed in
+    /// f64 (both paths); `powf` otherwise.
+    Integer,
+    /// `exp2(n·log2 x)` with a short polynomial `log2` and `exp2`: no library call.
+    Fast,
+    /// Schlick's rational replacement `x / (n − n·x + x)` (1994): a different,
+    /// wider lobe, absolute difference from `xⁿ` up to about 0.2.
+    Schlick,
+}
+
+/// Options of one shading call.
+///
+/// `Default`: `specular` [`SpecularModel::Reflection`], `power` [`SpecularPower::Powf`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct ShadeOptions {
+    /// `(R·V)ⁿ` or `(N·H)ⁿ`; default [`SpecularModel::Reflection`].
+    pub specular: SpecularModel,
+    /// How `xⁿ` is evaluated; default [`SpecularPower::Powf`].
+    pub power: SpecularPower,
+}

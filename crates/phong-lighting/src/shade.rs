@@ -1,0 +1,174 @@
+//! The lighting equation at one surface point.
+
+/// Defines `shade`, `shade_clamped` and their private helpers for one float type.
+macro_rules! shade_items {
+    ($t:ident, $V:ident, $path:literal) => {
+        /// `dir / ‖dir‖`, or `None` for zero (or non-finite) `dir`.
+        ///
+        /// Fast path where `‖dir‖²` is far from underflow and overflow
+        /// (2⁻¹⁰⁰ ≤ ‖dir‖² ≤ 2¹⁰⁰, so no component square loses more than 2⁻⁵⁰ of
+        /// it); otherwise a robust normalisation that rescales first.
+        #[inline(always)]
+        fn to_unit(dir: $V) -> Option<$V> {
+            const LO: $t = 1.0 / (1u128 << 100) as $t;
+            const HI: $t = (1u128 << 100) as $t;
+            let d2 = dir.dot(dir);
+            if (LO..=HI).contains(&d2) {
+                Some(dir * (1.0 / crate::float::Real::sqrt_(d2)))
+            } else {
+                to_unit_slow(dir)
+            }
+        }
+
+        #[cold]
+        #[inline(never)]
+        #[expect(clippy::neg_cmp_op_on_partial_ord, reason = "NaN must take the early return")]
+        fn to_unit_slow(dir: $V) -> Option<$V> {
+            let scale = dir.abs().max_element();
+            // Zero, NaN (the comparison fails) and infinity have no direction.
+            if !(scale > 0.0) || scale == $t::INFINITY {
+                return None;
+            }
+            let d = dir / scale;
+            let len = crate::float::Real::sqrt_(d.dot(d));
+            Some(d / len)
+        }
+
+        /// Σ Il·max(0, L·N) and Σ Il·power(cos) over the lights with L·N > 0.
+        /// `cos` is `R·V = 2(L·N)(N·V) − L·V` (the same as forming
+        /// `R = 2(L·N)N − L`, one dot product cheaper) or `N·H = (L·N + N·V)/‖L + V‖`.
+        #[inline(always)]
+        #[expect(clippy::neg_cmp_op_on_partial_ord, reason = "NaN must take the early return")]
+        fn accumulate<const SPECULAR: bool, const HALF: bool>(
+            lights: &[Light],
+            point: &SurfacePoint,
+            power: Power,
+        ) -> ($V, $V) {
+            let n = point.normal;
+            let v = point.to_viewer;
+            let n_dot_v = n.dot(v);
+            let mut diffuse = $V::ZERO;
+            let mut specular = $V::ZERO;
+            for light in lights {
+                let (dir, intensity) = match *light {
+                    Light::Point { position, intensity } => (position - point.position, intensity),
+                    Light::Directional { to_light, intensity } => (to_light, intensity),
+                };
+                let Some(l) = to_unit(dir) else { continue };
+                let n_dot_l = n.dot(l);
+                // Also skips a NaN from a non-finite normal.
+                if !(n_dot_l > 0.0) {
+                    continue;
+                }
+                // ≤ 1 for unit vectors up to rounding; the bound keeps non-unit
+                // normals from scaling the term (and ∞ from meeting a zero kd).
+                diffuse += intensity * n_dot_l.min(1.0);
+                if SPECULAR {
+                    let cos = if HALF {
+                        let h = l + v;
+                        let h2 = h.dot(h);
+                        if h2 > $t::MIN_POSITIVE {
+                            (n_dot_l + n_dot_v) / crate::float::Real::sqrt_(h2)
+                        } else {
+                            // L = −V: no half vector.
+                            0.0
+                        }
+                    } else {
+                        2.0 * n_dot_l * n_dot_v - l.dot(v)
+                    };
+                    specular += intensity * power.eval(cos);
+                }
+            }
+            (diffuse, specular)
+        }
+
+        /// Replaces NaN channels by 0. Only reachable when finite but huge inputs
+        /// overflow to +∞ and −∞ in one channel (the sum then has no meaning).
+        #[inline(always)]
+        fn no_nan(c: $V) -> $V {
+            $V::select(c.cmpeq(c), c, $V::ZERO)
+        }
+
+        /// The Phong illumination model at one surface point, unclamped.
+        ///
+        /// ```text
+        /// I = ke + ka·Ia + Σᵢ Ilᵢ · ( kd·max(0, Lᵢ·N) + ks·sᵢ )
+        /// sᵢ = max(0, Rᵢ·V)ⁿ,  Rᵢ = 2(Lᵢ·N)N − Lᵢ        SpecularModel::Reflection (Phong 1975)
+        /// sᵢ = max(0, N·Hᵢ)ⁿ,  Hᵢ = (Lᵢ + V)/‖Lᵢ + V‖     SpecularModel::HalfVector (Blinn 1977)
+        /// only lights with Lᵢ·N > 0 contribute (diffuse and specular)
+        /// ```
+        ///
+        /// `ambient` is `Ia`; n is `material.shininess`; the power is evaluated as
+        /// `options.power` says (see `specular_power` for its policy: `cos ≤ 0`
+        /// gives 0 for every n, `cos ≥ 1` gives exactly 1, results below
+        /// `FLUSH_THRESHOLD` are 0). The cosine `L·N` is bounded by 1 (it can
+        /// exceed it only by rounding for unit vectors).
+        ///
+        /// What each `illum` computes (MTL spec): [`Illum::Color`](crate::Illum)
+        /// returns `kd`, ignoring lights, ambient and `ke`; `Diffuse` drops the
+        /// specular sum; `Specular` with `ks = 0` also drops it (no specular
+        /// work is done in either case). A zero `normal` gives `ke + ka·Ia`.
+        /// No NaN for any finite input (channels where finite inputs overflow to
+        /// both +∞ and −∞ give 0); the result is finite unless a product overflows.
+        ///
+        /// Accuracy (f32 against the f64 path, `Powf`, unit vectors, values in
+        /// [0, 1]): each term within about `(2 + n)·2⁻²³` relative of the f64 value;
+        /// the tests check this bound.
+        ///
+        #[doc = concat!("```\nuse ", $path, "::{shade, Light, Material, ShadeOptions, SurfacePoint};")]
+        #[doc = concat!("use glam::", stringify!($V), ";\n")]
+        #[doc = "let m = Material { ks: Vec3::splat(0.5), shininess: 10.0, ..Material::default() };"]
+        #[doc = "let light = Light::Directional { to_light: Vec3::Z, intensity: Vec3::ONE };"]
+        #[doc = "let p = SurfacePoint { position: Vec3::ZERO, normal: Vec3::Z, to_viewer: Vec3::Z };"]
+        #[doc = "let i = shade(&m, Vec3::ZERO, &[light], &p, &ShadeOptions::default());"]
+        #[doc = "assert_eq!(i, Vec3::splat(0.8 + 0.5)); // kd + ks: unclamped\n```"]
+        #[inline]
+        #[must_use]
+        pub fn shade(
+            material: &Material,
+            ambient: $V,
+            lights: &[Light],
+            point: &SurfacePoint,
+            options: &ShadeOptions,
+        ) -> $V {
+            let m = material;
+            let specular = match m.illum {
+                crate::Illum::Color => return m.kd,
+                crate::Illum::Diffuse => false,
+                crate::Illum::Specular => m.ks != $V::ZERO,
+            };
+            let base = m.ke + m.ka * ambient;
+            if !specular {
+                let (diffuse, _) = accumulate::<false, false>(lights, point, Power::Powf(0.0));
+                return no_nan(base + m.kd * diffuse);
+            }
+            let power = Power::new(m.shininess, options.power);
+            // One loop per specular model; the power option is a branch inside
+            // that does not change during the loop (well predicted).
+            let (diffuse, spec) = match options.specular {
+                crate::SpecularModel::Reflection => accumulate::<true, false>(lights, point, power),
+                crate::SpecularModel::HalfVector => accumulate::<true, true>(lights, point, power),
+            };
+            no_nan(base + m.kd * diffuse + m.ks * spec)
+        }
+
+        /// [`shade`] clamped to [0, 1] per channel, as stored in an 8-bit image.
+        ///
+        /// ```text
+        /// I_clamped = min(1, max(0, I))   per channel
+        /// ```
+        #[inline]
+        #[must_use]
+        pub fn shade_clamped(
+            material: &Material,
+            ambient: $V,
+            lights: &[Light],
+            point: &SurfacePoint,
+            options: &ShadeOptions,
+        ) -> $V {
+            shade(material, ambient, lights, point, options).clamp($V::ZERO, $V::ONE)
+        }
+    };
+}
+
+pub(crate) use shade_items;

@@ -1,0 +1,348 @@
+//! Error of a candidate image against the exact reference.
+//!
+//! Shading error and coverage error are kept apart: a polygonal sphere's
+//! silhouette lies inside the true circle, so some pixels are covered by the
+//! truth only. Comparing those pixels with the background would add an error
+//! that says nothing about the shading technique, and would swamp it at fine
+//! tessellations. Shading metrics are computed over the pixels covered by
+//! *both* images; the pixels covered by exactly one of them are counted.
+
+use glam::{DVec3, Vec3};
+
+use crate::StudyError;
+
+/// Errors of one candidate image against the reference.
+///
+/// All colour values are linear RGB clamped to [0, 1]; "LSB" is one 8-bit step of
+/// that linear value, 1/255. With `P` the pixels covered by both images, `a` the
+/// candidate and `t` the truth, per channel `c`:
+///
+/// ```text
+/// rmse           = √( Σ_{p∈P} Σ_c (a_pc − t_pc)² / (3·|P|) )
+/// max_lsb        = 255 · max_{p∈P, c} |a_pc − t_pc|
+/// frac_over_lsb  = |{p ∈ P : max_c |a_pc − t_pc| > 1/255}| / |P|
+/// peak_lsb       = 255 · max_c | max_{p∈P} a_pc − max_{p∈P} t_pc |
+/// srgb_max_lsb   = 255 · max_{p∈P, c} |srgb(a_pc) − srgb(t_pc)|
+/// mean_delta_e   = Σ_{p∈P} ΔE*ab(a_p, t_p) / |P|       (CIE 1976, D65 white)
+/// ```
+///
+/// `peak_lsb` is how much the brightest value (the highlight) is missed by, wherever
+/// it lies; `srgb_max_lsb` is the largest difference in display (sRGB-encoded) units.
+/// A ΔE*ab of about 2.3 is a just-noticeable difference (Sharma, *Digital Color
+/// Imaging Handbook*, 2003). With no pixel in `P`, every shading metric is 0.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ErrorMetrics {
+    /// Pixels covered by both images, `|P|`.
+    pub pixels_compared: u64,
+    /// Root-mean-square error over `P` and the three channels, linear units.
+    pub rmse: f64,
+    /// Largest channel error over `P`, in 8-bit steps of linear intensity.
+    pub max_lsb: f64,
+    /// Fraction of `P` whose largest channel error exceeds 1/255.
+    pub frac_over_lsb: f64,
+    /// Error of the brightest value, per channel, in 8-bit steps (largest channel).
+    pub peak_lsb: f64,
+    /// Largest channel error over `P` after sRGB encoding, in 8-bit steps.
+    pub srgb_max_lsb: f64,
+    /// Mean CIE 1976 colour difference ΔE*ab over `P`.
+    pub mean_delta_e: f64,
+    /// Pixels covered by the reference only (inside the true silhouette, outside the mesh's).
+    pub reference_only: u64,
+    /// Pixels covered by the candidate only.
+    pub candidate_only: u64,
+}
+
+impl ErrorMetrics {
+    /// Coverage mismatch as a fraction of the reference's covered pixels:
+    /// `(reference_only + candidate_only) / (pixels_compared + reference_only)`;
+    /// 0 when the reference covers nothing.
+    pub fn coverage_mismatch(&self) -> f64 {
+        let covered = self.pixels_compared + self.reference_only;
+        if covered == 0 {
+            0.0
+        } else {
+            (self.reference_only + self.candidate_only) as f64 / covered as f64
+        }
+    }
+}
+
+/// Compares a candidate image with the reference; see [`ErrorMetrics`] for the formulas.
+///
+/// Colours are clamped to [0, 1] before comparison, and a non-finite channel is
+/// taken as 0, so the result is always finite. Images are row-major and of equal size.
+///
+/// # Errors
+/// [`StudyError::SizeMismatch`] if the four slices do not have the same length.
+pub fn compare(
+    reference: &[DVec3],
+    reference_covered: &[bool],
+    candidate: &[Vec3],
+    candidate_covered: &[bool],
+) -> Result<ErrorMetrics, StudyError> {
+    let n = reference.len();
+    for len in [
+        reference_covered.len(),
+        candidate.len(),
+        candidate_covered.len(),
+    ] {
+        if len != n {
+            return Err(StudyError::SizeMismatch {
+                reference: n,
+                candidate: len,
+            });
+        }
+    }
+    let mut m = ErrorMetrics::default();
+    let mut sum_sq = 0.0;
+    let mut max_err: f64 = 0.0;
+    let mut max_srgb: f64 = 0.0;
+    let mut over = 0u64;
+    let mut sum_de = 0.0;
+    let mut peak_a = DVec3::ZERO;
+    let mut peak_t = DVec3::ZERO;
+    for i in 0..n {
+        match (reference_covered[i], candidate_covered[i]) {
+            (true, true) => {}
+            (true, false) => {
+                m.reference_only += 1;
+                continue;
+            }
+            (false, true) => {
+                m.candidate_only += 1;
+                continue;
+            }
+            (false, false) => continue,
+        }
+        m.pixels_compared += 1;
+        let t = sanitize(reference[i]);
+        let a = sanitize(candidate[i].as_dvec3());
+        let d = (a - t).abs();
+        sum_sq += d.length_squared();
+        let e = d.max_element();
+        max_err = max_err.max(e);
+        if e > 1.0 / 255.0 {
+            over += 1;
+        }
+        let ds = (srgb_encode(a) - srgb_encode(t)).abs().max_element();
+        max_srgb = max_srgb.max(ds);
+        sum_de += delta_e76(a, t);
+        peak_a = peak_a.max(a);
+        peak_t = peak_t.max(t);
+    }
+    if m.pixels_compared > 0 {
+        let p = m.pixels_compared as f64;
+        m.rmse = (sum_sq / (3.0 * p)).sqrt();
+        m.max_lsb = 255.0 * max_err;
+        m.frac_over_lsb = over as f64 / p;
+        m.peak_lsb = 255.0 * (peak_a - peak_t).abs().max_element();
+        m.srgb_max_lsb = 255.0 * max_srgb;
+        m.mean_delta_e = sum_de / p;
+    }
+    Ok(m)
+}
+
+/// Clamps each channel to [0, 1]; NaN becomes 0.
+fn sanitize(c: DVec3) -> DVec3 {
+    let f = |x: f64| if x.is_nan() { 0.0 } else { x.clamp(0.0, 1.0) };
+    DVec3::new(f(c.x), f(c.y), f(c.z))
+}
+
+/// The sRGB transfer function (IEC 61966-2-1), per channel, for values in [0, 1].
+///
+/// ```text
+/// srgb(x) = 12.92·x                   for x ≤ 0.0031308
+///         = 1.055·x^(1/2.4) − 0.055   otherwise
+/// ```
+fn srgb_encode(c: DVec3) -> DVec3 {
+    let f = |x: f64| {
+        if x <= 0.003_130_8 {
+            12.92 * x
+        } else {
+            1.055 * x.powf(1.0 / 2.4) - 0.055
+        }
+    };
+    DVec3::new(f(c.x), f(c.y), f(c.z))
+}
+
+/// CIE 1976 L*a*b* of a linear sRGB colour (D65 white, IEC 61966-2-1 primaries).
+fn linear_srgb_to_lab(c: DVec3) -> DVec3 {
+    // Linear sRGB → XYZ (IEC 61966-2-1), then divide by the D65 white point.
+    let x = (0.412_456_4 * c.x + 0.357_576_1 * c.y + 0.180_437_5 * c.z) / 0.950_47;
+    let y = 0.212_672_9 * c.x + 0.715_152_2 * c.y + 0.072_175_0 * c.z;
+    let z = (0.019_333_9 * c.x + 0.119_192_0 * c.y + 0.950_304_1 * c.z) / 1.088_83;
+    // f(t) = t^(1/3) above (6/29)³, its linear extension below (CIE 15:2004).
+    let f = |t: f64| {
+        const D: f64 = 6.0 / 29.0;
+        if t > D * D * D {
+            t.cbrt()
+        } else {
+            t / (3.0 * D * D) + 4.0 / 29.0
+        }
+    };
+    let (fx, fy, fz) = (f(x), f(y), f(z));
+    DVec3::new(116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz))
+}
+
+/// ΔE*ab (CIE 1976): Euclidean distance in L*a*b*.
+fn delta_e76(a: DVec3, b: DVec3) -> f64 {
+    linear_srgb_to_lab(a).distance(linear_srgb_to_lab(b))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+    use proptest::prelude::*;
+
+    /// Sums of a few hundred squares in f64: relative error far below 1e-12.
+    const EXACT: f64 = 1e-12;
+
+    fn grey(v: f64) -> DVec3 {
+        DVec3::splat(v)
+    }
+
+    #[test]
+    fn identical_images_have_zero_error() {
+        let r = vec![grey(0.25), DVec3::new(0.1, 0.5, 0.9)];
+        let a: Vec<Vec3> = r.iter().map(|c| c.as_vec3()).collect();
+        let cov = [true, true];
+        let m = compare(&r, &cov, &a, &cov).unwrap();
+        assert_eq!(m.pixels_compared, 2, "both pixels compared");
+        // f64 → f32 rounding of 0.1 etc.: below 1e-8.
+        assert!(m.rmse < 1e-8, "rmse {}", m.rmse);
+        assert_eq!(m.frac_over_lsb, 0.0, "no pixel off");
+    }
+
+    #[test]
+    fn constant_offset_gives_known_metrics() {
+        // 100 grey pixels, candidate brighter by exactly 2/255 in the red channel only.
+        let r = vec![grey(0.5); 100];
+        let delta = 2.0 / 255.0;
+        let a: Vec<Vec3> = vec![Vec3::new((0.5 + delta) as f32, 0.5, 0.5); 100];
+        let cov = vec![true; 100];
+        let m = compare(&r, &cov, &a, &cov).unwrap();
+        // f32 rounding of 0.5 + 2/255 moves it by at most 2^-25; in LSB: 255·2^-25 < 1e-5.
+        const F32_LSB: f64 = 1e-5;
+        assert_relative_eq!(m.rmse, delta / 3f64.sqrt(), max_relative = 1e-6);
+        assert_relative_eq!(m.max_lsb, 2.0, epsilon = F32_LSB);
+        assert_relative_eq!(m.peak_lsb, 2.0, epsilon = F32_LSB);
+        assert_eq!(m.frac_over_lsb, 1.0, "every pixel is off by 2 LSB");
+        assert!(
+            m.mean_delta_e > 0.3 && m.mean_delta_e < 2.0,
+            "ΔE {}",
+            m.mean_delta_e
+        );
+    }
+
+    #[test]
+    fn coverage_differences_are_counted_apart() {
+        let r = vec![grey(0.5), grey(0.5), grey(0.0), grey(0.0)];
+        let rc = [true, true, false, false];
+        // Pixel 1 is background (0) in the candidate, pixel 2 is covered by the candidate only.
+        let a = vec![Vec3::splat(0.5), Vec3::ZERO, Vec3::splat(0.9), Vec3::ZERO];
+        let ac = [true, false, true, false];
+        let m = compare(&r, &rc, &a, &ac).unwrap();
+        assert_eq!(m.pixels_compared, 1, "one pixel covered by both");
+        assert_eq!(m.reference_only, 1, "one pixel in the truth only");
+        assert_eq!(m.candidate_only, 1, "one pixel in the candidate only");
+        assert_eq!(m.rmse, 0.0, "the shared pixel is exact");
+        assert_relative_eq!(m.coverage_mismatch(), 1.0, epsilon = EXACT);
+    }
+
+    #[test]
+    fn highlight_missed_shows_in_peak_and_max() {
+        // Truth has a highlight of 0.9 on one pixel; candidate spreads 0.6 over two.
+        let r = vec![grey(0.3), grey(0.9), grey(0.3)];
+        let a = vec![Vec3::splat(0.6), Vec3::splat(0.6), Vec3::splat(0.3)];
+        let cov = [true; 3];
+        let m = compare(&r, &cov, &a, &cov).unwrap();
+        // 0.3 and 0.6 are not exact in f32: a few 1e-6 LSB.
+        const F32_LSB: f64 = 1e-4;
+        assert_relative_eq!(m.peak_lsb, 0.3 * 255.0, epsilon = F32_LSB);
+        assert_relative_eq!(m.max_lsb, 0.3 * 255.0, epsilon = F32_LSB);
+        assert_relative_eq!(m.frac_over_lsb, 2.0 / 3.0, epsilon = EXACT);
+        let expected_rmse = ((2.0 * 0.09 * 3.0) / 9.0f64).sqrt();
+        assert_relative_eq!(m.rmse, expected_rmse, max_relative = 1e-6);
+    }
+
+    #[test]
+    fn size_mismatch_is_an_error() {
+        let r = vec![grey(0.5); 4];
+        let a = vec![Vec3::ZERO; 3];
+        let e = compare(&r, &[true; 4], &a, &[true; 3]);
+        assert!(matches!(e, Err(StudyError::SizeMismatch { .. })), "{e:?}");
+    }
+
+    #[test]
+    fn empty_overlap_gives_zero_metrics() {
+        let r = vec![grey(0.5); 2];
+        let a = vec![Vec3::ZERO; 2];
+        let m = compare(&r, &[true; 2], &a, &[false; 2]).unwrap();
+        assert_eq!(m.pixels_compared, 0, "nothing compared");
+        assert_eq!(m.rmse, 0.0, "no NaN on empty overlap");
+        assert_eq!(m.reference_only, 2, "both pixels lost");
+    }
+
+    #[test]
+    fn lab_of_white_and_black() {
+        // Reference values of CIE L*a*b*: white is (100, 0, 0), black (0, 0, 0).
+        // The sRGB matrix rows sum to the D65 white to 7 digits: 1e-4 in L*, a*, b*.
+        const LAB: f64 = 1e-4;
+        let w = linear_srgb_to_lab(DVec3::ONE);
+        assert_relative_eq!(w.x, 100.0, epsilon = LAB);
+        assert_relative_eq!(w.y, 0.0, epsilon = LAB);
+        assert_relative_eq!(w.z, 0.0, epsilon = LAB);
+        let b = linear_srgb_to_lab(DVec3::ZERO);
+        assert_relative_eq!(b.length(), 0.0, epsilon = LAB);
+        // Mid grey 18 % is L* ≈ 49.5 (the photographic grey card).
+        assert_relative_eq!(linear_srgb_to_lab(grey(0.18)).x, 49.496, epsilon = 1e-2);
+    }
+
+    #[test]
+    fn srgb_encode_known_values() {
+        // IEC 61966-2-1: 0.5 linear encodes to 0.735357 (188 of 255), 0.2140 to 0.5.
+        const SRGB: f64 = 1e-5;
+        assert_relative_eq!(srgb_encode(grey(0.5)).x, 0.735_357, epsilon = SRGB);
+        assert_relative_eq!(srgb_encode(grey(0.214_041)).x, 0.5, epsilon = SRGB);
+        assert_relative_eq!(srgb_encode(grey(1.0)).x, 1.0, epsilon = SRGB);
+    }
+
+    fn colour() -> impl Strategy<Value = DVec3> {
+        (0.0f64..=1.0, 0.0f64..=1.0, 0.0f64..=1.0).prop_map(|(r, g, b)| DVec3::new(r, g, b))
+    }
+
+    proptest! {
+        #[test]
+        fn metrics_are_finite_and_ordered(
+            pixels in proptest::collection::vec((colour(), colour(), any::<bool>(), any::<bool>()), 1..64),
+            nan in any::<bool>(),
+        ) {
+            let r: Vec<DVec3> = pixels.iter().map(|p| p.0).collect();
+            let mut a: Vec<Vec3> = pixels.iter().map(|p| p.1.as_vec3()).collect();
+            if nan {
+                a[0] = Vec3::new(f32::NAN, f32::INFINITY, -1.0);
+            }
+            let rc: Vec<bool> = pixels.iter().map(|p| p.2).collect();
+            let ac: Vec<bool> = pixels.iter().map(|p| p.3).collect();
+            let m = compare(&r, &rc, &a, &ac).unwrap();
+            for v in [m.rmse, m.max_lsb, m.frac_over_lsb, m.peak_lsb, m.srgb_max_lsb, m.mean_delta_e] {
+                prop_assert!(v.is_finite() && v >= 0.0, "{m:?}");
+            }
+            // RMSE never exceeds the largest error; the peak error never exceeds it either.
+            prop_assert!(m.rmse * 255.0 <= m.max_lsb + 1e-9, "{m:?}");
+            prop_assert!(m.peak_lsb <= m.max_lsb + 1e-9, "{m:?}");
+            prop_assert!(m.frac_over_lsb <= 1.0, "{m:?}");
+            prop_assert_eq!(
+                m.pixels_compared + m.reference_only + m.candidate_only,
+                rc.iter().zip(&ac).filter(|(x, y)| **x || **y).count() as u64
+            );
+        }
+
+        #[test]
+        fn delta_e_is_a_metric(a in colour(), b in colour()) {
+            // Symmetric, zero on the diagonal (up to f64 rounding of the cube root).
+            prop_assert!((delta_e76(a, b) - delta_e76(b, a)).abs() < 1e-9);
+            prop_assert!(delta_e76(a, a) < 1e-9);
+        }
+    }
+}

@@ -1,0 +1,277 @@
+//! SVG plots of the report, drawn with plotters.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use phong_lighting::SpecularPower;
+use phong_raster::Shading;
+
+use crate::StudyError;
+use crate::config::shading_name;
+use crate::fit::pareto_front;
+use crate::report::{Measurement, StudyReport, ms};
+
+/// Size of every plot in SVG user units (pixels).
+const PLOT_SIZE: (u32, u32) = (900, 620);
+
+/// Colour of each technique's curve (colour-blind-safe Okabe–Ito palette).
+fn colour(shading: Shading) -> RGBColor {
+    match shading {
+        Shading::Flat => RGBColor(230, 159, 0),
+        Shading::Gouraud => RGBColor(0, 114, 178),
+        Shading::Phong => RGBColor(0, 158, 115),
+        Shading::PhongSlerp => RGBColor(204, 121, 167),
+    }
+}
+
+/// The exact-power measurements of one exponent, for one technique.
+fn series<'a>(report: &'a StudyReport, shading: Shading, n: f32) -> Vec<&'a Measurement> {
+    report
+        .measurements
+        .iter()
+        .filter(|m| {
+            m.candidate.shading == shading
+                && m.candidate.shininess == n
+                && m.candidate.power == SpecularPower::Powf
+                && m.error.rmse > 0.0
+        })
+        .collect()
+}
+
+/// A log-scale range around positive values, widened by a factor on each side.
+fn log_range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+    for v in values.filter(|v| v.is_finite() && *v > 0.0) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if !lo.is_finite() {
+        return 1e-3..1.0;
+    }
+    if hi <= lo {
+        hi = lo * 10.0;
+    }
+    lo / 1.5..hi * 1.5
+}
+
+fn plot_err<E: std::error::Error + Send + Sync>(
+    name: &str,
+) -> impl FnOnce(DrawingAreaErrorKind<E>) -> StudyError + '_ {
+    move |e| StudyError::Plot {
+        name: name.to_owned(),
+        message: e.to_string(),
+    }
+}
+
+/// Error against time for exponent `n`, log–log: every candidate as a marker (circle:
+/// icosphere, triangle: UV sphere), each technique's own Pareto front as a line, and
+/// the Pareto front over all techniques as a thick black line.
+///
+/// # Errors
+/// [`StudyError::Plot`] if plotters fails to draw (it does not for an SVG string).
+pub fn error_vs_time_svg(report: &StudyReport, n: f32) -> Result<String, StudyError> {
+    let name = format!("error-vs-time-n{n}");
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, PLOT_SIZE).into_drawing_area();
+        draw_error_vs_time(&root, report, n).map_err(plot_err(&name))?;
+        root.present().map_err(plot_err(&name))?;
+    }
+    Ok(svg)
+}
+
+fn draw_error_vs_time<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    report: &StudyReport,
+    n: f32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    root.fill(&WHITE)?;
+    let all: Vec<&Measurement> = report
+        .config
+        .shadings
+        .iter()
+        .flat_map(|&s| series(report, s, n))
+        .collect();
+    let xr = log_range(all.iter().map(|m| ms(m.time.median)));
+    let yr = log_range(all.iter().map(|m| m.error.rmse));
+    let mut chart = ChartBuilder::on(root)
+        .caption(
+            format!(
+                "RMSE against time per frame, n = {n} ({}×{}, {} thread)",
+                report.config.width,
+                report.config.height,
+                report
+                    .config
+                    .threads
+                    .map_or_else(|| "all".to_owned(), |t| t.to_string())
+            ),
+            ("sans-serif", 20),
+        )
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(72)
+        .build_cartesian_2d(xr.log_scale(), yr.log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc("median time per frame (ms)")
+        .y_desc("RMSE (linear intensity)")
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()?;
+    for &shading in &report.config.shadings {
+        let pts = series(report, shading, n);
+        let c = colour(shading);
+        let xy: Vec<(f64, f64)> = pts
+            .iter()
+            .map(|m| (ms(m.time.median), m.error.rmse))
+            .collect();
+        let front: Vec<(f64, f64)> = pareto_front(&xy).into_iter().map(|i| xy[i]).collect();
+        chart
+            .draw_series(LineSeries::new(front, c.stroke_width(2)))?
+            .label(shading_name(shading))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        chart.draw_series(pts.iter().map(|m| {
+            let p = (ms(m.time.median), m.error.rmse);
+            if m.candidate.mesh.family() == "ico" {
+                Circle::new(p, 3, c.filled()).into_dyn()
+            } else {
+                TriangleMarker::new(p, 4, c.stroke_width(1)).into_dyn()
+            }
+        }))?;
+    }
+    let xy: Vec<(f64, f64)> = all
+        .iter()
+        .map(|m| (ms(m.time.median), m.error.rmse))
+        .collect();
+    let front: Vec<(f64, f64)> = pareto_front(&xy).into_iter().map(|i| xy[i]).collect();
+    chart
+        .draw_series(LineSeries::new(front, BLACK.mix(0.6).stroke_width(4)))?
+        .label("Pareto front (all)")
+        .legend(|(x, y)| {
+            PathElement::new(vec![(x, y), (x + 20, y)], BLACK.mix(0.6).stroke_width(4))
+        });
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.4))
+        .draw()?;
+    root.draw(&Text::new(
+        "● icosphere   ▲ UV sphere   lines: each technique's Pareto front",
+        (90, PLOT_SIZE.1 as i32 - 16),
+        ("sans-serif", 13),
+    ))?;
+    Ok(())
+}
+
+/// Error against triangle count for exponent `n`, log–log: one curve per technique
+/// and mesh family (solid: icosphere, dashed: UV sphere), with the fitted order of
+/// convergence in the legend and guide lines of order 1 and 2.
+///
+/// # Errors
+/// [`StudyError::Plot`] if plotters fails to draw (it does not for an SVG string).
+pub fn error_vs_triangles_svg(report: &StudyReport, n: f32) -> Result<String, StudyError> {
+    let name = format!("error-vs-triangles-n{n}");
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, PLOT_SIZE).into_drawing_area();
+        draw_error_vs_triangles(&root, report, n).map_err(plot_err(&name))?;
+        root.present().map_err(plot_err(&name))?;
+    }
+    Ok(svg)
+}
+
+fn draw_error_vs_triangles<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    report: &StudyReport,
+    n: f32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    root.fill(&WHITE)?;
+    let all: Vec<&Measurement> = report
+        .config
+        .shadings
+        .iter()
+        .flat_map(|&s| series(report, s, n))
+        .collect();
+    let xr = log_range(all.iter().map(|m| m.triangles as f64));
+    let yr = log_range(all.iter().map(|m| m.error.rmse));
+    let mut chart = ChartBuilder::on(root)
+        .caption(
+            format!(
+                "RMSE against triangle count, n = {n} ({}×{})",
+                report.config.width, report.config.height
+            ),
+            ("sans-serif", 20),
+        )
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(72)
+        .build_cartesian_2d(xr.clone().log_scale(), yr.clone().log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc("triangles")
+        .y_desc("RMSE (linear intensity)")
+        .x_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()?;
+    // Guide lines: error ∝ h ∝ T^(-1/2) and error ∝ h² ∝ T^(-1), through the
+    // top-left corner region so that they do not cover the data.
+    let (x0, x1) = (xr.start, xr.end);
+    let y0 = yr.end / 1.5;
+    for (order, label) in [(1.0, "order 1 (∝ h)"), (2.0, "order 2 (∝ h²)")] {
+        let y1 = y0 * (x1 / x0).powf(-order / 2.0);
+        let style = BLACK.mix(0.35);
+        chart
+            .draw_series(DashedLineSeries::new(
+                vec![(x0, y0), (x1, y1.max(yr.start))],
+                6,
+                4,
+                style.stroke_width(1),
+            ))?
+            .label(label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+    }
+    for &shading in &report.config.shadings {
+        let c = colour(shading);
+        for family in ["ico", "uv"] {
+            let mut pts: Vec<(f64, f64)> = series(report, shading, n)
+                .iter()
+                .filter(|m| m.candidate.mesh.family() == family)
+                .map(|m| (m.triangles as f64, m.error.rmse))
+                .collect();
+            if pts.is_empty() {
+                continue;
+            }
+            pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let order = report
+                .fit(shading, family, n)
+                .map_or_else(|| "–".to_owned(), |f| format!("{:.2}", f.order));
+            let label = format!("{} {family}: order {order}", shading_name(shading));
+            let style = c.stroke_width(2);
+            if family == "ico" {
+                chart
+                    .draw_series(LineSeries::new(pts.clone(), style))?
+                    .label(label)
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+                chart.draw_series(pts.iter().map(|&p| Circle::new(p, 3, c.filled())))?;
+            } else {
+                chart
+                    .draw_series(DashedLineSeries::new(pts.clone(), 8, 4, style))?
+                    .label(label)
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y)], style));
+                chart.draw_series(
+                    pts.iter()
+                        .map(|&p| TriangleMarker::new(p, 4, c.stroke_width(1))),
+                )?;
+            }
+        }
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerLeft)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.4))
+        .draw()?;
+    Ok(())
+}

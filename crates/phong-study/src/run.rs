@@ -1,0 +1,314 @@
+//! Running the study: the scene, the references, the renders and the timings.
+
+use std::time::Instant;
+
+use glam::{DVec3, Vec3};
+use phong_lighting::{
+    Illum, Light, Material, ShadeOptions, SpecularModel, SurfacePoint, shade_clamped,
+};
+use phong_raster::{
+    AnalyticSphere, Camera, Mesh, ReferenceImage, ReferenceOptions, RenderOptions, Scene,
+    icosphere, raycast_sphere, render, uv_sphere,
+};
+
+use crate::StudyError;
+use crate::config::{Candidate, MeshSpec, StudyConfig, power_name, shading_name};
+use crate::metrics::{ErrorMetrics, compare};
+use crate::report::{Measurement, StudyReport, fit_orders};
+use crate::timing::RoundRobin;
+
+/// The study's scene without its mesh: one unit sphere at the origin seen from
+/// `(0, 0, 4)`, a white point light up and to the right of the viewer and a
+/// dim directional fill from the lower left, local viewer, black background.
+///
+/// ```text
+/// camera     eye (0, 0, 4), target 0, up +Y, fovy 40°, near 0.5, far 10
+/// ambient    Ia = 0.15 (grey)
+/// lights     point (3, 4, 5), Il = 0.7;  directional to_light (−1, −0.3, 0.5), Il = 0.25
+/// material   ka = kd = (0.55, 0.35, 0.25), ks = 0.5 (grey), shininess n, illum 2
+/// ```
+///
+/// The brightest value, `ka·Ia + Il·(kd + ks) ≈ 0.82`, stays below 1, so clamping
+/// never hides an error; the darkest covered value, `ka·Ia ≥ 0.0375` per channel,
+/// stays above the black background, which is how covered pixels of a rendered
+/// frame are told from the background.
+pub fn study_scene(shininess: f32) -> Scene {
+    Scene {
+        camera: Camera {
+            eye: Vec3::new(0.0, 0.0, 4.0),
+            target: Vec3::ZERO,
+            up: Vec3::Y,
+            fovy_deg: 40.0,
+            near: 0.5,
+            far: 10.0,
+        },
+        background: Vec3::ZERO,
+        ambient: Vec3::splat(0.15),
+        lights: vec![
+            Light::Point {
+                position: Vec3::new(3.0, 4.0, 5.0),
+                intensity: Vec3::splat(0.7),
+            },
+            Light::Directional {
+                to_light: Vec3::new(-1.0, -0.3, 0.5),
+                intensity: Vec3::splat(0.25),
+            },
+        ],
+        materials: vec![study_material(shininess)],
+        meshes: Vec::new(),
+    }
+}
+
+/// The sphere's material; see [`study_scene`].
+fn study_material(shininess: f32) -> Material {
+    let base = Vec3::new(0.55, 0.35, 0.25);
+    Material {
+        ka: base,
+        kd: base,
+        ks: Vec3::splat(0.5),
+        ke: Vec3::ZERO,
+        shininess,
+        illum: Illum::Specular,
+    }
+}
+
+/// Builds the mesh of a [`MeshSpec`].
+fn build_mesh(spec: MeshSpec) -> Mesh {
+    match spec {
+        MeshSpec::Icosphere { level } => icosphere(level),
+        MeshSpec::UvSphere { rings } => uv_sphere(rings, 2 * rings),
+    }
+}
+
+/// Renders and measures every candidate of `config`; see the crate docs for the method.
+///
+/// `progress` receives one line per phase (references, error measurement, each
+/// timing round), for a terminal or a log.
+///
+/// # Errors
+/// [`StudyError::InvalidConfig`] if [`StudyConfig::validate`] fails or the
+/// thread pool cannot be built, [`StudyError::Render`] if a render fails, and
+/// [`StudyError::Reference`] if the reference cannot be ray-cast.
+pub fn run(config: &StudyConfig, progress: &mut dyn FnMut(&str)) -> Result<StudyReport, StudyError> {
+    config.validate()?;
+    let start = Instant::now();
+    let candidates = config.candidates();
+
+    // References, one per exponent, on all cores (they are not timed).
+    let mut references: Vec<(f32, ReferenceImage)> = Vec::new();
+    let mut f32_floor = Vec::new();
+    for c in &candidates {
+        if references.iter().any(|(n, _)| *n == c.shininess) {
+            continue;
+        }
+        let n = c.shininess;
+        let scene = study_scene(n);
+        let reference = raycast_sphere(
+            &scene,
+            &AnalyticSphere {
+                center: DVec3::ZERO,
+                radius: 1.0,
+                material: study_material(n),
+            },
+            &ReferenceOptions {
+                width: config.width,
+                height: config.height,
+                specular: SpecularModel::Reflection,
+            },
+        )
+        .ok_or(StudyError::Reference)?;
+        let (floor, floor_cov) = f32_exact_geometry(&scene, config.width, config.height);
+        f32_floor.push((
+            n,
+            compare(&reference.color, &reference.covered, &floor, &floor_cov)?,
+        ));
+        references.push((n, reference));
+    }
+    progress(&format!(
+        "ray-cast {} reference image(s) of {}×{}",
+        references.len(),
+        config.width,
+        config.height
+    ));
+
+    // One scene per mesh; the material's exponent is set before each render.
+    let mut specs: Vec<MeshSpec> = candidates.iter().map(|c| c.mesh).collect();
+    specs.sort_unstable();
+    specs.dedup();
+    let mut scenes: Vec<(MeshSpec, Scene)> = specs
+        .iter()
+        .map(|&spec| {
+            let mut scene = study_scene(1.0);
+            scene.meshes.push(build_mesh(spec));
+            (spec, scene)
+        })
+        .collect();
+    progress(&format!("built {} meshes", scenes.len()));
+
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(config.threads.unwrap_or(0))
+        .build()
+        .map_err(|e| StudyError::InvalidConfig(format!("thread pool: {e}")))?;
+
+    let total = candidates.len();
+    let mut errors = vec![ErrorMetrics::default(); total];
+    let mut triangles = vec![0usize; total];
+    let options_for = |c: &Candidate| RenderOptions {
+        width: config.width,
+        height: config.height,
+        shading: c.shading,
+        specular: SpecularModel::Reflection,
+        power: c.power,
+        cull_backfaces: true,
+        supersample: 1,
+        // The renders run inside `pool` (one `install` per chunk or round),
+        // whose size is `config.threads`; `None` makes the renderer use it.
+        threads: None,
+    };
+
+    // Warm-up round (not timed): the error of every candidate, in chunks so
+    // that progress can be reported between them.
+    const CHUNK: usize = 40;
+    for first in (0..total).step_by(CHUNK) {
+        let last = (first + CHUNK).min(total);
+        pool.install(|| -> Result<(), StudyError> {
+            for i in first..last {
+                let c = &candidates[i];
+                let scene = scene_for(&mut scenes, c);
+                let frame = render(scene, &options_for(c)).map_err(|source| {
+                    StudyError::Render {
+                        candidate: describe(c),
+                        source,
+                    }
+                })?;
+                let reference = &references
+                    .iter()
+                    .find(|(n, _)| *n == c.shininess)
+                    .ok_or(StudyError::Reference)?
+                    .1;
+                // Covered pixels are never black (see `study_scene`).
+                let covered: Vec<bool> = frame.color.iter().map(|p| *p != scene.background).collect();
+                errors[i] = compare(&reference.color, &reference.covered, &frame.color, &covered)?;
+                triangles[i] = frame.stats.triangles;
+            }
+            Ok(())
+        })?;
+        progress(&format!("measured the error of {last}/{total} candidates"));
+    }
+
+    // Timed rounds, interleaved over all candidates.
+    let mut rr = RoundRobin::new(total);
+    for round in 0..config.repeats {
+        pool.install(|| {
+            rr.round(|i| {
+                let c = &candidates[i];
+                let scene = scene_for(&mut scenes, c);
+                let frame = render(scene, &options_for(c)).map_err(|source| {
+                    StudyError::Render {
+                        candidate: describe(c),
+                        source,
+                    }
+                })?;
+                std::hint::black_box(&frame);
+                Ok::<(), StudyError>(())
+            })
+        })?;
+        progress(&format!("timing round {}/{}", round + 1, config.repeats));
+    }
+    let timings = rr.stats();
+
+    let measurements: Vec<Measurement> = candidates
+        .iter()
+        .enumerate()
+        .map(|(i, &candidate)| Measurement {
+            candidate,
+            triangles: triangles[i],
+            time: timings[i],
+            error: errors[i],
+        })
+        .collect();
+    let fits = fit_orders(config, &measurements);
+    progress(&format!("done in {:.1} s", start.elapsed().as_secs_f64()));
+    Ok(StudyReport {
+        config: config.clone(),
+        measurements,
+        fits,
+        f32_floor,
+        elapsed: start.elapsed(),
+    })
+}
+
+/// The scene of a candidate's mesh, with the candidate's exponent.
+fn scene_for<'a>(scenes: &'a mut [(MeshSpec, Scene)], c: &Candidate) -> &'a Scene {
+    let idx = scenes.iter().position(|(s, _)| *s == c.mesh).unwrap_or(0);
+    let scene = &mut scenes[idx].1;
+    scene.materials[0].shininess = c.shininess;
+    scene
+}
+
+/// `phong/ico3/n=500/powf` style description for error messages.
+fn describe(c: &Candidate) -> String {
+    format!(
+        "{}/{}/n={}/{}",
+        shading_name(c.shading),
+        c.mesh.label(),
+        c.shininess,
+        power_name(c.power)
+    )
+}
+
+/// The image of the exact unit sphere with the f32 lighting of `phong-lighting`
+/// at the exact hit points and normals (computed in f64, rounded once to f32),
+/// and its coverage.
+///
+/// Rays follow the pixel-centre convention of `phong_raster::raycast_sphere`:
+///
+/// ```text
+/// ξ = (2(x + ½)/W − 1)·tan(fovy/2)·W/H,   η = (1 − 2(y + ½)/H)·tan(fovy/2)
+/// d = normalize(f + ξ·s + η·u),  hit: the nearer root of ‖eye + t·d‖ = 1
+/// ```
+///
+/// Comparing it with the f64 reference isolates the error of f32 arithmetic
+/// in the lighting from every geometric approximation.
+fn f32_exact_geometry(scene: &Scene, width: u32, height: u32) -> (Vec<Vec3>, Vec<bool>) {
+    let cam = &scene.camera;
+    let eye = cam.eye.as_dvec3();
+    let f = (cam.target.as_dvec3() - eye).normalize_or_zero();
+    let s = f.cross(cam.up.as_dvec3()).normalize_or_zero();
+    let u = s.cross(f);
+    let t = (f64::from(cam.fovy_deg).to_radians() * 0.5).tan();
+    let (wf, hf) = (f64::from(width.max(1)), f64::from(height.max(1)));
+    let options = ShadeOptions::default();
+    let n = (width as usize) * (height as usize);
+    let mut color = vec![scene.background; n];
+    let mut covered = vec![false; n];
+    for y in 0..height {
+        for x in 0..width {
+            let xi = (2.0 * (f64::from(x) + 0.5) / wf - 1.0) * t * wf / hf;
+            let eta = (1.0 - 2.0 * (f64::from(y) + 0.5) / hf) * t;
+            let d = (f + xi * s + eta * u).normalize();
+            let b = d.dot(eye);
+            let q = eye - b * d;
+            let disc = (1.0 - q.length()) * (1.0 + q.length());
+            if disc <= 0.0 {
+                continue;
+            }
+            let p = eye + (-b - disc.sqrt()) * d;
+            let point = SurfacePoint {
+                position: p.as_vec3(),
+                normal: p.normalize_or_zero().as_vec3(),
+                to_viewer: (eye - p).normalize_or_zero().as_vec3(),
+            };
+            let i = (y as usize) * (width as usize) + x as usize;
+            color[i] = shade_clamped(
+                &scene.materials[0],
+                scene.ambient,
+                &scene.lights,
+                &point,
+                &options,
+            );
+            covered[i] = true;
+        }
+    }
+    (color, covered)
+}

@@ -1,0 +1,264 @@
+//! The quick study, end to end: run, sanity of the numbers, written files.
+//!
+//! The thresholds are the expectations of numerical analysis for this scene
+//! (first order for flat shading, second order for Gouraud and Phong shading),
+//! with room for the pre-asymptotic behaviour of a 256×256 image; a rasterizer
+//! bug in where lighting is evaluated or how it is interpolated breaks them.
+
+use std::sync::OnceLock;
+
+use phong_lighting::SpecularPower;
+use phong_raster::Shading;
+use phong_study::{MeshSpec, StudyConfig, StudyReport, output_names, run, write_outputs};
+
+/// The quick report, computed once for all tests of this file.
+fn report() -> &'static StudyReport {
+    static REPORT: OnceLock<StudyReport> = OnceLock::new();
+    REPORT.get_or_init(|| {
+        run(&StudyConfig::quick(), &mut |line| {
+            eprintln!("study: {line}")
+        })
+        .expect("quick study runs")
+    })
+}
+
+fn rmse(mesh: MeshSpec, shading: Shading, n: f32) -> f64 {
+    report()
+        .find(mesh, shading, n, SpecularPower::Powf)
+        .unwrap_or_else(|| panic!("{mesh:?} {shading:?} n={n} measured"))
+        .error
+        .rmse
+}
+
+const ICO: fn(u32) -> MeshSpec = |level| MeshSpec::Icosphere { level };
+
+#[test]
+fn every_candidate_is_measured_with_finite_numbers() {
+    let r = report();
+    assert_eq!(
+        r.measurements.len(),
+        r.config.candidates().len(),
+        "one measurement each"
+    );
+    for m in &r.measurements {
+        let e = &m.error;
+        assert!(m.time.median.as_nanos() > 0, "{m:?}");
+        assert_eq!(m.time.repeats, r.config.repeats, "{m:?}");
+        assert!(m.triangles >= 20, "{m:?}");
+        // The sphere covers about 30 % of the image: thousands of pixels at 256².
+        assert!(e.pixels_compared > 10_000, "{m:?}");
+        for v in [
+            e.rmse,
+            e.max_lsb,
+            e.frac_over_lsb,
+            e.peak_lsb,
+            e.mean_delta_e,
+        ] {
+            assert!(v.is_finite() && v >= 0.0, "{m:?}");
+        }
+    }
+}
+
+#[test]
+fn error_falls_with_tessellation() {
+    let r = report();
+    for &n in &r.config.shininess {
+        for &sh in &r.config.shadings {
+            // From 80 to 20,480 triangles every refinement helps (level 0, the bare
+            // icosahedron, can be luckier than level 1 for a tiny highlight).
+            for level in 1..5 {
+                let (coarse, fine) = (rmse(ICO(level), sh, n), rmse(ICO(level + 1), sh, n));
+                assert!(
+                    fine < coarse,
+                    "{sh:?} n={n}: ico{} {fine} !< ico{level} {coarse}",
+                    level + 1
+                );
+            }
+            for rings in [8, 16] {
+                let (coarse, fine) = (
+                    rmse(MeshSpec::UvSphere { rings }, sh, n),
+                    rmse(MeshSpec::UvSphere { rings: 2 * rings }, sh, n),
+                );
+                assert!(
+                    fine < coarse,
+                    "{sh:?} n={n}: uv{} {fine} !< uv{rings} {coarse}",
+                    2 * rings
+                );
+            }
+        }
+        // The silhouette converges too: fewer truth-only pixels on finer meshes.
+        let lost = |level| {
+            r.find(ICO(level), Shading::Phong, n, SpecularPower::Powf)
+                .map(|m| m.error.reference_only)
+        };
+        assert!(
+            lost(5) < lost(1),
+            "silhouette pixels lost: {:?} vs {:?}",
+            lost(5),
+            lost(1)
+        );
+    }
+}
+
+#[test]
+fn orders_of_convergence_are_as_expected() {
+    let r = report();
+    // n = 10: the highlight is wide, so 320..20,480 triangles are in the asymptotic regime.
+    // Flat: order 1 (face normal off by O(h)). Gouraud, Phong: order 2.
+    // Bands of ±0.3 (flat) and ±0.4 (smooth) leave room for pre-asymptotic terms;
+    // a wrong normal or a non-perspective-correct interpolation drops the order.
+    for (sh, lo, hi) in [
+        (Shading::Flat, 0.7, 1.3),
+        (Shading::Gouraud, 1.6, 2.4),
+        (Shading::Phong, 1.6, 2.4),
+        (Shading::PhongSlerp, 1.6, 2.4),
+    ] {
+        let f = r.fit(sh, "ico", 10.0).expect("fit exists");
+        assert!(
+            f.order > lo && f.order < hi,
+            "{sh:?} order {} not in ({lo}, {hi}): {f:?}",
+            f.order
+        );
+    }
+}
+
+#[test]
+fn phong_beats_gouraud_on_a_sharp_highlight() {
+    let r = report();
+    for level in [2, 3, 4] {
+        let g = r
+            .find(ICO(level), Shading::Gouraud, 500.0, SpecularPower::Powf)
+            .unwrap();
+        let p = r
+            .find(ICO(level), Shading::Phong, 500.0, SpecularPower::Powf)
+            .unwrap();
+        assert!(
+            p.error.rmse < g.error.rmse,
+            "ico{level}: Phong {:?} vs Gouraud {:?}",
+            p.error,
+            g.error
+        );
+        assert!(
+            p.error.peak_lsb < g.error.peak_lsb,
+            "ico{level}: highlight peak"
+        );
+    }
+    // Flat shading is the worst technique at every tessellation above the icosahedron.
+    for level in 1..=5 {
+        for n in [10.0, 500.0] {
+            let flat = rmse(ICO(level), Shading::Flat, n);
+            let phong = rmse(ICO(level), Shading::Phong, n);
+            assert!(
+                flat > phong,
+                "ico{level} n={n}: flat {flat} vs Phong {phong}"
+            );
+        }
+    }
+}
+
+#[test]
+fn fine_phong_is_within_one_lsb_at_low_exponent() {
+    // 20,480 triangles at 256²: each triangle spans a few pixels; the
+    // interpolated normal is within ~1e-4 of the exact one.
+    let m = report()
+        .find(ICO(5), Shading::Phong, 10.0, SpecularPower::Powf)
+        .unwrap();
+    assert!(m.error.max_lsb < 1.0, "{:?}", m.error);
+}
+
+#[test]
+fn slerp_and_nlerp_phong_agree_closely() {
+    // Both interpolate unit normals between the same vertices; they differ by
+    // O(θ³) in angle, far below the O(h²) shading error.
+    for level in 2..=5 {
+        for n in [10.0, 500.0] {
+            let a = rmse(ICO(level), Shading::Phong, n);
+            let b = rmse(ICO(level), Shading::PhongSlerp, n);
+            assert!(
+                (a - b).abs() < 0.25 * a.max(b),
+                "ico{level} n={n}: nlerp {a} slerp {b}"
+            );
+        }
+    }
+}
+
+#[test]
+fn power_options_cost_error_as_documented() {
+    let r = report();
+    for n in [10.0, 500.0] {
+        let exact = r
+            .find(ICO(3), Shading::Phong, n, SpecularPower::Powf)
+            .unwrap();
+        let int = r
+            .find(ICO(3), Shading::Phong, n, SpecularPower::Integer)
+            .unwrap();
+        // Integer powers are exact powers for integer n: the same image up to f32 rounding.
+        assert!(
+            (int.error.rmse - exact.error.rmse).abs() < 1e-4 * exact.error.rmse.max(1e-3),
+            "n={n}: integer {:?} vs powf {:?}",
+            int.error,
+            exact.error
+        );
+        for p in [SpecularPower::Fast, SpecularPower::Schlick] {
+            let m = r.find(ICO(3), Shading::Phong, n, p).unwrap();
+            assert!(m.error.rmse.is_finite(), "{p:?}");
+        }
+    }
+}
+
+#[test]
+fn f32_arithmetic_floor_is_far_below_one_lsb() {
+    let r = report();
+    assert_eq!(
+        r.f32_floor.len(),
+        r.config.shininess.len(),
+        "one floor per exponent"
+    );
+    for (n, e) in &r.f32_floor {
+        // f32 lighting at exact geometry: a few ULP of values below 1, i.e. ~1e-6.
+        assert!(e.max_lsb < 0.05, "n={n}: {e:?}");
+        assert!(e.pixels_compared > 10_000, "n={n}: {e:?}");
+        // Same rays as the reference: coverage may differ only on tangent rays.
+        assert!(e.reference_only + e.candidate_only <= 4, "n={n}: {e:?}");
+    }
+}
+
+#[test]
+fn mesh_silhouette_lies_inside_the_true_circle() {
+    // Vertices on the sphere, edges inside it: almost no pixel is covered by the
+    // mesh only (a few may round either way at the edges).
+    for m in &report().measurements {
+        assert!(
+            m.error.candidate_only <= 8,
+            "{:?} {:?}",
+            m.candidate,
+            m.error
+        );
+    }
+}
+
+#[test]
+fn outputs_are_written() {
+    let r = report();
+    let dir = std::env::temp_dir().join(format!("phong-study-quick-{}", std::process::id()));
+    write_outputs(r, &dir).expect("outputs written");
+    for name in output_names(r) {
+        let text = std::fs::read_to_string(dir.join(&name)).expect("file exists");
+        assert!(
+            !dir.join(format!("{name}.tmp")).exists(),
+            "temporary file renamed"
+        );
+        if name.ends_with(".svg") {
+            assert!(text.starts_with("<svg"), "{name} is an SVG");
+            assert!(text.contains("phong"), "{name} has a legend");
+        } else if name.ends_with(".csv") {
+            assert_eq!(text.lines().count(), r.measurements.len() + 1, "CSV rows");
+        } else {
+            assert!(
+                text.contains("## Orders of convergence"),
+                "Markdown sections"
+            );
+        }
+    }
+    std::fs::remove_dir_all(&dir).expect("cleanup");
+}

@@ -1,0 +1,40 @@
+//! `angle_between`: the angle between two directions, accurate near 0 and π.
+
+macro_rules! impl_angle {
+    ($F:ident, $V:ident) => {
+        /// Angle in radians, in `[0, π]`, between two vectors of any finite
+        /// length.
+        ///
+        /// ```text
+        /// θ = atan2(|a × b|, a · b)
+        /// ```
+        ///
+        /// `acos(â·b̂)` (glam's `angle_between`) loses everything near 0
+        /// and π: its slope is infinite there, so one rounding of the dot
+        /// product moves the angle by √ε (glam returns 0 for a 10⁻⁴ rad
+        /// angle in `f32`). The `atan2` form is well-conditioned everywhere.
+        /// `f32` input is evaluated in `f64` (its products are exact there);
+        /// `f64` input uses an FMA cross product and power-of-two rescaling.
+        ///
+        /// Returns 0 if either vector is zero and NaN if any component is
+        /// not finite.
+        ///
+        /// # Error bound
+        ///
+        /// `f32`: within 1 ulp of the exact angle of the given vectors
+        /// (tests: random pairs at angles from 10⁻⁶ to π − 10⁻⁶, compared
+        /// with `f64`). `f64`: within 4ε·θ + 2ε·|π − θ|… in practice ≤ 2 ulp
+        /// of θ (ε = 2⁻⁵²).
+        #[inline]
+        pub fn angle_between(a: $V, b: $V) -> $F {
+            if !(a.is_finite() && b.is_finite()) {
+                return $F::NAN;
+            }
+            match $crate::wide::angle_between(a.wide(), b.wide()) {
+                Some(theta) => <$F as Real>::from_f64(theta),
+                None => 0.0,
+            }
+        }
+    };
+}
+pub(crate) use impl_angle;

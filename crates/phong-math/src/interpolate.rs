@@ -1,0 +1,245 @@
+//! Interpolation of unit normals: `slerp`, `nlerp` and their barycentric
+//! (three-normal) versions for Phong shading.
+
+macro_rules! impl_interpolate {
+    ($F:ident, $V:ident) => {
+        /// Spherical linear interpolation of two normals (the lecture's SLERP).
+        ///
+        /// ```text
+        /// n(t) = ( sin(θ(1−t))·n̂0 + sin(θt)·n̂1 ) / sin θ,   cos θ = n̂0·n̂1
+        ///      = cos(θt)·n̂0 + sin(θt)·ŵ,   ŵ = unit(n̂1 − (n̂0·n̂1)·n̂0)
+        /// ```
+        ///
+        /// The second form (an orthonormal basis of the great circle) is the
+        /// one evaluated: it never divides by `sin θ`, so there is no
+        /// threshold and no cliff as `θ → 0`. `ŵ` and `θ` come from the
+        /// *small* one of `n̂1 − n̂0` and `n̂1 + n̂0` (exact differences
+        /// near 0 and near π) and `θ = atan2(|n̂1⊥|, n̂0·n̂1)`.
+        ///
+        /// - Inputs of any length are normalised first (glam's `slerp`
+        ///   interpolates lengths). If one input is zero or non-finite the
+        ///   other (normalised) is returned; if both are, `ZERO`.
+        /// - Exact endpoints: `t = 0` returns `normalize(n0)` and `t = 1`
+        ///   returns `normalize(n1)`, bit for bit (unit inputs come back
+        ///   unchanged). A non-finite `t` also returns `normalize(n0)`.
+        /// - Constant angular speed: the angle from `n̂0` is `t·θ`; `t`
+        ///   outside `[0, 1]` keeps rotating along the same great circle.
+        /// - Antipodal inputs (`n̂1 = −n̂0` exactly): the plane is undefined;
+        ///   the rotation is deterministic, towards
+        ///   `p̂ = unit(e_k − (n̂0·e_k)·n̂0)`, `e_k` the axis of the smallest
+        ///   `|n̂0_k|` (first on ties). `p̂` is the same for `n̂0` and
+        ///   `−n̂0`, so `slerp(a, b, t) = slerp(b, a, 1 − t)` still holds.
+        ///
+        /// Source: K. Shoemake, "Animating rotation with quaternion curves",
+        /// SIGGRAPH 1985.
+        ///
+        /// # Error bound
+        ///
+        /// Length within 4ε of 1; angle from `n̂0` within 4ε + 2ε·t·θ of
+        /// `t·θ` (ε = `EPSILON`), except within 10³ε of antipodal, where the
+        /// plane of `n̂0` and `n̂1` itself is determined only to ε/(π − θ).
+        /// Property tests check both, `f32` against `f64`.
+        #[inline]
+        pub fn slerp(n0: $V, n1: $V, t: $F) -> $V {
+            let (a, b) = match (normalize(n0), normalize(n1)) {
+                (Some(a), Some(b)) => (a, b),
+                (Some(a), None) => return a,
+                (None, Some(b)) => return b,
+                (None, None) => return $V::ZERO,
+            };
+            if t == 0.0 || !t.is_finite() {
+                return a;
+            }
+            if t == 1.0 {
+                return b;
+            }
+            let (w, theta) = great_circle(a, b);
+            let (s, c) = (Real::sin(t * theta), Real::cos(t * theta));
+            a * c + w * s
+        }
+
+        /// The unit tangent `ŵ` at `a` towards `b` and the angle `θ` between
+        /// unit vectors `a` and `b` (`θ = 0`, `ŵ = 0` when they are equal).
+        #[inline]
+        fn great_circle(a: $V, b: $V) -> ($V, $F) {
+            let c = a.dot(b);
+            // b⊥ = b − (a·b)a = v − (a·v)a for v = b ∓ a; the small v is exact.
+            let v = if c >= 0.0 { b - a } else { b + a };
+            let p = v - a * a.dot(v);
+            match normalize(p) {
+                Some(w) => (w, Real::atan2(p.dot(w), c)),
+                None if c >= 0.0 => ($V::ZERO, 0.0),
+                None => (antipodal_axis(a), core::$F::consts::PI),
+            }
+        }
+
+        /// Deterministic unit vector orthogonal to the unit vector `a`, with
+        /// `antipodal_axis(−a) == antipodal_axis(a)`.
+        #[inline]
+        fn antipodal_axis(a: $V) -> $V {
+            let m = a.abs();
+            let e = if m.x <= m.y && m.x <= m.z {
+                $V::X
+            } else if m.y <= m.z {
+                $V::Y
+            } else {
+                $V::Z
+            };
+            let p = e - a * a.dot(e);
+            // |p|² = 1 − a_k² ≥ 2/3: always normalisable.
+            normalize(p).unwrap_or(e)
+        }
+
+        /// Normalised linear interpolation: `lerp` then renormalise.
+        ///
+        /// ```text
+        /// n(t) = unit((1 − t)·n0 + t·n1)
+        /// ```
+        ///
+        /// The inputs are used as given (pass unit normals: their lengths act
+        /// as weights). The result is unit length, but not evenly spaced in
+        /// angle: for normals `θ` apart its angular speed varies by a factor
+        /// `1/cos(θ/2)` between the ends and the middle (see `slerp`).
+        /// `t = 0` gives `normalize(n0)`, `t = 1` gives `normalize(n1)`.
+        /// Returns `ZERO` when the blend is zero (e.g. `n1 = −n0`, `t = ½`) or
+        /// not finite (non-finite input or `t`).
+        ///
+        /// # Error bound
+        ///
+        /// Each component within 3ε of the exact unit blend (ε = `EPSILON`),
+        /// away from cancellation.
+        #[inline]
+        pub fn nlerp(n0: $V, n1: $V, t: $F) -> $V {
+            normalize(n0 * (1.0 - t) + n1 * t).unwrap_or($V::ZERO)
+        }
+
+        /// Normal at a point with barycentric weights `w` inside a triangle
+        /// with vertex normals `n`, by normalised linear blending (the
+        /// classic Phong-shading interpolation).
+        ///
+        /// ```text
+        /// n = unit(w0·n0 + w1·n1 + w2·n2)
+        /// ```
+        ///
+        /// The weights need not sum to 1 (only their ratios matter). Returns
+        /// `ZERO` when the blend is zero or not finite.
+        ///
+        /// # Error bound
+        ///
+        /// Each component within 4ε of the exact unit blend (ε = `EPSILON`),
+        /// away from cancellation.
+        #[inline]
+        pub fn barycentric_nlerp(n: [$V; 3], w: [$F; 3]) -> $V {
+            normalize(n[0] * w[0] + n[1] * w[1] + n[2] * w[2]).unwrap_or($V::ZERO)
+        }
+
+        /// Normal at a point with barycentric weights `w` inside a triangle
+        /// with vertex normals `n`, by spherical interpolation.
+        ///
+        /// Method: one fixed-point step of the spherical weighted average of
+        /// Buss & Fillmore, started at the linear blend:
+        ///
+        /// ```text
+        /// q = unit(Σ wᵢ·n̂ᵢ)                        (the nlerp point)
+        /// u = Σ wᵢ·log_q(n̂ᵢ),  log_q(n) = θ_qn·ŵ_qn    (tangent at q)
+        /// n = cos|u|·q + sin|u|·u/|u|                 (exp map back)
+        /// ```
+        ///
+        /// with the weights normalised to sum to 1. On an edge (one weight
+        /// zero) this is exactly [`slerp`] between the two vertex normals,
+        /// and at a vertex it returns that vertex's normalised normal bit for
+        /// bit, so neighbouring triangles agree along shared edges. Inside,
+        /// it is symmetric in the three (normal, weight) pairs and lies
+        /// within about `θ⁴/100` rad of the true spherical average, for
+        /// normals up to `θ` apart (one step of a quadratically converging
+        /// iteration from a start `O(θ²)` away).
+        ///
+        /// Cost: 4 normalisations, 3 `atan2`, 1 `sin`/`cos` pair; about 3× a
+        /// [`slerp`] (see `docs/math-accuracy-and-speed.md`). The full
+        /// iteration (or two chained slerps, which are not symmetric) were
+        /// turned down as too slow per pixel.
+        ///
+        /// Non-finite or zero normals get weight 0. Returns `ZERO` if no
+        /// weight is left, or if the weights sum to 0 or the blend `q`
+        /// vanishes (the average is then undefined).
+        ///
+        /// Source: S. R. Buss, J. P. Fillmore, "Spherical averages and
+        /// applications to spherical splines and interpolation", ACM
+        /// Transactions on Graphics 20(2), 2001, 95–126.
+        ///
+        /// # Error bound
+        ///
+        /// Length within 6ε of 1 (ε = `EPSILON`); on edges, the bound of
+        /// [`slerp`]. The tests compare `f32` with `f64` and the result with
+        /// the converged iteration.
+        #[inline]
+        pub fn barycentric_slerp(n: [$V; 3], w: [$F; 3]) -> $V {
+            let mut a = [$V::ZERO; 3];
+            let mut w = w;
+            for i in 0..3 {
+                match normalize(n[i]) {
+                    Some(v) if w[i].is_finite() => a[i] = v,
+                    _ => w[i] = 0.0,
+                }
+            }
+            // Vertices and edges: reduce to the exact one- and two-normal cases.
+            let nonzero = (w[0] != 0.0) as u8 + (w[1] != 0.0) as u8 + (w[2] != 0.0) as u8;
+            match nonzero {
+                0 => return $V::ZERO,
+                1 => {
+                    let i = if w[0] != 0.0 {
+                        0
+                    } else if w[1] != 0.0 {
+                        1
+                    } else {
+                        2
+                    };
+                    return if w[i] > 0.0 { a[i] } else { -a[i] };
+                }
+                2 => {
+                    let (i, j) = if w[0] == 0.0 {
+                        (1, 2)
+                    } else if w[1] == 0.0 {
+                        (0, 2)
+                    } else {
+                        (0, 1)
+                    };
+                    let sum = w[i] + w[j];
+                    if sum == 0.0 || !sum.is_finite() {
+                        return $V::ZERO;
+                    }
+                    return slerp(a[i], a[j], w[j] / sum);
+                }
+                _ => {}
+            }
+            let sum = w[0] + w[1] + w[2];
+            if sum == 0.0 || !sum.is_finite() {
+                return $V::ZERO;
+            }
+            let w = [w[0] / sum, w[1] / sum, w[2] / sum];
+            let Some(q) = normalize(a[0] * w[0] + a[1] * w[1] + a[2] * w[2]) else {
+                return $V::ZERO;
+            };
+            let mut u = $V::ZERO;
+            for i in 0..3 {
+                let (t, theta) = great_circle(q, a[i]);
+                u += t * (theta * w[i]);
+            }
+            let phi = u.length();
+            q * Real::cos(phi) + u * sinc(phi)
+        }
+
+        /// `sin(x)/x`, accurate for every `x` (Taylor series below 2⁻⁵,
+        /// where the series error is under 10⁻¹⁷ relative).
+        #[inline]
+        fn sinc(x: $F) -> $F {
+            let x2 = x * x;
+            if x2 < 1.0 / 1024.0 {
+                1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0))
+            } else {
+                Real::sin(x) / x
+            }
+        }
+    };
+}
+pub(crate) use impl_interpolate;

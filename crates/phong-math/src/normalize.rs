@@ -1,0 +1,58 @@
+//! `normalize`: a unit vector at any finite scale.
+
+macro_rules! impl_normalize {
+    ($F:ident, $V:ident) => {
+        /// The unit vector along `v`, at any finite scale; `None` for the zero
+        /// vector and for any non-finite component.
+        ///
+        /// ```text
+        /// n̂ = v / |v|,   |v| = √(x² + y² + z²)
+        /// ```
+        ///
+        /// Fast path: `v / √(v·v)` whenever `v·v` is a normal, finite number.
+        /// Otherwise `v` is first multiplied by the power of two that brings
+        /// its largest component into `[1, 2)` (exact), so tiny and huge
+        /// vectors normalise as accurately as unit ones. glam's
+        /// `Vec3::normalize` returns NaN below `|v| ≈ 2.6·10⁻²³` and zero above
+        /// `|v| ≈ 1.8·10¹⁹` (`f32`); `try_normalize` returns `None` there.
+        ///
+        /// Idempotent: a vector whose squared length is already within 2ε of 1
+        /// is returned unchanged, so `normalize(normalize(v)) == normalize(v)`
+        /// bit for bit and unit normals pass through untouched.
+        ///
+        /// # Error bound
+        ///
+        /// Each component is within 2ε of the exact `v/|v|` and the length
+        /// is within 2ε of 1 (ε = `EPSILON`: 2⁻²³ for `f32`, 2⁻⁵² for `f64`);
+        /// the tests check `f32` against the `f64` result for random vectors
+        /// from 10⁻³⁸ to 10³⁸.
+        #[inline]
+        pub fn normalize(v: $V) -> Option<$V> {
+            // Below MIN_L2 the smaller squares may have lost bits to underflow.
+            const MIN_L2: $F = $F::MIN_POSITIVE / $F::EPSILON;
+            let l2 = v.dot(v);
+            if (MIN_L2..=$F::MAX).contains(&l2) {
+                if Real::abs(l2 - 1.0) <= 2.0 * $F::EPSILON {
+                    return Some(v);
+                }
+                return Some(v / Real::sqrt(l2));
+            }
+            normalize_rescaled(v)
+        }
+
+        #[cold]
+        fn normalize_rescaled(v: $V) -> Option<$V> {
+            if !v.is_finite() {
+                return None;
+            }
+            let m = Real::abs(v.x).max(Real::abs(v.y)).max(Real::abs(v.z));
+            if m == 0.0 {
+                return None;
+            }
+            let k = -Real::exponent(m);
+            let w = v * <$F as Real>::exp2i(k / 2) * <$F as Real>::exp2i(k - k / 2);
+            Some(w / Real::sqrt(w.dot(w)))
+        }
+    };
+}
+pub(crate) use impl_normalize;

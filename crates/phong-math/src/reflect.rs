@@ -1,0 +1,33 @@
+//! `reflect`: the lecture's mirror direction R.
+
+macro_rules! impl_reflect {
+    ($F:ident, $V:ident) => {
+        /// Mirror direction of `to_light` about `normal` (the lecture's R).
+        ///
+        /// ```text
+        /// R = 2(L·N)N − L
+        /// ```
+        ///
+        /// Derivation: `L∥ = (L·N)N`, `L⊥ = L − L∥`, `R = L∥ − L⊥`. Both `L`
+        /// and `R` point *away* from the surface. `normal` must be unit
+        /// length (every normal this crate returns is); `to_light` may have
+        /// any length and `|R| = |L|`. For a zero `normal` the result is
+        /// `−L`.
+        ///
+        /// glam's `Vec3::reflect(d, n) = d − 2(d·n)n` reflects an *incident*
+        /// direction `d` (pointing *into* the surface): with `d = −L` it
+        /// returns `−R`. So `R = (-to_light).reflect(normal)`, or this
+        /// function.
+        ///
+        /// # Error bound
+        ///
+        /// Each component within 3ε·|L| of the exact `2(L·N)N − L` for the
+        /// given `N` (ε = `EPSILON`); `R·N = L·N` and `|R| = |L|` to the same
+        /// tolerance, checked by property tests.
+        #[inline]
+        pub fn reflect(to_light: $V, normal: $V) -> $V {
+            normal * (2.0 * to_light.dot(normal)) - to_light
+        }
+    };
+}
+pub(crate) use impl_reflect;

@@ -1,1 +1,66 @@
-//! phong-cli (placeholder)
+//! The `phong` command line: scene files, OBJ models, the lecture's comparison figures and
+//! timings, on top of the `phong-*` crates.
+//!
+//! This crate is the only one of the workspace that touches arguments, files, PNG output
+//! and the terminal. Its library half holds the strict scene-file parser (the JSON format
+//! of `docs/scene-format.md`, which the llvmpipe reference harness reads too), the image
+//! labelling and the stage timings, so tests and other tools can use them.
+//!
+//! ```
+//! use std::path::Path;
+//! use phong_cli::{SceneFile, ShadingName};
+//!
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! let text = r#"{"resolution": [64, 48],
+//!   "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "up": [0, 1, 0],
+//!              "fovy_deg": 45, "near": 0.1, "far": 100},
+//!   "objects": [{"mesh": {"generator": "icosphere", "level": 2}, "material": "jade"}]}"#;
+//! let scene = SceneFile::parse(text, "s.json", Path::new("."))?;
+//! assert_eq!(scene.shading, ShadingName::Phong); // the default
+//!
+//! // Strict: a wrong type names the file and the key.
+//! let bad = text.replace("\"level\": 2", "\"level\": \"2\"");
+//! let err = SceneFile::parse(&bad, "s.json", Path::new(".")).unwrap_err();
+//! assert_eq!(err.to_string(),
+//!     "s.json: key 'objects[0].mesh.level': expected an integer, got the string \"2\"");
+//! # Ok(())
+//! # }
+//! ```
+//!
+//! # Feature flags
+//!
+//! None.
+
+mod cli;
+mod commands;
+mod json;
+mod label;
+mod output;
+mod progress;
+mod scene;
+mod scene_json;
+mod size;
+mod stats;
+mod world;
+
+pub use cli::{
+    Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, RenderArgs, ShininessArgs,
+};
+pub use commands::{COMPARE_SCENE, DEFAULT_BUNNY, DEFAULT_SCENE, run};
+pub use label::{
+    Canvas, DETAIL_COLOR, FIGURE_BACKGROUND, GAP, Panel, TITLE_COLOR, TextSize, compose, fit_text,
+    text_width,
+};
+pub use output::{OutputError, check_writable, write_atomic};
+pub use scene::{
+    CameraSpec, HARNESS_MAX_LIGHTS, LightSpec, MAX_GENERATED_TRIANGLES, MAX_UV_RINGS,
+    MAX_UV_SEGMENTS, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, SceneError, SceneFile,
+    ShadingName, SpecularName, TransformSpec,
+};
+pub use scene_json::to_json as scene_to_json;
+pub use size::{
+    BYTES_PER_PIXEL, BYTES_PER_SAMPLE, FALLBACK_BUDGET, FrameSize, MAX_SIDE, SizeError,
+    memory_budget,
+};
+pub use stats::{StageTimes, StatsReport, TimesMs, median};
+pub use world::{ObjCache, ObjectReport, World, build_world};

@@ -20,11 +20,16 @@ use glam::DVec3;
 use crate::json::{Json, quoted};
 use crate::size::{FrameSize, SizeError};
 
-/// At most this many triangles from one generator (a level-10 icosphere has 20 971 520).
+/// At most this many triangles from one icosphere (level 10 has 20 971 520).
 ///
 /// Bigger spheres would take gigabytes before the first pixel; the llvmpipe harness has no
 /// limit, but nobody can render such a scene there either.
 pub const MAX_GENERATED_TRIANGLES: u64 = 1 << 25;
+
+/// Most latitude bands of a `uv-sphere` (the generator's limit).
+pub const MAX_UV_RINGS: u32 = 2048;
+/// Most vertices per ring of a `uv-sphere` (the generator's limit).
+pub const MAX_UV_SEGMENTS: u32 = 4096;
 
 /// The llvmpipe harness draws at most this many lights (`GL_MAX_LIGHTS`); this renderer
 /// takes any number and only warns above it.
@@ -667,12 +672,11 @@ impl Check<'_> {
                 let m = self.object(v, key, &["generator", "rings", "segments"], &["rings", "segments"])?;
                 let rings = self.uint(m.get("rings").unwrap_or(&Json::Null), &sub(key, "rings"), 2)?;
                 let segments = self.uint(m.get("segments").unwrap_or(&Json::Null), &sub(key, "segments"), 3)?;
-                let triangles = 2 * u64::from(segments) * (u64::from(rings) - 1);
-                if triangles > MAX_GENERATED_TRIANGLES {
-                    return self.fail(
-                        key,
-                        format!("{rings}×{segments} gives {triangles} triangles; at most {MAX_GENERATED_TRIANGLES}"),
-                    );
+                if rings > MAX_UV_RINGS {
+                    return self.fail(&sub(key, "rings"), format!("at most {MAX_UV_RINGS}, got {rings}"));
+                }
+                if segments > MAX_UV_SEGMENTS {
+                    return self.fail(&sub(key, "segments"), format!("at most {MAX_UV_SEGMENTS}, got {segments}"));
                 }
                 Ok(MeshSpec::UvSphere { rings, segments })
             }

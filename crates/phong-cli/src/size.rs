@@ -18,8 +18,9 @@ use std::fmt;
 pub const BYTES_PER_SAMPLE: u64 = 32;
 /// Bytes per output pixel for the 8-bit image and its PNG encoding.
 pub const BYTES_PER_PIXEL: u64 = 8;
-/// Longest side accepted, in pixels (PNG allows 2³¹ − 1; no screen needs more than this).
-pub const MAX_SIDE: u32 = 65_536;
+/// Longest side accepted, in pixels: the renderer's limit (`phong_raster::MAX_DIMENSION`,
+/// set by its fixed-point range).
+pub const MAX_SIDE: u32 = 16_384;
 /// Budget used where the available memory cannot be read: 8 GiB.
 pub const FALLBACK_BUDGET: u64 = 8 << 30;
 
@@ -176,7 +177,7 @@ mod tests {
         assert!(matches!(FrameSize::parse("-1x5"), Err(SizeError::Syntax(_))), "sign");
         assert!(matches!(FrameSize::parse("1.5x5"), Err(SizeError::Syntax(_))), "fraction");
         assert_eq!(FrameSize::parse("99999999999x2"), Err(SizeError::TooLong(u32::MAX)), "overflow");
-        assert_eq!(FrameSize::parse("65537x1"), Err(SizeError::TooLong(65_537)), "side limit");
+        assert_eq!(FrameSize::parse("16385x1"), Err(SizeError::TooLong(16_385)), "side limit");
     }
 
     #[test]
@@ -185,7 +186,7 @@ mod tests {
         assert_eq!(f.bytes_needed(1), 640 * 480 * (32 + 8), "1 sample");
         assert_eq!(f.bytes_needed(2), 640 * 480 * (4 * 32 + 8), "4 samples");
         let big = FrameSize::new(MAX_SIDE, MAX_SIDE).expect("valid");
-        assert!(big.check_memory(1, 24 << 30).is_err(), "65536² needs 160 GiB");
+        assert!(big.check_memory(1, 8 << 30).is_err(), "16384² needs 10 GiB");
         assert!(f.check_memory(1, 24 << 30).is_ok(), "640×480 fits");
         assert!(f.check_memory(u32::MAX, u64::MAX - 1).is_err(), "saturates instead of wrapping");
     }

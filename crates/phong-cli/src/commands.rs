@@ -1,0 +1,625 @@
+//! The subcommands.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, Result, anyhow, bail};
+use glam::DVec3;
+use phong_lighting::{Material, SpecularModel, builtin_materials};
+use phong_raster::{Frame, RenderOptions, Shading};
+
+use crate::cli::{Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, RenderArgs, ShininessArgs};
+use crate::label::{Canvas, Panel, compose};
+use crate::output::{check_writable, write_atomic};
+use crate::progress::{Progress, interactive};
+use crate::scene::{
+    CameraSpec, LightSpec, MeshSpec, NormalsName, ObjectSpec, SceneFile, ShadingName, SpecularName,
+    TransformSpec,
+};
+use crate::size::{FrameSize, memory_budget};
+use crate::stats::{StageTimes, StatsReport};
+use crate::world::{ObjCache, World, build_world};
+
+/// The built-in scene of `phong render` with no input.
+pub const DEFAULT_SCENE: &str = include_str!("../scenes/default.json");
+/// The bunny the built-in scene uses (Stanford bunny, decimated, public domain).
+pub const DEFAULT_BUNNY: &str = include_str!("../scenes/bunny.obj");
+/// The low-polygon sphere of `phong compare` with no input.
+pub const COMPARE_SCENE: &str = include_str!("../scenes/compare.json");
+
+/// How the built-in scenes are named in messages.
+const BUILTIN_LABEL: &str = "<built-in scene>";
+
+/// Runs one command line.
+///
+/// # Errors
+/// Any bad input or failed output, as one message naming the file (and key or line).
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Render(a) => render(&a),
+        Command::Compare(a) => compare(&a),
+        Command::Materials(a) => materials(&a),
+        Command::Shininess(a) => shininess(&a),
+        Command::Info(a) => info(&a),
+    }
+}
+
+/// What the user asked to render.
+#[derive(Clone, Debug)]
+enum Input {
+    /// No input: an embedded scene.
+    Builtin(&'static str),
+    /// A model: camera and lights placed automatically.
+    Model(PathBuf),
+    /// A scene file.
+    Scene(PathBuf),
+}
+
+impl Input {
+    fn from_arg(arg: Option<&Path>, builtin: &'static str) -> Input {
+        match arg {
+            None => Input::Builtin(builtin),
+            Some(p) if p.extension().is_some_and(|e| e.eq_ignore_ascii_case("obj")) => Input::Model(p.to_path_buf()),
+            Some(p) => Input::Scene(p.to_path_buf()),
+        }
+    }
+}
+
+/// A scene file and its world, ready to render.
+struct Loaded {
+    file: SceneFile,
+    world: World,
+    warnings: Vec<String>,
+}
+
+/// The scene for a model: one object with its own materials, framed by [`frame_model`].
+fn model_scene(path: &Path, size: FrameSize) -> SceneFile {
+    let abs = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+    SceneFile {
+        file: path.display().to_string(),
+        base_dir: PathBuf::from("."),
+        resolution: size,
+        background: DVec3::ZERO,
+        camera: CameraSpec {
+            eye: DVec3::new(0.0, 0.0, 3.0),
+            target: DVec3::ZERO,
+            up: DVec3::Y,
+            fovy_deg: 40.0,
+            near: 0.1,
+            far: 100.0,
+        },
+        ambient: DVec3::splat(0.2),
+        lights: Vec::new(),
+        shading: ShadingName::Phong,
+        specular: SpecularName::Reflection,
+        objects: vec![ObjectSpec {
+            key: "objects[0]".into(),
+            mesh: MeshSpec::Obj { written: abs.display().to_string(), path: abs },
+            material: None,
+            transform: TransformSpec::default(),
+            normals: NormalsName::Computed,
+        }],
+    }
+}
+
+/// Places the camera so the model's bounding sphere fills the frame, seen from the front
+/// (+z) and a little above, with a key light above right and a dim fill light from the
+/// left.
+///
+/// ```text
+/// d = 1.08 · r / sin(min(fovy/2, atan(tan(fovy/2)·W/H)))
+/// eye = c + d · normalize(0, 0.3, 1)     near = max(d − 1.5r, d/1000)     far = d + 1.5r
+/// key light at c + 4r · normalize(1, 1.2, 1.4), intensity 0.8; fill: direction (−1, 0.3, 0.6), 0.25
+/// ```
+fn frame_model(file: &mut SceneFile, world: &mut World) {
+    let (centre, radius) = world.bounding_sphere().unwrap_or((DVec3::ZERO, 1.0));
+    let radius = if radius > 0.0 && radius.is_finite() { radius } else { 1.0 };
+    let fovy = 40.0_f64;
+    let half = (fovy / 2.0).to_radians();
+    let aspect = f64::from(file.resolution.width) / f64::from(file.resolution.height);
+    let half_min = half.min((half.tan() * aspect).atan());
+    let dist = 1.08 * radius / half_min.sin();
+    let eye = centre + dist * DVec3::new(0.0, 0.3, 1.0).normalize();
+    file.camera = CameraSpec {
+        eye,
+        target: centre,
+        up: DVec3::Y,
+        fovy_deg: fovy,
+        near: (dist - 1.5 * radius).max(dist / 1000.0),
+        far: dist + 1.5 * radius,
+    };
+    file.lights = vec![
+        LightSpec::Point {
+            position: centre + 4.0 * radius * DVec3::new(1.0, 1.2, 1.4).normalize(),
+            intensity: DVec3::splat(0.8),
+        },
+        LightSpec::Directional { to_light: DVec3::new(-1.0, 0.3, 0.6), intensity: DVec3::splat(0.25) },
+    ];
+    world.scene.camera = crate::world::camera(&file.camera);
+    world.scene.lights = file.lights.iter().map(crate::world::light).collect();
+}
+
+fn load(input: &Input, frame: &FrameArgs, model_size: FrameSize) -> Result<Loaded> {
+    let mut cache = ObjCache::default();
+    let material = frame.material.as_deref();
+    match input {
+        Input::Builtin(text) => {
+            let base = PathBuf::from(BUILTIN_LABEL);
+            cache.embed(base.join("bunny.obj"), DEFAULT_BUNNY);
+            let file = SceneFile::parse(text, BUILTIN_LABEL, &base)?;
+            let world = build_world(&file, material, &mut cache)?;
+            let warnings = file.notes().into_iter().chain(world.warnings.iter().cloned()).collect();
+            Ok(Loaded { file, world, warnings })
+        }
+        Input::Scene(path) => {
+            let file = SceneFile::load(path)?;
+            let world = build_world(&file, material, &mut cache)?;
+            let warnings = file.notes().into_iter().chain(world.warnings.iter().cloned()).collect();
+            Ok(Loaded { file, world, warnings })
+        }
+        Input::Model(path) => {
+            let mut file = model_scene(path, model_size);
+            let mut world = build_world(&file, material, &mut cache).map_err(|e| {
+                // The scene is made up here: name the model, not a key.
+                anyhow!("{}", e.message)
+            })?;
+            if world.triangles() == 0 {
+                bail!("{}: the model has no faces; nothing to render", path.display());
+            }
+            frame_model(&mut file, &mut world);
+            let warnings = world.warnings.clone();
+            Ok(Loaded { file, world, warnings })
+        }
+    }
+}
+
+fn shading(s: ShadingName) -> Shading {
+    match s {
+        ShadingName::Flat => Shading::Flat,
+        ShadingName::Gouraud => Shading::Gouraud,
+        ShadingName::Phong => Shading::Phong,
+        ShadingName::PhongSlerp => Shading::PhongSlerp,
+    }
+}
+
+fn specular(s: SpecularName) -> SpecularModel {
+    match s {
+        SpecularName::Reflection => SpecularModel::Reflection,
+        SpecularName::HalfVector => SpecularModel::HalfVector,
+    }
+}
+
+/// Render options for a frame of `size`, refused before anything is allocated if the
+/// frame would not fit in memory.
+fn options(size: FrameSize, shading_name: ShadingName, specular_name: SpecularName, f: &FrameArgs) -> Result<RenderOptions> {
+    let ss = f.supersample;
+    let internal = (u64::from(size.width) * u64::from(ss), u64::from(size.height) * u64::from(ss));
+    if internal.0.max(internal.1) > u64::from(phong_raster::MAX_DIMENSION)
+        || internal.0 * internal.1 > phong_raster::MAX_PIXELS
+    {
+        bail!(
+            "size {size} with --supersample {ss} is too large: the renderer takes at most {} pixels a side and {} pixels in all (after supersampling)",
+            phong_raster::MAX_DIMENSION,
+            phong_raster::MAX_PIXELS
+        );
+    }
+    size.check_memory(ss, memory_budget()).with_context(|| format!("size {size}"))?;
+    Ok(RenderOptions {
+        width: size.width,
+        height: size.height,
+        shading: shading(shading_name),
+        specular: specular(specular_name),
+        supersample: ss,
+        cull_backfaces: f.cull_backfaces,
+        threads: f.threads.map(usize::from),
+        ..RenderOptions::default()
+    })
+}
+
+fn render_frame(world: &World, opts: &RenderOptions, what: &str) -> Result<Frame> {
+    phong_raster::render(&world.scene, opts).map_err(|e| anyhow!("{what}: {e}"))
+}
+
+/// 8-bit bytes of a frame: linear `round(255·I)` or sRGB.
+fn frame_rgba(frame: &Frame, srgb: bool) -> Vec<u8> {
+    if srgb { frame.to_srgb8() } else { frame.to_rgba8() }
+}
+
+/// PNG bytes (RGB, 8 bits) of an RGBA8 buffer.
+fn encode_png(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>> {
+    use image::ImageEncoder;
+    let rgb: Vec<u8> = rgba.chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect();
+    let mut out = Vec::new();
+    image::codecs::png::PngEncoder::new(&mut out)
+        .write_image(&rgb, width, height, image::ExtendedColorType::Rgb8)
+        .context("encoding the PNG")?;
+    Ok(out)
+}
+
+fn warn_all(warnings: &[String]) {
+    let mut err = std::io::stderr().lock();
+    for w in warnings {
+        let _ = writeln!(err, "warning: {w}");
+    }
+}
+
+fn say(quiet: bool, msg: &str) {
+    if !quiet {
+        let _ = writeln!(std::io::stderr().lock(), "{msg}");
+    }
+}
+
+fn print_out(text: &str) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        // `phong info x | head`: the reader left, nothing more to say.
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(e).context("writing to standard output"),
+    }
+}
+
+fn ms(d: Duration) -> f64 {
+    d.as_secs_f64() * 1e3
+}
+
+/// `phong render`.
+fn render(a: &RenderArgs) -> Result<()> {
+    check_writable(&a.output)?;
+    if let Some(p) = &a.stats_json {
+        check_writable(p)?;
+    }
+    if let Some(p) = &a.save_scene {
+        check_writable(p)?;
+    }
+    let input = Input::from_arg(a.input.as_deref(), DEFAULT_SCENE);
+    let model_size = a.frame.size.unwrap_or(FrameSize { width: 640, height: 480 });
+    let show = interactive(a.frame.quiet);
+    let runs = if a.repeat > 1 { a.repeat + 1 } else { 1 };
+    let bar = if runs > 1 { Progress::bar(u64::from(runs), "rendering", show) } else { Progress::spinner("rendering", show) };
+    let mut times = Vec::new();
+    let mut last = None;
+    for run in 0..runs {
+        let t0 = Instant::now();
+        let loaded = load(&input, &a.frame, model_size)?;
+        let load_time = t0.elapsed();
+        let size = a.frame.size.unwrap_or(loaded.file.resolution);
+        let opts = options(
+            size,
+            a.frame.shading.unwrap_or(loaded.file.shading),
+            a.frame.specular.unwrap_or(loaded.file.specular),
+            &a.frame,
+        )?;
+        let frame = render_frame(&loaded.world, &opts, &loaded.file.file)?;
+        let t1 = Instant::now();
+        let png = encode_png(frame.width, frame.height, &frame_rgba(&frame, a.frame.srgb))?;
+        let encode = t1.elapsed();
+        if run > 0 || runs == 1 {
+            times.push(StageTimes { load: load_time, setup: frame.stats.setup, raster: frame.stats.raster, encode });
+        }
+        bar.inc();
+        last = Some((loaded, frame, png, opts));
+    }
+    bar.finish();
+    let (loaded, frame, png, opts) = last.ok_or_else(|| anyhow!("nothing rendered"))?;
+    warn_all(&loaded.warnings);
+    write_atomic(&a.output, &png)?;
+    let report = StatsReport::from_runs(frame.stats.triangles as u64, frame.stats.pixels_shaded as u64, &times);
+    if let Some(p) = &a.save_scene {
+        save_scene(&loaded.file, &input, p)?;
+    }
+    if let Some(p) = &a.stats_json {
+        write_atomic(p, report.to_json().as_bytes())?;
+    }
+    if a.stats {
+        print_out(&report.to_text(times.len()))?;
+    }
+    say(
+        a.frame.quiet,
+        &format!(
+            "wrote {} ({}x{}, {}, {} triangles, {:.2} ms)",
+            a.output.display(),
+            opts.width,
+            opts.height,
+            a.frame.shading.unwrap_or(loaded.file.shading).as_str(),
+            frame.stats.triangles,
+            report.times_ms.setup + report.times_ms.raster
+        ),
+    );
+    Ok(())
+}
+
+/// Writes the scene that was rendered, as a scene file.
+fn save_scene(file: &SceneFile, input: &Input, path: &Path) -> Result<()> {
+    let text = crate::scene_json::to_json(file);
+    if let Input::Builtin(_) = input {
+        // The built-in scene names `bunny.obj` next to itself.
+        let bunny = path.parent().map_or_else(|| PathBuf::from("bunny.obj"), |d| d.join("bunny.obj"));
+        if !bunny.exists() {
+            write_atomic(&bunny, DEFAULT_BUNNY.as_bytes())?;
+        }
+    }
+    write_atomic(path, text.as_bytes())?;
+    Ok(())
+}
+
+/// Renders one panel `repeat` times after a warm-up; returns the image and the median
+/// frame time (setup + raster).
+fn panel(world: &World, opts: &RenderOptions, repeat: u32, srgb: bool, what: &str) -> Result<(Canvas, Duration)> {
+    let mut samples = Vec::new();
+    let mut frame = render_frame(world, opts, what)?;
+    for _ in 0..repeat {
+        frame = render_frame(world, opts, what)?;
+        samples.push(frame.stats.setup + frame.stats.raster);
+    }
+    let rgba = frame_rgba(&frame, srgb);
+    let canvas = Canvas::from_rgba8(frame.width, frame.height, &rgba).ok_or_else(|| anyhow!("{what}: frame size"))?;
+    Ok((canvas, crate::stats::median(&samples)))
+}
+
+fn write_figure(canvas: &Canvas, output: &Path, quiet: bool) -> Result<()> {
+    let png = encode_png(canvas.width, canvas.height, &canvas.to_rgba8())?;
+    write_atomic(output, &png)?;
+    say(quiet, &format!("wrote {} ({}x{})", output.display(), canvas.width, canvas.height));
+    Ok(())
+}
+
+/// `phong compare`.
+fn compare(a: &CompareArgs) -> Result<()> {
+    if a.frame.shading.is_some() {
+        bail!("--shading does not apply to `phong compare`: it shows flat, Gouraud and Phong shading side by side");
+    }
+    check_writable(&a.output)?;
+    let input = Input::from_arg(a.input.as_deref(), COMPARE_SCENE);
+    let default_panel = FrameSize { width: 320, height: 320 };
+    let loaded = load(&input, &a.frame, a.frame.size.unwrap_or(default_panel))?;
+    warn_all(&loaded.warnings);
+    let size = a.frame.size.unwrap_or_else(|| {
+        // Keep the scene's aspect at a panel height of 320 pixels.
+        let r = loaded.file.resolution;
+        let w = (320.0 * f64::from(r.width) / f64::from(r.height)).round().clamp(1.0, 16_384.0) as u32;
+        FrameSize { width: w, height: 320 }
+    });
+    let spec = a.frame.specular.unwrap_or(loaded.file.specular);
+    let mut modes = vec![
+        (ShadingName::Flat, "Flat", "lit once per face"),
+        (ShadingName::Gouraud, "Gouraud", "lit per vertex"),
+        (ShadingName::Phong, "Phong", "lit per pixel"),
+    ];
+    if a.slerp {
+        modes.push((ShadingName::PhongSlerp, "Phong (SLERP)", "lit per pixel"));
+    }
+    let bar = Progress::bar(modes.len() as u64, "comparing", interactive(a.frame.quiet));
+    let mut panels = Vec::new();
+    for (mode, title, how) in &modes {
+        let opts = options(size, *mode, spec, &a.frame)?;
+        let (image, t) = panel(&loaded.world, &opts, a.repeat, a.frame.srgb, &loaded.file.file)?;
+        panels.push(Panel { image, title: (*title).to_owned(), detail: format!("{how}, {:.2} ms", ms(t)) });
+        bar.inc();
+    }
+    bar.finish();
+    let what = match &input {
+        Input::Builtin(_) => "icosphere level 1".to_owned(),
+        Input::Model(p) | Input::Scene(p) => p.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned()),
+    };
+    let heading = format!(
+        "{what}: {} triangles, {}x{}, {} specular",
+        loaded.world.triangles(),
+        size.width,
+        size.height,
+        spec.as_str()
+    );
+    let figure = compose(&panels, panels.len(), Some(&heading));
+    write_figure(&figure, &a.output, a.frame.quiet)
+}
+
+/// The scene of one sphere panel of `materials` and `shininess`.
+fn sphere_world(material: Material, lights: Vec<LightSpec>, ambient: f64) -> World {
+    let file = SceneFile {
+        file: "<sphere>".into(),
+        base_dir: PathBuf::from("."),
+        resolution: FrameSize { width: 160, height: 160 },
+        background: DVec3::ZERO,
+        camera: CameraSpec {
+            eye: DVec3::new(0.0, 0.0, 3.2),
+            target: DVec3::ZERO,
+            up: DVec3::Y,
+            fovy_deg: 40.0,
+            near: 0.1,
+            far: 100.0,
+        },
+        ambient: DVec3::splat(ambient),
+        lights,
+        shading: ShadingName::Phong,
+        specular: SpecularName::Reflection,
+        objects: Vec::new(),
+    };
+    let mut world = build_world(&file, None, &mut ObjCache::default()).unwrap_or_else(|_| World {
+        scene: phong_raster::Scene {
+            camera: crate::world::camera(&file.camera),
+            background: glam::Vec3::ZERO,
+            ambient: glam::Vec3::splat(ambient as f32),
+            lights: Vec::new(),
+            materials: Vec::new(),
+            meshes: Vec::new(),
+        },
+        objects: Vec::new(),
+        warnings: Vec::new(),
+    });
+    let mut mesh = phong_raster::icosphere(4);
+    mesh.runs.clear();
+    world.scene.materials = vec![material];
+    world.scene.meshes = vec![mesh];
+    world
+}
+
+/// `phong materials`.
+fn materials(a: &MaterialsArgs) -> Result<()> {
+    if a.frame.material.is_some() {
+        bail!("--material does not apply to `phong materials`: it shows every built-in material");
+    }
+    check_writable(&a.output)?;
+    let size = a.frame.size.unwrap_or(FrameSize { width: 160, height: 160 });
+    let opts = options(
+        size,
+        a.frame.shading.unwrap_or(ShadingName::Phong),
+        a.frame.specular.unwrap_or(SpecularName::Reflection),
+        &a.frame,
+    )?;
+    // The lighting of the table's source, teapots.c: global ambient 0.2 and one white
+    // directional light from (0, 3, 3).
+    let lights = vec![LightSpec::Directional { to_light: DVec3::new(0.0, 3.0, 3.0), intensity: DVec3::ONE }];
+    let table = builtin_materials();
+    let bar = Progress::bar(table.len() as u64, "materials", interactive(a.frame.quiet));
+    let mut panels = Vec::new();
+    for b in table {
+        let world = sphere_world(b.material, lights.clone(), 0.2);
+        let (image, _) = panel(&world, &opts, 0, a.frame.srgb, b.name)?;
+        panels.push(Panel { image, title: b.name.to_owned(), detail: format!("n = {}", b.material.shininess) });
+        bar.inc();
+    }
+    bar.finish();
+    let heading = format!("Built-in materials (OpenGL table), {} shading", opts_shading_name(&a.frame));
+    write_figure(&compose(&panels, a.columns as usize, Some(&heading)), &a.output, a.frame.quiet)
+}
+
+fn opts_shading_name(f: &FrameArgs) -> &'static str {
+    f.shading.unwrap_or(ShadingName::Phong).as_str()
+}
+
+/// The material of `phong shininess`: red plastic with a white highlight.
+const SHININESS_MATERIAL: Material = Material {
+    ka: glam::Vec3::new(0.1, 0.02, 0.02),
+    kd: glam::Vec3::new(0.6, 0.08, 0.06),
+    ks: glam::Vec3::new(0.7, 0.7, 0.7),
+    ke: glam::Vec3::ZERO,
+    shininess: 1.0,
+    illum: phong_lighting::Illum::Specular,
+};
+
+/// `phong shininess`.
+fn shininess(a: &ShininessArgs) -> Result<()> {
+    check_writable(&a.output)?;
+    let size = a.frame.size.unwrap_or(FrameSize { width: 240, height: 240 });
+    let opts = options(
+        size,
+        a.frame.shading.unwrap_or(ShadingName::Phong),
+        a.frame.specular.unwrap_or(SpecularName::Reflection),
+        &a.frame,
+    )?;
+    let base = match &a.frame.material {
+        Some(name) => crate::world::builtin(name).map_err(|m| anyhow!("--material: {m}"))?,
+        None => SHININESS_MATERIAL,
+    };
+    let lights =
+        vec![LightSpec::Point { position: DVec3::new(-2.0, 2.5, 3.0), intensity: DVec3::splat(0.9) }];
+    let bar = Progress::bar(a.exponents.len() as u64, "exponents", interactive(a.frame.quiet));
+    let mut panels = Vec::new();
+    for &n in &a.exponents {
+        let world = sphere_world(Material { shininess: n, ..base }, lights.clone(), 0.2);
+        let (image, _) = panel(&world, &opts, 0, a.frame.srgb, "shininess")?;
+        panels.push(Panel { image, title: format!("n = {n}"), detail: String::new() });
+        bar.inc();
+    }
+    bar.finish();
+    let heading = "Phong exponent n: the larger n, the smaller the highlight";
+    let columns = a.exponents.len().min(6);
+    write_figure(&compose(&panels, columns, Some(heading)), &a.output, a.frame.quiet)
+}
+
+fn fmt_v(v: glam::Vec3) -> String {
+    format!("[{}, {}, {}]", v.x, v.y, v.z)
+}
+
+/// `phong info`.
+fn info(a: &InfoArgs) -> Result<()> {
+    let input = Input::from_arg(a.input.as_deref(), DEFAULT_SCENE);
+    let frame = FrameArgs {
+        shading: None,
+        specular: None,
+        size: None,
+        material: None,
+        supersample: 1,
+        cull_backfaces: false,
+        threads: None,
+        srgb: false,
+        quiet: true,
+    };
+    let loaded = load(&input, &frame, FrameSize { width: 640, height: 480 })?;
+    let f = &loaded.file;
+    let mut s = String::new();
+    let kind = match &input {
+        Input::Builtin(_) => "built-in scene",
+        Input::Model(_) => "model (automatic camera and lights)",
+        Input::Scene(_) => "scene file",
+    };
+    s += &format!("{}: {kind}\n", f.file);
+    s += &format!(
+        "  resolution {}x{}, shading {}, specular {}, ambient {}, background {}\n",
+        f.resolution.width,
+        f.resolution.height,
+        f.shading.as_str(),
+        f.specular.as_str(),
+        fmt_v(f.ambient.as_vec3()),
+        fmt_v(f.background.as_vec3())
+    );
+    let c = &f.camera;
+    s += &format!(
+        "  camera eye {} target {} up {} fovy {}° near {} far {}\n",
+        fmt_v(c.eye.as_vec3()),
+        fmt_v(c.target.as_vec3()),
+        fmt_v(c.up.as_vec3()),
+        c.fovy_deg,
+        c.near,
+        c.far
+    );
+    s += &format!("  {} light(s)\n", f.lights.len());
+    for (i, l) in f.lights.iter().enumerate() {
+        s += &match l {
+            LightSpec::Point { position, intensity } => {
+                format!("    lights[{i}] point at {} intensity {}\n", fmt_v(position.as_vec3()), fmt_v(intensity.as_vec3()))
+            }
+            LightSpec::Directional { to_light, intensity } => format!(
+                "    lights[{i}] directional towards {} intensity {}\n",
+                fmt_v(to_light.as_vec3()),
+                fmt_v(intensity.as_vec3())
+            ),
+        };
+    }
+    let mut verts = 0;
+    for o in &loaded.world.objects {
+        verts += o.vertices;
+        let normals = match o.normals {
+            NormalsName::Computed => "computed",
+            NormalsName::File => "file",
+        };
+        s += &format!(
+            "  {} {}: {} vertices, {} triangles, normals {normals}\n",
+            o.key, o.label, o.vertices, o.triangles
+        );
+        for (name, m) in &o.materials {
+            s += &format!(
+                "    material {name}: ka {} kd {} ks {} n {} illum {}\n",
+                fmt_v(m.ka),
+                fmt_v(m.kd),
+                fmt_v(m.ks),
+                m.shininess,
+                m.illum.to_mtl()
+            );
+        }
+    }
+    s += &format!("  total: {verts} vertices, {} triangles\n", loaded.world.triangles());
+    if let Some((centre, r)) = loaded.world.bounding_sphere() {
+        s += &format!("  bounding sphere: centre {} radius {}\n", fmt_v(centre.as_vec3()), r as f32);
+    }
+    if loaded.warnings.is_empty() {
+        s += "  no warnings\n";
+    } else {
+        s += &format!("  {} warning(s):\n", loaded.warnings.len());
+        for w in &loaded.warnings {
+            s += &format!("    {w}\n");
+        }
+    }
+    print_out(&s)
+}

@@ -1,0 +1,92 @@
+//! Writing a [`SceneFile`] back as a scene file (`phong render --save-scene`).
+
+use glam::DVec3;
+use serde_json::{Value, json};
+
+use crate::scene::{LightSpec, MaterialSpec, MeshSpec, NormalsName, SceneFile};
+
+fn v3(v: DVec3) -> Value {
+    json!([v.x, v.y, v.z])
+}
+
+/// The scene as JSON text in the scene format, every key written out. Paths are written as
+/// they were given (OBJ models rendered directly: absolute).
+pub fn to_json(file: &SceneFile) -> String {
+    let c = &file.camera;
+    let lights: Vec<Value> = file
+        .lights
+        .iter()
+        .map(|l| match *l {
+            LightSpec::Point { position, intensity } => {
+                json!({"type": "point", "position": v3(position), "intensity": v3(intensity)})
+            }
+            LightSpec::Directional { to_light, intensity } => {
+                json!({"type": "directional", "direction_to_light": v3(to_light), "intensity": v3(intensity)})
+            }
+        })
+        .collect();
+    let objects: Vec<Value> = file
+        .objects
+        .iter()
+        .map(|o| {
+            let mesh = match &o.mesh {
+                MeshSpec::Obj { written, .. } => json!({"path": written}),
+                MeshSpec::Icosphere { level } => json!({"generator": "icosphere", "level": level}),
+                MeshSpec::UvSphere { rings, segments } => {
+                    json!({"generator": "uv-sphere", "rings": rings, "segments": segments})
+                }
+            };
+            let mut obj = serde_json::Map::new();
+            obj.insert("mesh".into(), mesh);
+            if let Some(m) = &o.material {
+                let m = match m {
+                    MaterialSpec::Builtin(name) => json!(name),
+                    MaterialSpec::Mtl { written, name, .. } => json!({"mtl": written, "name": name}),
+                    MaterialSpec::Inline { ka, kd, ks, shininess } => {
+                        json!({"ka": v3(*ka), "kd": v3(*kd), "ks": v3(*ks), "shininess": shininess})
+                    }
+                };
+                obj.insert("material".into(), m);
+            }
+            let t = &o.transform;
+            obj.insert(
+                "transform".into(),
+                json!({"scale": t.scale, "rotate_deg": v3(t.rotate_deg), "translate": v3(t.translate)}),
+            );
+            let normals = match o.normals {
+                NormalsName::Computed => "computed",
+                NormalsName::File => "file",
+            };
+            obj.insert("normals".into(), json!(normals));
+            Value::Object(obj)
+        })
+        .collect();
+    let doc = json!({
+        "resolution": [file.resolution.width, file.resolution.height],
+        "background": v3(file.background),
+        "camera": {"eye": v3(c.eye), "target": v3(c.target), "up": v3(c.up),
+                   "fovy_deg": c.fovy_deg, "near": c.near, "far": c.far},
+        "ambient": v3(file.ambient),
+        "lights": lights,
+        "shading": file.shading.as_str(),
+        "specular": file.specular.as_str(),
+        "objects": objects,
+    });
+    let mut s = serde_json::to_string_pretty(&doc).unwrap_or_default();
+    s.push('\n');
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    #[test]
+    fn written_scene_parses_back_to_the_same() {
+        let text = include_str!("../scenes/default.json");
+        let a = SceneFile::parse(text, "a.json", Path::new("d")).expect("built-in scene parses");
+        let b = SceneFile::parse(&to_json(&a), "a.json", Path::new("d")).expect("written scene parses");
+        assert_eq!(a, b, "round trip keeps every value");
+    }
+}

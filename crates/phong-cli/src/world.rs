@@ -1,0 +1,449 @@
+//! From a checked [`SceneFile`] to the renderer's [`Scene`]: files loaded, materials
+//! resolved, meshes transformed to world space.
+//!
+//! The choices below are the llvmpipe harness's, so one file renders the same on both:
+//!
+//! - Built-in names: `phong_lighting::Material::named` (case-insensitive, `-`, `_` and
+//!   space alike).
+//! - `{"mtl", "name"}` and the OBJ's own `mtllib`/`usemtl`: `phong-mtl`'s reading of the
+//!   file, with `Ke` dropped (the format has no emission); `illum` 0 is the unlit colour
+//!   `Kd`, 1 drops the specular term, 3 and up are treated as 2.
+//! - No `material` key: the OBJ's own materials, run by run; faces before the first
+//!   `usemtl`, names no library defines, and generated meshes get the default grey
+//!   (`Material::DEFAULT`: ka 0.2, kd 0.8, ks 0, n 1).
+//! - `computed` normals: per OBJ `v`, the normalised sum of the unit normals of the faces
+//!   around it (the renderer computes them from the world-space mesh).
+//! - `file` normals: each corner's `vn`; vertices are split on (`v`, `vn`) pairs, and a
+//!   corner without a `vn` (or with a zero one) gets the computed normal of its `v`.
+//!   Generators: the exact sphere normal.
+//! - Transform `p' = T + Rz·Ry·Rx·(s·p)`, applied in f64 (`phong_raster::Transform`).
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use glam::{DVec3, Vec3};
+use phong_lighting::{Illum, Light, Material, closest_material_names};
+use phong_math::NormalWeighting;
+use phong_mtl::{ObjModel, ObjOptions, Strictness};
+use phong_raster::{Camera, MaterialRun, Mesh, Scene, Transform};
+
+use crate::scene::{
+    CameraSpec, LightSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, SceneError, SceneFile, quote,
+};
+
+/// What one object of the scene turned into, for `phong info` and messages.
+#[derive(Clone, Debug)]
+pub struct ObjectReport {
+    /// `objects[2]`.
+    pub key: String,
+    /// The mesh's short name.
+    pub label: String,
+    /// Vertices after splitting for `file` normals.
+    pub vertices: usize,
+    /// Triangles.
+    pub triangles: usize,
+    /// Normals used (`computed` or `file`).
+    pub normals: NormalsName,
+    /// The materials of the object, with the name they go by and where they come from.
+    pub materials: Vec<(String, Material)>,
+}
+
+/// A scene ready to render, with what was loaded.
+#[derive(Clone, Debug)]
+pub struct World {
+    /// The renderer's scene.
+    pub scene: Scene,
+    /// One report per object.
+    pub objects: Vec<ObjectReport>,
+    /// Warnings from the files (missing libraries, unknown `usemtl`, ...), one line each.
+    pub warnings: Vec<String>,
+}
+
+/// Loaded OBJ files, so an OBJ used by several objects is read once, and OBJ text
+/// compiled into the binary (the built-in scenes) under a path of its own.
+#[derive(Debug, Default)]
+pub struct ObjCache {
+    models: HashMap<PathBuf, ObjModel>,
+    embedded: HashMap<PathBuf, &'static str>,
+}
+
+impl World {
+    /// Total triangles.
+    pub fn triangles(&self) -> usize {
+        self.scene.meshes.iter().map(|m| m.triangles.len()).sum()
+    }
+
+    /// Centre and radius of a sphere around every vertex (centre of the bounding box,
+    /// radius to the farthest vertex); `None` without finite vertices.
+    pub fn bounding_sphere(&self) -> Option<(DVec3, f64)> {
+        let points = || self.scene.meshes.iter().flat_map(|m| m.positions.iter()).filter(|p| p.is_finite());
+        let mut lo = DVec3::splat(f64::INFINITY);
+        let mut hi = DVec3::splat(f64::NEG_INFINITY);
+        for p in points() {
+            lo = lo.min(p.as_dvec3());
+            hi = hi.max(p.as_dvec3());
+        }
+        if !lo.is_finite() {
+            return None;
+        }
+        let centre = 0.5 * (lo + hi);
+        let radius = points().map(|p| (p.as_dvec3() - centre).length()).fold(0.0, f64::max);
+        Some((centre, radius))
+    }
+}
+
+fn err(file: &SceneFile, key: &str, message: impl Into<String>) -> SceneError {
+    SceneError { file: file.file.clone(), key: Some(key.to_owned()), message: message.into() }
+}
+
+/// The built-in material `name`, or an error suggesting the closest names.
+///
+/// # Errors
+/// The message names the key and lists up to three close names.
+pub(crate) fn builtin(name: &str) -> Result<Material, String> {
+    Material::named(name).ok_or_else(|| {
+        let near = closest_material_names(name, 3);
+        let hint = if near.is_empty() {
+            String::new()
+        } else {
+            format!("; did you mean {}?", near.iter().map(|n| quote(n)).collect::<Vec<_>>().join(" or "))
+        };
+        format!("unknown built-in material {}{hint} (`phong materials` shows all of them)", quote(name))
+    })
+}
+
+fn to_vec3(v: DVec3) -> Vec3 {
+    v.as_vec3()
+}
+
+/// The renderer's camera for a scene camera.
+pub(crate) fn camera(c: &CameraSpec) -> Camera {
+    Camera {
+        eye: to_vec3(c.eye),
+        target: to_vec3(c.target),
+        up: to_vec3(c.up),
+        fovy_deg: c.fovy_deg as f32,
+        near: c.near as f32,
+        far: c.far as f32,
+    }
+}
+
+/// The renderer's light for a scene light.
+pub(crate) fn light(l: &LightSpec) -> Light {
+    match *l {
+        LightSpec::Point { position, intensity } => {
+            Light::Point { position: to_vec3(position), intensity: to_vec3(intensity) }
+        }
+        LightSpec::Directional { to_light, intensity } => {
+            Light::Directional { to_light: to_vec3(to_light), intensity: to_vec3(intensity) }
+        }
+    }
+}
+
+impl ObjCache {
+    /// Makes `text` the content of the OBJ file `path` (which need not exist); it names no
+    /// material library.
+    pub fn embed(&mut self, path: PathBuf, text: &'static str) {
+        self.embedded.insert(path, text);
+    }
+
+    fn exists(&self, path: &Path) -> bool {
+        self.embedded.contains_key(path) || path.is_file()
+    }
+
+    fn load(&mut self, path: &Path, file: &SceneFile, key: &str) -> Result<&ObjModel, SceneError> {
+        if !self.models.contains_key(path) {
+            let model = match self.embedded.get(path) {
+                Some(text) => {
+                    let name = path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+                    phong_mtl::parse_obj(text.as_bytes(), &name, &ObjOptions::default(), |lib| {
+                        Err(std::io::Error::new(std::io::ErrorKind::NotFound, lib.to_owned()))
+                    })
+                    .map_err(|e| e.to_string())
+                }
+                None => load_obj_file(path),
+            }
+            .map_err(|m| err(file, key, m))?;
+            self.models.insert(path.to_path_buf(), model);
+        }
+        self.models.get(path).ok_or_else(|| err(file, key, "internal: OBJ cache"))
+    }
+}
+
+/// Loads an OBJ with its material libraries, with a message naming the file (and the line,
+/// from `phong-mtl`). The materials follow the scene format's reading of MTL files (see
+/// [`mtl_material`]), not `phong-mtl`'s defaults.
+pub(crate) fn load_obj_file(path: &Path) -> Result<ObjModel, String> {
+    if !path.is_file() {
+        return Err(format!("OBJ file {} not found", quote(&path.display().to_string())));
+    }
+    let name = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|e| crate::output::describe_io(&e, &format!("{name}: cannot read")))?;
+    let dir = path.parent().unwrap_or(Path::new(""));
+    let mut libraries: Vec<(String, Vec<u8>)> = Vec::new();
+    let mut model = phong_mtl::parse_obj(&bytes, &name, &ObjOptions::default(), |lib| {
+        let p = dir.join(lib);
+        let b = std::fs::read(&p)?;
+        libraries.push((p.display().to_string(), b.clone()));
+        Ok(b)
+    })
+    .map_err(|e| e.to_string())?;
+    // The raw statements of every library, a later material of the same name winning.
+    let mut raw: HashMap<String, phong_mtl::MtlMaterial> = HashMap::new();
+    for (file, b) in &libraries {
+        if let Ok(lib) = phong_mtl::parse_mtl(b, file, Strictness::Lenient) {
+            for m in lib.materials {
+                raw.insert(m.name.clone(), m);
+            }
+        }
+    }
+    for (n, m) in &mut model.materials {
+        if let Some(r) = raw.get(n) {
+            *m = mtl_material(r).0;
+        }
+    }
+    Ok(model)
+}
+
+/// An MTL material as the scene format reads it (the llvmpipe harness's choices, where the
+/// format doc is silent):
+///
+/// ```text
+/// ka, kd, ks ← Ka, Kd, Ks (RGB); a missing statement, or an `xyz`/`spectral` colour, → 0
+/// n ← Ns, missing → 1;  ke ← 0 (Ke is ignored: the format has no emission)
+/// illum 0 → unlit Kd, 1 → no specular, 2 or missing → full Phong, 3 and up → 2
+/// ```
+///
+/// This differs from `MtlMaterial::to_material`, which fills missing statements with the
+/// default grey and keeps `Ke`.
+pub(crate) fn mtl_material(raw: &phong_mtl::MtlMaterial) -> (Material, Vec<String>) {
+    let mut notes = Vec::new();
+    let mut color = |c: &Option<phong_mtl::ColorSpec>, stmt: &str| match c {
+        None => Vec3::ZERO,
+        Some(phong_mtl::ColorSpec::Rgb(v)) => *v,
+        Some(_) => {
+            notes.push(format!(
+                "{}:{}: material {}: '{stmt}' in a non-RGB form is not supported; 0 used",
+                raw.file,
+                raw.line,
+                quote(&raw.name)
+            ));
+            Vec3::ZERO
+        }
+    };
+    let ka = color(&raw.ka, "Ka");
+    let kd = color(&raw.kd, "Kd");
+    let ks = color(&raw.ks, "Ks");
+    let illum = raw.illum.map_or(Illum::Specular, |n| Illum::from_mtl(n).0);
+    let m = Material { ka, kd, ks, ke: Vec3::ZERO, shininess: raw.ns.unwrap_or(1.0).max(0.0), illum };
+    (m, notes)
+}
+
+/// Builds the world of `file`. `material_override` replaces every object's material by
+/// a built-in one (the CLI's `--material`).
+///
+/// # Errors
+/// Missing or malformed OBJ and MTL files, unknown material names; each names the scene
+/// file and the key.
+pub fn build_world(
+    file: &SceneFile,
+    material_override: Option<&str>,
+    cache: &mut ObjCache,
+) -> Result<World, SceneError> {
+    let override_material = material_override
+        .map(|name| builtin(name).map_err(|m| SceneError { file: "--material".into(), key: None, message: m }))
+        .transpose()?;
+    let mut scene = Scene {
+        camera: camera(&file.camera),
+        background: to_vec3(file.background),
+        ambient: to_vec3(file.ambient),
+        lights: file.lights.iter().map(light).collect(),
+        materials: Vec::new(),
+        meshes: Vec::new(),
+    };
+    let mut objects = Vec::new();
+    let mut warnings = Vec::new();
+    for object in &file.objects {
+        let (mesh, materials, mut notes) = object_mesh(file, object, override_material, cache)?;
+        let first = u32::try_from(scene.materials.len()).unwrap_or(u32::MAX);
+        let mut mesh = mesh;
+        if mesh.runs.is_empty() && !mesh.triangles.is_empty() {
+            // An empty list means material 0 *of the scene*: make this object's own explicit.
+            let count = u32::try_from(mesh.triangles.len()).unwrap_or(u32::MAX);
+            mesh.runs.push(MaterialRun { first: 0, count, material: 0 });
+        }
+        for run in &mut mesh.runs {
+            run.material += first;
+        }
+        if mesh.triangles.is_empty() {
+            notes.push(format!("{}: {}: the mesh has no faces; nothing drawn", file.file, object.key));
+        }
+        objects.push(ObjectReport {
+            key: object.key.clone(),
+            label: object.mesh.label(),
+            vertices: mesh.positions.len(),
+            triangles: mesh.triangles.len(),
+            normals: object.normals,
+            materials: materials.clone(),
+        });
+        scene.materials.extend(materials.into_iter().map(|(_, m)| m));
+        scene.meshes.push(mesh);
+        warnings.append(&mut notes);
+    }
+    Ok(World { scene, objects, warnings })
+}
+
+type ObjectParts = (Mesh, Vec<(String, Material)>, Vec<String>);
+
+fn object_mesh(
+    file: &SceneFile,
+    object: &ObjectSpec,
+    override_material: Option<Material>,
+    cache: &mut ObjCache,
+) -> Result<ObjectParts, SceneError> {
+    let key = &object.key;
+    let mut notes = Vec::new();
+    // The object's material: `None` means "the OBJ's own".
+    let material: Option<(String, Material)> = match (override_material, &object.material) {
+        (Some(m), _) => Some(("--material".to_owned(), m)),
+        (None, None) => None,
+        (None, Some(MaterialSpec::Builtin(name))) => {
+            let m = builtin(name).map_err(|msg| err(file, &format!("{key}.material"), msg))?;
+            Some((format!("built-in {}", quote(&name.to_lowercase())), m))
+        }
+        (None, Some(MaterialSpec::Inline { ka, kd, ks, shininess })) => Some((
+            "inline".to_owned(),
+            Material {
+                ka: to_vec3(*ka),
+                kd: to_vec3(*kd),
+                ks: to_vec3(*ks),
+                ke: Vec3::ZERO,
+                shininess: *shininess as f32,
+                illum: Illum::Specular,
+            },
+        )),
+        (None, Some(MaterialSpec::Mtl { path, written, name })) => {
+            let mkey = format!("{key}.material.mtl");
+            if !path.is_file() {
+                return Err(err(
+                    file,
+                    &mkey,
+                    format!("MTL file {} not found (paths are relative to the scene file)", quote(written)),
+                ));
+            }
+            let lib = phong_mtl::load_mtl(path, Strictness::default()).map_err(|e| err(file, &mkey, e.to_string()))?;
+            notes.extend(lib.warnings.iter().map(ToString::to_string));
+            let Some(mtl) = lib.get(name) else {
+                let names: Vec<String> = lib.materials.iter().map(|m| quote(&m.name)).collect();
+                return Err(err(
+                    file,
+                    &format!("{key}.material.name"),
+                    format!("no material {} in {} (it has: {})", quote(name), quote(written), names.join(", ")),
+                ));
+            };
+            let (m, more) = mtl_material(mtl);
+            notes.extend(more);
+            Some((format!("{} from {}", quote(name), quote(written)), m))
+        }
+    };
+
+    let (mut mesh, materials) = match &object.mesh {
+        MeshSpec::Icosphere { level } => {
+            let mut m = phong_raster::icosphere(*level);
+            if object.normals == NormalsName::Computed {
+                m.normals = None;
+            }
+            m.runs.clear();
+            (m, vec![material.unwrap_or_else(|| ("default grey".to_owned(), Material::DEFAULT))])
+        }
+        MeshSpec::UvSphere { rings, segments } => {
+            let mut m = phong_raster::uv_sphere(*rings, *segments);
+            if object.normals == NormalsName::Computed {
+                m.normals = None;
+            }
+            m.runs.clear();
+            (m, vec![material.unwrap_or_else(|| ("default grey".to_owned(), Material::DEFAULT))])
+        }
+        MeshSpec::Obj { path, written } => {
+            let pkey = format!("{key}.mesh.path");
+            if !cache.exists(path) {
+                return Err(err(
+                    file,
+                    &pkey,
+                    format!("OBJ file {} not found (paths are relative to the scene file)", quote(written)),
+                ));
+            }
+            let model = cache.load(path, file, &pkey)?;
+            notes.extend(model.warnings.iter().map(ToString::to_string));
+            obj_mesh(model, object.normals, material)
+        }
+    };
+    let t = object.transform;
+    Transform { scale: t.scale, rotate_deg: t.rotate_deg, translate: t.translate }.apply(&mut mesh);
+    Ok((mesh, materials, notes))
+}
+
+/// The mesh and materials of an OBJ model for one object.
+fn obj_mesh(
+    model: &ObjModel,
+    normals: NormalsName,
+    material: Option<(String, Material)>,
+) -> (Mesh, Vec<(String, Material)>) {
+    let count = u32::try_from(model.triangles.len()).unwrap_or(u32::MAX);
+    let (runs, materials) = match material {
+        Some(m) => (vec![MaterialRun { first: 0, count, material: 0 }], vec![m]),
+        None => {
+            // Material 0 is the default grey; the OBJ's materials follow it.
+            let mut materials = vec![("default grey".to_owned(), Material::DEFAULT)];
+            materials.extend(model.materials.iter().map(|(n, m)| (quote(n), *m)));
+            let runs = model
+                .runs
+                .iter()
+                .map(|r| MaterialRun { first: r.first, count: r.count, material: r.material.map_or(0, |i| i + 1) })
+                .collect();
+            (runs, materials)
+        }
+    };
+    let mesh = match normals {
+        NormalsName::Computed => Mesh {
+            positions: model.positions.clone(),
+            normals: None,
+            triangles: model.triangles.clone(),
+            runs,
+        },
+        NormalsName::File => split_file_normals(model, runs),
+    };
+    (mesh, materials)
+}
+
+/// Vertices split on (`v`, `vn`) pairs; corners without a usable `vn` keep the computed
+/// normal of their `v`.
+fn split_file_normals(model: &ObjModel, runs: Vec<MaterialRun>) -> Mesh {
+    let computed = phong_math::vertex_normals(&model.positions, &model.triangles, NormalWeighting::Uniform)
+        .unwrap_or_else(|_| vec![Vec3::ZERO; model.positions.len()]);
+    let mut index: HashMap<(u32, Option<u32>), u32> = HashMap::new();
+    let mut positions = Vec::new();
+    let mut normals = Vec::new();
+    let mut triangles = Vec::with_capacity(model.triangles.len());
+    for (t, tri) in model.triangles.iter().enumerate() {
+        let corners = model.normal_indices.get(t).copied().unwrap_or([None; 3]);
+        let mut out = [0u32; 3];
+        for k in 0..3 {
+            let v = tri[k];
+            let vn = corners[k].filter(|&n| {
+                model.normals.get(n as usize).is_some_and(|n| n.is_finite() && *n != Vec3::ZERO)
+            });
+            out[k] = *index.entry((v, vn)).or_insert_with(|| {
+                positions.push(model.positions.get(v as usize).copied().unwrap_or(Vec3::ZERO));
+                let n = match vn {
+                    Some(n) => model.normals[n as usize].normalize_or_zero(),
+                    None => computed.get(v as usize).copied().unwrap_or(Vec3::ZERO),
+                };
+                normals.push(n);
+                u32::try_from(positions.len() - 1).unwrap_or(u32::MAX)
+            });
+        }
+        triangles.push(out);
+    }
+    Mesh { positions, normals: Some(normals), triangles, runs }
+}

@@ -19,7 +19,9 @@ mod diagnostic;
 mod error;
 mod lexer;
 mod mtl_material;
+mod obj;
 mod parse_mtl;
+mod to_material;
 
 pub use diagnostic::{Diagnostic, Severity, Strictness};
 pub use error::{MtlError, MtlErrors, ObjError};
@@ -27,7 +29,6 @@ pub use mtl_material::{
     Channel, ColorSpec, Dissolve, MapKind, MtlMaterial, ReflectionType, TextureMap, TextureOptions,
     UnknownStatement,
 };
+pub use obj::{MaterialRun, Normals, ObjModel, ObjOptions, load_obj, parse_obj};
 pub use parse_mtl::{MtlLibrary, load_mtl, parse_mtl};
-
-/// Placeholder until the OBJ loader lands.
-pub fn load_obj() {}
+pub use to_material::xyz_to_linear_srgb;

@@ -175,6 +175,8 @@ pub struct UnknownStatement {
 pub struct MtlMaterial {
     /// The `newmtl` name (trimmed; lossily converted if not UTF-8).
     pub name: String,
+    /// The file name given to the parser (used in diagnostics).
+    pub file: String,
     /// 1-based line of the `newmtl` statement.
     pub line: u32,
     /// `Ka`: ambient reflectance.
@@ -209,8 +211,9 @@ pub struct MtlMaterial {
 }
 
 impl MtlMaterial {
-    /// The first texture of the given kind, if any.
+    /// The last texture of the given kind, if any (the later statement
+    /// wins, as for every other statement).
     pub fn map(&self, kind: MapKind) -> Option<&TextureMap> {
-        self.maps.iter().find(|m| m.kind == kind)
+        self.maps.iter().rev().find(|m| m.kind == kind)
     }
 }

@@ -479,6 +479,7 @@ impl Parser<'_> {
         }
         self.materials.push(MtlMaterial {
             name,
+            file: self.ctx.file.to_owned(),
             line: n,
             ..MtlMaterial::default()
         });

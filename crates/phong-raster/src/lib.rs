@@ -1,7 +1,78 @@
 //! Flat, Gouraud and Phong shading in a watertight, parallel, fixed-point
 //! software rasterizer.
 //!
-//! (Crate docs are written with the pipeline; see `ARCHITECTURE.md`.)
+//! ```
+//! use phong_lighting::{Light, Material};
+//! use phong_raster::{Camera, RenderOptions, Scene, Shading, icosphere, render};
+//! use glam::Vec3;
+//!
+//! let scene = Scene {
+//!     camera: Camera {
+//!         eye: Vec3::new(0.0, 0.0, 3.0),
+//!         target: Vec3::ZERO,
+//!         up: Vec3::Y,
+//!         fovy_deg: 45.0,
+//!         near: 0.1,
+//!         far: 100.0,
+//!     },
+//!     background: Vec3::ZERO,
+//!     ambient: Vec3::splat(0.2),
+//!     lights: vec![Light::Point { position: Vec3::new(3.0, 3.0, 4.0), intensity: Vec3::splat(0.8) }],
+//!     materials: vec![Material::default()],
+//!     meshes: vec![icosphere(3)],
+//! };
+//! let options = RenderOptions { width: 64, height: 48, shading: Shading::Phong, ..RenderOptions::default() };
+//! let frame = render(&scene, &options)?;
+//! assert_eq!(frame.color.len(), 64 * 48);
+//! // The sphere covers the centre, the background the corner.
+//! assert!(frame.color[24 * 64 + 32].x > 0.1);
+//! assert_eq!(frame.to_rgba8()[..4], [0, 0, 0, 255]);
+//! # Ok::<(), phong_raster::RenderError>(())
+//! ```
+//!
+//! # Pipeline
+//!
+//! ```text
+//! Scene ─► camera (gluLookAt · gluPerspective, f64 → f32)
+//!       ─► clip (near, far and a ±32768-pixel guard band, in homogeneous space)
+//!       ─► setup (snap to 1/256 pixel, edge functions, attribute planes, bins)
+//!       ─► raster (32×32 tiles in parallel: visibility, then one shade per pixel)
+//!       ─► Frame (linear RGB, row 0 at the top) ─► to_rgba8 / to_srgb8
+//! ```
+//!
+//! Each stage's module documents its design and the alternative that was
+//! turned down. The conventions are OpenGL's, so an image can be compared
+//! pixel by pixel with Mesa's llvmpipe: pixel centres at `(x + ½, y + ½)`,
+//! the top-left fill rule, `GL_LESS`, perspective-correct interpolation, no
+//! culling and one-sided lighting by default, `round(255·clamp(I))` output.
+//!
+//! # Feature flags
+//!
+//! None: the crate always uses `std` (threads, timing).
 
+mod camera;
+mod clip;
+mod edge;
+mod error;
+mod fixed;
+mod frame;
+mod generators;
+mod options;
+mod raster;
+mod reference;
+mod render;
 mod scene;
+mod setup;
+mod shader;
+mod transform;
+
+pub use error::{MAX_DIMENSION, MAX_PIXELS, RenderError};
+pub use frame::{Frame, RenderStats};
+pub use generators::{icosphere, uv_sphere};
+pub use options::{RenderOptions, Shading};
+pub use reference::{
+    AnalyticSphere, ReferenceDifference, ReferenceImage, ReferenceOptions, raycast_sphere,
+};
+pub use render::render;
 pub use scene::{Camera, MaterialRun, Mesh, Scene};
+pub use transform::Transform;

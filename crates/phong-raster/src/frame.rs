@@ -1,0 +1,141 @@
+//! The rendered image: a linear float RGB framebuffer and its 8-bit encodings.
+
+use std::time::Duration;
+
+use glam::Vec3;
+
+/// Timings and counts of one frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RenderStats {
+    /// Triangles submitted (all meshes, before clipping and culling).
+    pub triangles: usize,
+    /// Pixel (or sample, with supersampling) colours written by a triangle,
+    /// each computed once: the rasterizer resolves visibility before shading,
+    /// so hidden fragments are never shaded.
+    pub pixels_shaded: usize,
+    /// Validation, vertex transform, normals, per-vertex or per-face
+    /// lighting, clipping, triangle setup and binning.
+    pub setup: Duration,
+    /// Rasterization, depth test, per-pixel shading and the resolve into
+    /// [`Frame::color`].
+    pub raster: Duration,
+}
+
+/// One rendered image.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Linear RGB, clamped to [0, 1], row-major, row 0 at the top,
+    /// `width·height` entries.
+    pub color: Vec<Vec3>,
+    /// How long it took.
+    pub stats: RenderStats,
+}
+
+impl Frame {
+    /// 8-bit RGBA as OpenGL writes it into an RGBA8 framebuffer: no gamma.
+    ///
+    /// ```text
+    /// c₈ = round(255 · clamp(c, 0, 1)),   alpha = 255
+    /// ```
+    ///
+    /// Exact: each channel is the nearest 8-bit value (ties away from zero;
+    /// NaN gives 0).
+    #[must_use]
+    pub fn to_rgba8(&self) -> Vec<u8> {
+        self.encode(|c| c)
+    }
+
+    /// 8-bit RGBA with the sRGB transfer function (IEC 61966-2-1), for
+    /// gamma-correct viewing.
+    ///
+    /// ```text
+    /// c' = 12.92·c                 for c ≤ 0.0031308
+    /// c' = 1.055·c^(1/2.4) − 0.055 otherwise
+    /// c₈ = round(255 · c'),  alpha = 255
+    /// ```
+    ///
+    /// Error: within 1 of the exactly rounded value (f32 `powf`).
+    #[must_use]
+    pub fn to_srgb8(&self) -> Vec<u8> {
+        self.encode(|c| {
+            if c <= 0.003_130_8 {
+                12.92 * c
+            } else {
+                1.055 * c.powf(1.0 / 2.4) - 0.055
+            }
+        })
+    }
+
+    fn encode(&self, f: impl Fn(f32) -> f32) -> Vec<u8> {
+        let mut out = Vec::with_capacity(self.color.len() * 4);
+        for c in &self.color {
+            for v in [c.x, c.y, c.z] {
+                out.push(quantize(f(v.clamp(0.0, 1.0))));
+            }
+            out.push(255);
+        }
+        out
+    }
+}
+
+/// `round(255·clamp(v))` as a byte; NaN maps to 0.
+fn quantize(v: f32) -> u8 {
+    let v = if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
+    // In [0.0, 255.0] after the clamp, so the cast is exact.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "v·255 ∈ [0, 255]"
+    )]
+    let q = (v * 255.0).round() as u8;
+    q
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn frame(c: Vec3) -> Frame {
+        Frame {
+            width: 1,
+            height: 1,
+            color: vec![c],
+            stats: RenderStats::default(),
+        }
+    }
+
+    #[test]
+    fn rgba8_rounds_to_nearest_without_gamma() {
+        assert_eq!(
+            frame(Vec3::new(0.0, 1.0, 0.5)).to_rgba8(),
+            [0, 255, 128, 255]
+        );
+        // 0.5/255 rounds up, just below stays down.
+        let half = 0.5 / 255.0;
+        assert_eq!(
+            frame(Vec3::new(half + 1e-6, half - 1e-6, 2.0)).to_rgba8(),
+            [1, 0, 255, 255]
+        );
+        assert_eq!(
+            frame(Vec3::new(-1.0, f32::NAN, 0.2)).to_rgba8(),
+            [0, 0, 51, 255]
+        );
+    }
+
+    #[test]
+    fn srgb8_matches_the_standard_at_known_points() {
+        // sRGB(0.5) = 0.7354 → 188; sRGB(0.0031308) = 0.04045 → 10; sRGB(0.2) = 0.4844 → 124.
+        assert_eq!(
+            frame(Vec3::new(0.5, 0.003_130_8, 0.2)).to_srgb8(),
+            [188, 10, 124, 255]
+        );
+        assert_eq!(
+            frame(Vec3::new(0.0, 1.0, 1.0)).to_srgb8(),
+            [0, 255, 255, 255]
+        );
+    }
+}

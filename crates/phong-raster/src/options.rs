@@ -1,0 +1,75 @@
+//! How a frame is rendered: shading technique, specular options, culling,
+//! supersampling and threads.
+
+use phong_lighting::{SpecularModel, SpecularPower};
+
+/// Where the lighting equation is evaluated (the four techniques of the lecture).
+///
+/// ```text
+/// Flat        I = clamp(shade(centroid, N̂_face))                    once per face
+/// Gouraud     I = Σ λᵢ·clamp(shade(pᵢ, N̂ᵢ))                         once per vertex
+/// Phong       I = clamp(shade(Σ λᵢpᵢ, normalize(Σ λᵢN̂ᵢ)))            once per pixel
+/// PhongSlerp  I = clamp(shade(Σ λᵢpᵢ, barycentric_slerp(N̂ᵢ, λᵢ)))    once per pixel
+/// ```
+///
+/// `λᵢ` are the perspective-correct barycentric weights of the pixel centre.
+/// Sources: H. Gouraud, "Continuous shading of curved surfaces", IEEE Trans.
+/// Computers C-20(6), 1971; B. T. Phong, "Illumination for computer generated
+/// pictures", CACM 18(6), 1975.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Shading {
+    /// One lighting evaluation per face, at the centroid, with the face
+    /// normal; no vertex normals are computed.
+    Flat,
+    /// Lighting at the three vertices (vertex normals), colours clamped per
+    /// vertex, then interpolated.
+    Gouraud,
+    /// Vertex normals interpolated linearly, renormalised, lighting per pixel.
+    #[default]
+    Phong,
+    /// As [`Shading::Phong`] with spherical interpolation of the normals
+    /// (`phong_math::barycentric_slerp`).
+    PhongSlerp,
+}
+
+/// Options of one [`render`](crate::render) call.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RenderOptions {
+    /// Image width in pixels. Default 640.
+    pub width: u32,
+    /// Image height in pixels. Default 480.
+    pub height: u32,
+    /// Shading technique. Default [`Shading::Phong`].
+    pub shading: Shading,
+    /// Specular term. Default [`SpecularModel::Reflection`], `(R·V)^n`.
+    pub specular: SpecularModel,
+    /// Evaluation of `x^n`. Default [`SpecularPower::Powf`].
+    pub power: SpecularPower,
+    /// Discard triangles that are clockwise on screen (back faces of a
+    /// counter-clockwise mesh). Default `false`, as OpenGL; back faces are then
+    /// lit with the front normal (one-sided lighting).
+    pub cull_backfaces: bool,
+    /// Supersampling factor N: N×N samples per pixel on a regular grid,
+    /// averaged in linear colour. Default 1 (off, as OpenGL without
+    /// multisampling). Must be ≥ 1.
+    pub supersample: u32,
+    /// Worker threads: `None` (default) uses rayon's global pool (all cores),
+    /// `Some(n)` a local pool of `n ≥ 1` threads. The image is bit-identical
+    /// for every choice.
+    pub threads: Option<usize>,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        Self {
+            width: 640,
+            height: 480,
+            shading: Shading::Phong,
+            specular: SpecularModel::Reflection,
+            power: SpecularPower::Powf,
+            cull_backfaces: false,
+            supersample: 1,
+            threads: None,
+        }
+    }
+}

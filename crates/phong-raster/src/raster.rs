@@ -1,0 +1,163 @@
+//! Tile rasterization: visibility first, then one shading evaluation per
+//! covered pixel.
+//!
+//! A tile (32×32 pixels) is processed in two passes over local buffers that
+//! stay in L1:
+//!
+//! 1. **Visibility.** For every triangle binned to the tile, in submission
+//!    order, the three edge functions are stepped incrementally over the
+//!    triangle's bounding box clipped to the tile; a covered pixel runs the
+//!    depth test `z < depth` (`GL_LESS`, depth cleared to 1, the far plane) and
+//!    on success records the depth and the triangle's id.
+//! 2. **Shading.** Every pixel with an id is shaded once, with that
+//!    triangle's perspective-correct barycentrics; the others get the
+//!    background.
+//!
+//! For opaque triangles under `GL_LESS` the colour that survives in a forward
+//! renderer is the colour of the triangle that wins the depth test, so
+//! deferring the shading changes no pixel, but it shades each pixel once
+//! instead of once per covering fragment. A forward pass with an early depth
+//! test was turned down: drawn front to back it is as fast, but no
+//! submission order is guaranteed, and on a closed mesh without culling half
+//! of the fragments (the back faces) would be shaded only to be overwritten.
+//!
+//! **Depth precision.** Depth is the NDC `z/w` in f32, evaluated per pixel
+//! from its plane (relative error ≈ 2⁻²⁴ of the plane's terms) and compared
+//! with strict `<`; OpenGL's 24-bit window depth has a step of 2⁻²³ in the
+//! same [−1, 1] range, so both resolve the same surfaces except where two
+//! surfaces lie within about one 24-bit step of each other.
+//!
+//! Every value a pixel gets depends only on the pixel and on the triangle
+//! list, never on the tile or thread that computed it: the output is
+//! bit-identical for any number of threads.
+
+use glam::Vec3;
+
+use crate::setup::{Chunk, SetupTri, TILE};
+use crate::shader::PixelShader;
+
+/// Id of "no triangle".
+const NONE: u32 = u32::MAX;
+
+/// Pixels per tile.
+const TILE_PIXELS: usize = (TILE * TILE) as usize;
+
+/// Renders tile row `ty` into `band` (rows `ty·TILE ..`, full width
+/// `width`), returning the number of pixels shaded.
+pub(crate) fn render_band(
+    chunks: &[Chunk],
+    shader: &PixelShader<'_>,
+    width: u32,
+    tiles_x: usize,
+    ty: usize,
+    band: &mut [Vec3],
+) -> usize {
+    let w = usize::try_from(width).unwrap_or(0);
+    let rows = band.len() / w.max(1);
+    let mut depth = [1.0f32; TILE_PIXELS];
+    let mut ids = [NONE; TILE_PIXELS];
+    let mut shaded = 0;
+    let tile = usize::try_from(TILE).unwrap_or(1);
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_possible_wrap,
+        reason = "≤ 16384"
+    )]
+    let y0 = (ty * tile) as i32;
+    for tx in 0..tiles_x {
+        let cols = tile.min(w - tx * tile);
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_possible_wrap,
+            reason = "≤ 16384"
+        )]
+        let (x0, nx, ny) = ((tx * tile) as i32, cols as i32, rows as i32);
+        depth.fill(1.0);
+        ids.fill(NONE);
+        let bin = ty * tiles_x + tx;
+        for (ci, chunk) in chunks.iter().enumerate() {
+            let base = u32::try_from(ci).unwrap_or(0) << 16;
+            for &l in &chunk.bins[bin] {
+                let t = &chunk.tris[usize::from(l)];
+                visibility(t, base | u32::from(l), x0, y0, nx, ny, &mut depth, &mut ids);
+            }
+        }
+        for y in 0..rows {
+            let row = &mut band[y * w + tx * tile..y * w + tx * tile + cols];
+            for (x, out) in row.iter_mut().enumerate() {
+                let id = ids[y * tile + x];
+                *out = if id == NONE {
+                    shader.background
+                } else {
+                    shaded += 1;
+                    let t = &chunks[(id >> 16) as usize].tris[(id & 0xffff) as usize];
+                    #[expect(
+                        clippy::cast_possible_truncation,
+                        clippy::cast_possible_wrap,
+                        reason = "< TILE"
+                    )]
+                    let (px, py) = (x0 + x as i32, y0 + y as i32);
+                    shader.shade(t, px, py)
+                };
+            }
+        }
+    }
+    shaded
+}
+
+/// Pass 1 for one triangle over the tile at (`x0`, `y0`) of `nx`×`ny` pixels.
+#[expect(clippy::too_many_arguments, reason = "hot inner function, kept flat")]
+#[inline]
+fn visibility(
+    t: &SetupTri,
+    id: u32,
+    x0: i32,
+    y0: i32,
+    nx: i32,
+    ny: i32,
+    depth: &mut [f32; TILE_PIXELS],
+    ids: &mut [u32; TILE_PIXELS],
+) {
+    let xa = t.bbox[0].max(x0);
+    let xb = t.bbox[2].min(x0 + nx - 1);
+    let ya = t.bbox[1].max(y0);
+    let yb = t.bbox[3].min(y0 + ny - 1);
+    if xa > xb || ya > yb {
+        return;
+    }
+    let [e0, e1, e2] = t.edges;
+    let (sx0, sx1, sx2) = (e0.step_x(), e1.step_x(), e2.step_x());
+    let (sy0, sy1, sy2) = (e0.step_y(), e1.step_y(), e2.step_y());
+    let mut r0 = e0.at_pixel(xa, ya);
+    let mut r1 = e1.at_pixel(xa, ya);
+    let mut r2 = e2.at_pixel(xa, ya);
+    for y in ya..=yb {
+        let (mut w0, mut w1, mut w2) = (r0, r1, r2);
+        let base = usize::try_from(y - y0).unwrap_or(0) * TILE as usize;
+        #[expect(clippy::cast_precision_loss, reason = "offsets ≤ 16384 are exact")]
+        let fy = (y - t.bbox[1]) as f32;
+        let zrow = t.z.c + t.z.dy * fy;
+        let mut inside_seen = false;
+        for x in xa..=xb {
+            if (w0 | w1 | w2) >= 0 {
+                inside_seen = true;
+                #[expect(clippy::cast_precision_loss, reason = "offsets ≤ 16384 are exact")]
+                let z = zrow + t.z.dx * (x - t.bbox[0]) as f32;
+                let i = base + usize::try_from(x - x0).unwrap_or(0);
+                if z < depth[i] {
+                    depth[i] = z;
+                    ids[i] = id;
+                }
+            } else if inside_seen {
+                // Triangles are convex: the span of a row is contiguous.
+                break;
+            }
+            w0 += sx0;
+            w1 += sx1;
+            w2 += sx2;
+        }
+        r0 += sy0;
+        r1 += sy1;
+        r2 += sy2;
+    }
+}

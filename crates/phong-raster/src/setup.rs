@@ -1,0 +1,483 @@
+//! Triangle setup and binning: clip-space triangles → snapped, oriented
+//! screen triangles with edge functions and attribute planes, sorted into
+//! tiles.
+//!
+//! Each submitted triangle is
+//! 1. rejected if a vertex is non-finite or all three are outside one clip plane;
+//! 2. clipped (`clip`) if it crosses the near, far or a guard-band plane;
+//! 3. projected (`x_w = (x/w + 1)·W/2`, `y_w = (1 − y/w)·H/2`, row 0 at the top),
+//!    snapped to 1/256 pixel, and dropped if its snapped area is zero or, with
+//!    culling, if it faces away (clockwise in OpenGL's y-up window space);
+//! 4. reoriented to positive area, given three edge functions and four
+//!    attribute planes, and appended to the bins of every tile its bounding
+//!    box touches.
+//!
+//! **Attribute planes.** Everything the raster stage interpolates is an
+//! affine function of the window position `(x, y)`:
+//!
+//! ```text
+//! z/w,   q = 1/w,   q·β₁,   q·β₂          (β = barycentrics in the source triangle)
+//! f(x, y) = f₀ + ∂f/∂x·(x − x₀) + ∂f/∂y·(y − y₀)
+//! ```
+//!
+//! The perspective-correct barycentrics of a pixel are then
+//! `β₁ = (qβ₁)/q`, `β₂ = (qβ₂)/q`, `β₀ = 1 − β₁ − β₂` (OpenGL 2.1 eq. 3.8), and
+//! every attribute (position, normal, colour) is `Σ βᵢ·aᵢ` of the *source*
+//! triangle's corners, whether or not it was clipped. The planes are solved
+//! in f64 and stored in f32 relative to the centre of the top-left pixel of
+//! the bounding box, so the per-pixel evaluation adds small, exact integer
+//! offsets and never cancels large numbers. Four planes per triangle instead
+//! of one per attribute component (llvmpipe's way) keep the setup cost
+//! independent of the shading mode: 14 values for Phong would cost more per
+//! triangle than the 2 divisions per pixel they save, for the small triangles
+//! of a dense mesh.
+//!
+//! **Binning.** Triangles are set up in fixed chunks of [`CHUNK_TRIS`] source
+//! triangles (independent of the number of threads, so the output is too);
+//! each chunk keeps its own per-tile lists of local indices, and a tile walks
+//! the chunks in submission order, which is what makes the depth test's
+//! tie-breaking (first drawn wins under `GL_LESS`) deterministic.
+
+use glam::{Vec3, Vec4};
+
+use crate::clip::{ClipVertex, GuardBand, MAX_POLY};
+use crate::edge::{Edge, doubled_area};
+use crate::fixed::{Fixed, GUARD_PIXELS};
+
+/// Tile edge in pixels. 32×32 tiles keep a tile's depth and visibility
+/// buffers (8 KiB) in L1 and give enough bands to balance two cores at 480 p.
+pub(crate) const TILE: i32 = 32;
+
+/// Source triangles per setup chunk (local indices after clipping stay < 2¹⁶).
+pub(crate) const CHUNK_TRIS: usize = 8192;
+
+/// An affine function of the pixel position, relative to an origin pixel.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Plane {
+    /// Value at the centre of the origin pixel.
+    pub(crate) c: f32,
+    /// Change per pixel to the right.
+    pub(crate) dx: f32,
+    /// Change per row down.
+    pub(crate) dy: f32,
+}
+
+impl Plane {
+    /// Value at the pixel `(dx, dy)` away from the origin pixel.
+    #[inline]
+    pub(crate) fn at(&self, dx: f32, dy: f32) -> f32 {
+        self.c + self.dx * dx + self.dy * dy
+    }
+}
+
+/// What a set-up triangle carries for shading.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Payload {
+    /// One colour for the whole face.
+    Flat(Vec3),
+    /// The clamped colours of the source triangle's three corners.
+    Gouraud([Vec3; 3]),
+    /// Source triangle `tri` of mesh `mesh`; normals and positions are looked
+    /// up per pixel.
+    Phong {
+        /// Mesh index.
+        mesh: u32,
+        /// Triangle index in the mesh.
+        tri: u32,
+        /// Material index.
+        material: u32,
+    },
+}
+
+/// A triangle ready for the rasterizer.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct SetupTri {
+    /// Biased edge functions; a pixel is covered when all three are ≥ 0.
+    pub(crate) edges: [Edge; 3],
+    /// Inclusive pixel bounding box `[x0, y0, x1, y1]`, inside the framebuffer.
+    pub(crate) bbox: [i32; 4],
+    /// NDC depth `z/w`.
+    pub(crate) z: Plane,
+    /// `1/w`.
+    pub(crate) q: Plane,
+    /// `β₁/w`.
+    pub(crate) qb1: Plane,
+    /// `β₂/w`.
+    pub(crate) qb2: Plane,
+    /// What to shade with.
+    pub(crate) payload: Payload,
+}
+
+impl SetupTri {
+    /// Perspective-correct barycentrics `[β₀, β₁, β₂]` at pixel (`x`, `y`).
+    #[inline]
+    pub(crate) fn barycentrics(&self, x: i32, y: i32) -> [f32; 3] {
+        let (dx, dy) = self.offset(x, y);
+        let q = self.q.at(dx, dy);
+        let b1 = self.qb1.at(dx, dy) / q;
+        let b2 = self.qb2.at(dx, dy) / q;
+        [1.0 - b1 - b2, b1, b2]
+    }
+
+    /// Offset of pixel (`x`, `y`) from the plane origin (exact small integers).
+    #[inline]
+    #[expect(clippy::cast_precision_loss, reason = "|offset| ≤ 16384 is exact")]
+    pub(crate) fn offset(&self, x: i32, y: i32) -> (f32, f32) {
+        ((x - self.bbox[0]) as f32, (y - self.bbox[1]) as f32)
+    }
+}
+
+/// The set-up triangles of one chunk and its tile bins.
+#[derive(Debug, Default)]
+pub(crate) struct Chunk {
+    /// Set-up triangles, in submission order.
+    pub(crate) tris: Vec<SetupTri>,
+    /// For each tile (row-major), the local indices of the triangles touching it.
+    pub(crate) bins: Vec<Vec<u16>>,
+}
+
+/// Framebuffer-wide setup parameters.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Viewport {
+    /// Internal framebuffer width (after supersampling).
+    pub(crate) width: u32,
+    /// Internal framebuffer height.
+    pub(crate) height: u32,
+    /// Tiles per row.
+    pub(crate) tiles_x: usize,
+    /// Tile rows.
+    pub(crate) tiles_y: usize,
+    /// Discard back faces.
+    pub(crate) cull: bool,
+    /// Guard band of this framebuffer.
+    pub(crate) guard: GuardBand,
+}
+
+impl Viewport {
+    /// The viewport of a `width`×`height` framebuffer (both ≥ 1).
+    pub(crate) fn new(width: u32, height: u32, cull: bool) -> Self {
+        let t = TILE.unsigned_abs();
+        Viewport {
+            width,
+            height,
+            tiles_x: width.div_ceil(t) as usize,
+            tiles_y: height.div_ceil(t) as usize,
+            cull,
+            guard: GuardBand::new(width, height, GUARD_PIXELS),
+        }
+    }
+}
+
+/// Sets up and bins `count` source triangles; `corners(i)` gives the clip
+/// positions of triangle `i`, `payload(i)` its shading payload (called at
+/// most once per triangle, only for triangles that produce pixels).
+pub(crate) fn setup_chunk(
+    vp: &Viewport,
+    count: usize,
+    corners: impl Fn(usize) -> [Vec4; 3],
+    mut payload: impl FnMut(usize) -> Payload,
+) -> Chunk {
+    let mut chunk = Chunk {
+        tris: Vec::with_capacity(count),
+        bins: vec![Vec::new(); vp.tiles_x * vp.tiles_y],
+    };
+    let mut poly = [ClipVertex {
+        pos: Vec4::ZERO,
+        bary: Vec3::ZERO,
+    }; MAX_POLY];
+    for i in 0..count {
+        let p = corners(i);
+        if !(p[0].is_finite() && p[1].is_finite() && p[2].is_finite()) {
+            continue;
+        }
+        let codes = p.map(|p| vp.guard.outcode(p));
+        if codes[0] & codes[1] & codes[2] != 0 {
+            continue;
+        }
+        let mut pay = None;
+        let v = [
+            ClipVertex {
+                pos: p[0],
+                bary: Vec3::X,
+            },
+            ClipVertex {
+                pos: p[1],
+                bary: Vec3::Y,
+            },
+            ClipVertex {
+                pos: p[2],
+                bary: Vec3::Z,
+            },
+        ];
+        let planes = codes[0] | codes[1] | codes[2];
+        if planes == 0 {
+            emit(vp, &mut chunk, v, &mut pay, &mut || payload(i));
+        } else {
+            let n = vp.guard.clip(v, planes, &mut poly);
+            for k in 1..n.saturating_sub(1) {
+                emit(
+                    vp,
+                    &mut chunk,
+                    [poly[0], poly[k], poly[k + 1]],
+                    &mut pay,
+                    &mut || payload(i),
+                );
+            }
+        }
+    }
+    chunk
+}
+
+/// Projects, snaps, culls, sets up and bins one (sub-)triangle.
+fn emit(
+    vp: &Viewport,
+    chunk: &mut Chunk,
+    v: [ClipVertex; 3],
+    pay: &mut Option<Payload>,
+    payload: &mut dyn FnMut() -> Payload,
+) {
+    #[expect(clippy::cast_precision_loss, reason = "dimensions ≤ 16384 are exact")]
+    let (w, h) = (vp.width as f32, vp.height as f32);
+    let mut snapped = [[Fixed(0); 2]; 3];
+    let mut z = [0.0f32; 3];
+    let mut q = [0.0f32; 3];
+    for k in 0..3 {
+        let p = v[k].pos;
+        if p.w <= 0.0 {
+            // Unreachable after the near clip in exact arithmetic; never divide by it.
+            return;
+        }
+        let inv_w = 1.0 / p.w;
+        let xw = (p.x * inv_w + 1.0) * 0.5 * w;
+        let yw = (1.0 - p.y * inv_w) * 0.5 * h;
+        snapped[k] = [Fixed::from_pixels(xw), Fixed::from_pixels(yw)];
+        z[k] = p.z * inv_w;
+        q[k] = inv_w;
+    }
+    let area = doubled_area(&snapped);
+    // OpenGL front faces are counter-clockwise with y up: negative area here.
+    if area == 0 || (vp.cull && area > 0) {
+        return;
+    }
+    let mut order = [0usize, 1, 2];
+    if area < 0 {
+        order.swap(1, 2);
+    }
+    let s = order.map(|k| snapped[k]);
+    let x0 = s
+        .iter()
+        .map(|p| p[0])
+        .min()
+        .unwrap_or(Fixed(0))
+        .first_centre_at_or_after();
+    let x1 = s
+        .iter()
+        .map(|p| p[0])
+        .max()
+        .unwrap_or(Fixed(0))
+        .last_centre_at_or_before();
+    let y0 = s
+        .iter()
+        .map(|p| p[1])
+        .min()
+        .unwrap_or(Fixed(0))
+        .first_centre_at_or_after();
+    let y1 = s
+        .iter()
+        .map(|p| p[1])
+        .max()
+        .unwrap_or(Fixed(0))
+        .last_centre_at_or_before();
+    let (x0, y0) = (x0.max(0), y0.max(0));
+    let (x1, y1) = (
+        x1.min(i64::from(vp.width) - 1),
+        y1.min(i64::from(vp.height) - 1),
+    );
+    if x0 > x1 || y0 > y1 {
+        return;
+    }
+    // Within [0, 16383] after the clamps.
+    let bbox = [x0, y0, x1, y1].map(|c| i32::try_from(c).unwrap_or(0));
+    let edges = [
+        Edge::new(s[0], s[1]),
+        Edge::new(s[1], s[2]),
+        Edge::new(s[2], s[0]),
+    ];
+
+    // Attribute planes in f64, relative to the centre of pixel (x0, y0).
+    let px = s.map(|p| [p[0].to_pixels(), p[1].to_pixels()]);
+    let (e1x, e1y) = (px[1][0] - px[0][0], px[1][1] - px[0][1]);
+    let (e2x, e2y) = (px[2][0] - px[0][0], px[2][1] - px[0][1]);
+    let det = e1x * e2y - e1y * e2x;
+    let ox = f64::from(bbox[0]) + 0.5 - px[0][0];
+    let oy = f64::from(bbox[1]) + 0.5 - px[0][1];
+    let plane = |f: [f64; 3]| {
+        let (d1, d2) = (f[1] - f[0], f[2] - f[0]);
+        let dx = (d1 * e2y - d2 * e1y) / det;
+        let dy = (d2 * e1x - d1 * e2x) / det;
+        #[expect(
+            clippy::cast_possible_truncation,
+            reason = "planes are stored in f32 by design"
+        )]
+        Plane {
+            c: (f[0] + dx * ox + dy * oy) as f32,
+            dx: dx as f32,
+            dy: dy as f32,
+        }
+    };
+    let zf = order.map(|k| f64::from(z[k]));
+    let qf = order.map(|k| f64::from(q[k]));
+    let b1 = order.map(|k| f64::from(q[k]) * f64::from(v[k].bary.y));
+    let b2 = order.map(|k| f64::from(q[k]) * f64::from(v[k].bary.z));
+    let payload = *pay.get_or_insert_with(payload);
+    let tri = SetupTri {
+        edges,
+        bbox,
+        z: plane(zf),
+        q: plane(qf),
+        qb1: plane(b1),
+        qb2: plane(b2),
+        payload,
+    };
+    let Ok(local) = u16::try_from(chunk.tris.len()) else {
+        return;
+    };
+    chunk.tris.push(tri);
+    let t = TILE;
+    for ty in (bbox[1] / t)..=(bbox[3] / t) {
+        for tx in (bbox[0] / t)..=(bbox[2] / t) {
+            let idx = ty.unsigned_abs() as usize * vp.tiles_x + tx.unsigned_abs() as usize;
+            chunk.bins[idx].push(local);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Clip position of window pixel (x, y) at depth z, w = 1, on a 64×64 target.
+    fn at(x: f32, y: f32, z: f32, w: f32) -> Vec4 {
+        Vec4::new((x / 32.0 - 1.0) * w, (1.0 - y / 32.0) * w, z * w, w)
+    }
+
+    fn one(vp: &Viewport, p: [Vec4; 3]) -> Chunk {
+        setup_chunk(vp, 1, |_| p, |_| Payload::Flat(Vec3::ONE))
+    }
+
+    /// f32 plane coefficients from f64: a few ULP of values O(1).
+    const PLANE_TOL: f32 = 1e-5;
+
+    #[test]
+    fn planes_reproduce_vertex_values() {
+        let vp = Viewport::new(64, 64, false);
+        let c = one(
+            &vp,
+            [
+                at(10.5, 10.5, 0.1, 1.0),
+                at(50.5, 12.5, 0.5, 2.0),
+                at(20.5, 40.5, -0.3, 4.0),
+            ],
+        );
+        assert_eq!(c.tris.len(), 1, "set up");
+        let t = c.tris[0];
+        // Vertex 0 is at a pixel centre: depth and barycentrics exact there.
+        let b = t.barycentrics(10, 10);
+        let (dx, dy) = t.offset(10, 10);
+        assert!((t.z.at(dx, dy) - 0.1).abs() < PLANE_TOL, "z at v0");
+        assert!((t.q.at(dx, dy) - 1.0).abs() < PLANE_TOL, "1/w at v0");
+        // The swap for orientation never changes which source corner is which.
+        assert!(
+            (b[0] - 1.0).abs() < PLANE_TOL && b[1].abs() < PLANE_TOL,
+            "β at v0: {b:?}"
+        );
+        let b = t.barycentrics(20, 40);
+        assert!((b[2] - 1.0).abs() < PLANE_TOL, "β at v2: {b:?}");
+    }
+
+    #[test]
+    fn perspective_correct_midpoint() {
+        // The screen midpoint of an edge with w = 1 and w = 3 is the clip-space
+        // point at β = 1/(1+3) = 0.25 from the near end.
+        let vp = Viewport::new(64, 64, false);
+        let c = one(
+            &vp,
+            [
+                at(0.5, 0.5, 0.0, 1.0),
+                at(40.5, 0.5, 0.0, 3.0),
+                at(0.5, 40.5, 0.0, 1.0),
+            ],
+        );
+        let b = c.tris[0].barycentrics(20, 0);
+        assert!((b[1] - 0.25).abs() < PLANE_TOL, "β₁ = 0.25: {b:?}");
+    }
+
+    #[test]
+    fn culling_uses_gl_orientation() {
+        let front = [
+            at(10.0, 50.0, 0.0, 1.0),
+            at(50.0, 50.0, 0.0, 1.0),
+            at(30.0, 10.0, 0.0, 1.0),
+        ];
+        let back = [front[0], front[2], front[1]];
+        let culled = Viewport::new(64, 64, true);
+        let all = Viewport::new(64, 64, false);
+        assert_eq!(one(&culled, front).tris.len(), 1, "CCW (y up) is front");
+        assert_eq!(one(&culled, back).tris.len(), 0, "CW is culled");
+        assert_eq!(one(&all, back).tris.len(), 1, "no culling by default");
+    }
+
+    #[test]
+    fn behind_the_eye_and_degenerate_triangles_never_divide_by_zero() {
+        let vp = Viewport::new(64, 64, false);
+        let behind = [
+            at(10.0, 10.0, 0.0, -1.0),
+            at(50.0, 10.0, 0.0, -1.0),
+            at(30.0, 50.0, 0.0, -1.0),
+        ];
+        assert!(one(&vp, behind).tris.is_empty(), "entirely behind");
+        let w0 = [
+            Vec4::new(0.0, 0.0, 0.0, 0.0),
+            at(50.0, 10.0, 0.0, 1.0),
+            at(30.0, 50.0, 0.0, 1.0),
+        ];
+        for t in one(&vp, w0).tris {
+            assert!(t.q.c.is_finite() && t.z.c.is_finite(), "finite planes");
+        }
+        let nan = [
+            Vec4::NAN,
+            at(50.0, 10.0, 0.0, 1.0),
+            at(30.0, 50.0, 0.0, 1.0),
+        ];
+        assert!(one(&vp, nan).tris.is_empty(), "NaN vertex skipped");
+        let line = [
+            at(10.0, 10.0, 0.0, 1.0),
+            at(20.0, 20.0, 0.0, 1.0),
+            at(30.0, 30.0, 0.0, 1.0),
+        ];
+        assert!(one(&vp, line).tris.is_empty(), "zero area skipped");
+    }
+
+    #[test]
+    fn crossing_the_near_plane_is_clipped_and_binned() {
+        let vp = Viewport::new(64, 64, false);
+        // Two vertices in front, one behind the eye.
+        let p = [
+            at(10.0, 10.0, 0.0, 1.0),
+            at(50.0, 10.0, 0.0, 1.0),
+            Vec4::new(0.0, -0.5, 1.5, -1.0),
+        ];
+        let c = one(&vp, p);
+        assert!(!c.tris.is_empty(), "the visible part remains");
+        for t in &c.tris {
+            assert!(t.q.c > 0.0, "1/w > 0");
+            let (dx, dy) = t.offset(t.bbox[0], t.bbox[1]);
+            assert!(
+                t.z.at(dx, dy) >= -1.0 - PLANE_TOL,
+                "z ≥ −1 after the near clip"
+            );
+        }
+        let binned: usize = c.bins.iter().map(Vec::len).sum();
+        assert!(binned >= c.tris.len(), "every triangle is in a bin");
+    }
+}

@@ -148,7 +148,9 @@ pub fn load_obj(path: impl AsRef<Path>, options: &ObjOptions) -> Result<ObjModel
 /// [`ObjError::Malformed`] listing every error: unreadable numbers, NaN or
 /// infinite coordinates, index 0, indices out of range (positive ones are
 /// checked against the whole file, negative ones against the vertices
-/// before the face), a float index, a file without faces. In strict mode
+/// before the face), a float index, a file without faces. (In lenient mode
+/// `vt`/`vn` indices in a file that has no `vt`/`vn` at all are dropped with
+/// a warning instead, as some exporters write them.) In strict mode
 /// also [`ObjError::Mtl`] for an `.mtl` file with errors.
 ///
 /// # Example
@@ -739,7 +741,9 @@ impl<'f> PrePass<'f> {
                     "relative {} index {idx} points before the first one ({count} defined before this line)",
                     kind.noun()
                 );
-                if kind == IndexKind::Vertex {
+                // A vt/vn index in a file with no vt/vn at all is a leftover
+                // of the exporter, not corruption: lenient mode drops it.
+                if kind == IndexKind::Vertex || count > 0 {
                     self.ctx.malformed(n, tok.column, "f", problem);
                 } else if self
                     .ctx
@@ -849,8 +853,13 @@ impl<'f> PrePass<'f> {
                     d.kind.noun(),
                     d.index
                 );
+                // As for relative indices: only a file without any vt/vn
+                // gets its vt/vn indices dropped (lenient mode).
                 match (d.kind, self.ctx.strictness) {
                     (IndexKind::Vertex, _) | (_, Strictness::Strict) => {
+                        self.ctx.malformed(d.line, d.column, "f", problem);
+                    }
+                    _ if count > 0 => {
                         self.ctx.malformed(d.line, d.column, "f", problem);
                     }
                     (kind, Strictness::Lenient) => {

@@ -1,0 +1,300 @@
+//! The hard cases of the OBJ loader, one named test each, on the files in
+//! `tests/data` (see its README for their sources).
+
+use glam::Vec3;
+use phong_math::NormalWeighting;
+use phong_mtl::{
+    MaterialRun, Normals, ObjError, ObjModel, ObjOptions, Strictness, load_obj, parse_obj,
+};
+
+fn path(name: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
+}
+
+fn load(name: &str) -> ObjModel {
+    load_obj(path(name), &ObjOptions::default()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn strict() -> ObjOptions {
+    ObjOptions {
+        strictness: Strictness::Strict,
+        ..ObjOptions::default()
+    }
+}
+
+fn error(name: &str) -> String {
+    match load_obj(path(name), &ObjOptions::default()) {
+        Ok(_) => panic!("{name} should fail"),
+        Err(e) => e.to_string(),
+    }
+}
+
+fn no_mtl(_: &str) -> std::io::Result<Vec<u8>> {
+    Err(std::io::ErrorKind::NotFound.into())
+}
+
+#[test]
+fn pippo_has_two_runs() {
+    let m = load("pippo.obj");
+    assert_eq!(m.positions.len(), 4, "4 v");
+    assert_eq!(m.triangles, [[0, 1, 2], [1, 3, 2]], "triangles");
+    let names: Vec<_> = m.materials.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(names, ["red", "blue"], "materials");
+    assert_eq!(
+        m.runs,
+        [
+            MaterialRun {
+                first: 0,
+                count: 1,
+                material: Some(0)
+            },
+            MaterialRun {
+                first: 1,
+                count: 1,
+                material: Some(1)
+            }
+        ],
+        "runs"
+    );
+    assert_eq!(m.materials[1].1.kd, Vec3::new(0.0, 0.0, 0.3), "blue Kd");
+    assert!(m.warnings.is_empty(), "{:?}", m.warnings);
+}
+
+#[test]
+fn polygons_are_fans_from_the_first_vertex() {
+    assert_eq!(
+        load("obj_quad.obj").triangles,
+        [[0, 1, 2], [0, 2, 3]],
+        "quad"
+    );
+    assert_eq!(
+        load("obj_pentagon.obj").triangles,
+        [[0, 1, 2], [0, 2, 3], [0, 3, 4]],
+        "pentagon"
+    );
+    // Concave at vertex 4 (index 3): the fan from vertex 1 still covers the
+    // outline here, because vertex 1 sees every other vertex.
+    let concave = load("obj_concave_pentagon.obj");
+    assert_eq!(
+        concave.triangles,
+        [[0, 1, 2], [0, 2, 3], [0, 3, 4]],
+        "concave: same fan"
+    );
+}
+
+#[test]
+fn negative_indices() {
+    assert_eq!(
+        load("obj_negative_indices.obj").triangles,
+        [[0, 1, 2]],
+        "relative"
+    );
+    let e = error("obj_negative_index_out_of_range.obj");
+    assert!(
+        e.contains("obj_negative_index_out_of_range.obj:4:3: f: relative vertex index -4"),
+        "{e}"
+    );
+}
+
+#[test]
+fn bad_indices_are_errors_with_line_and_column() {
+    let e = error("obj_index_zero.obj");
+    assert!(
+        e.contains("obj_index_zero.obj:4:3: f: vertex index 0"),
+        "{e}"
+    );
+    let e = error("obj_float_index.obj");
+    assert!(
+        e.contains("obj_float_index.obj:4:3: f: expected an integer vertex index, found \"1.0\""),
+        "{e}"
+    );
+    let e = error("obj_normal_index_too_big.obj");
+    assert!(
+        e.contains("obj_normal_index_too_big.obj:5:8: f: normal index 2 is out of range"),
+        "{e}"
+    );
+    let e = error("obj_normal_index_zero.obj");
+    assert_eq!(e.lines().count(), 3, "every corner: {e}");
+    let e = error("obj_normal_negative_out_of_range.obj");
+    assert!(e.contains(":5:3: f: relative normal index -5"), "{e}");
+}
+
+#[test]
+fn normal_indices_without_normals_are_dropped_in_lenient_mode() {
+    let m = load("smoothing-group-two-squares.obj");
+    assert!(
+        m.normal_indices.iter().flatten().all(Option::is_none),
+        "no normals"
+    );
+    assert_eq!(m.warnings.len(), 1, "one warning: {:?}", m.warnings);
+    assert!(
+        load_obj(path("smoothing-group-two-squares.obj"), &strict()).is_err(),
+        "strict"
+    );
+    assert_eq!(m.smoothing_groups, [1, 1, 1], "one `s 1` before both faces");
+}
+
+#[test]
+fn mixed_normals_keep_none() {
+    let m = load("obj_mixed_normals.obj");
+    assert_eq!(m.normals, [Vec3::Z], "one vn");
+    assert_eq!(
+        m.normal_indices,
+        [[Some(0); 3], [None; 3]],
+        "second face has none"
+    );
+}
+
+#[test]
+fn computed_normals() {
+    let opts = ObjOptions {
+        normals: Normals::Computed(NormalWeighting::Uniform),
+        ..ObjOptions::default()
+    };
+    let m = load_obj(path("obj_mixed_normals.obj"), &opts).expect("loads");
+    assert_eq!(m.normals, [Vec3::Z; 4], "flat square, counter-clockwise");
+    assert_eq!(
+        m.normal_indices[1],
+        [Some(1), Some(3), Some(2)],
+        "per position"
+    );
+}
+
+#[test]
+fn smoothing_groups() {
+    assert_eq!(
+        load("obj_smoothing_groups.obj").smoothing_groups,
+        [1, 0],
+        "s 1, s off"
+    );
+}
+
+#[test]
+fn usemtl_cases() {
+    let before = load("obj_usemtl_before_mtllib.obj");
+    assert_eq!(
+        before.runs[0].material,
+        Some(0),
+        "usemtl before mtllib resolves"
+    );
+    let tab = load("obj_usemtl_tab.obj");
+    assert_eq!(tab.runs[0].material, Some(0), "usemtl<TAB>red");
+    let unknown = load("obj_usemtl_unknown.obj");
+    assert_eq!(unknown.runs[0].material, None, "default material");
+    assert!(
+        unknown.warnings[0]
+            .to_string()
+            .contains("obj_usemtl_unknown.obj:5:8: usemtl: unknown material \"green\""),
+        "{:?}",
+        unknown.warnings
+    );
+}
+
+#[test]
+fn missing_mtl_is_a_warning_naming_it() {
+    let m = load("obj_missing_mtl.obj");
+    assert!(
+        m.warnings[0]
+            .message
+            .contains("\"does_not_exist.mtl\" not found"),
+        "{:?}",
+        m.warnings
+    );
+    assert_eq!(m.runs[0].material, None, "default material");
+}
+
+#[test]
+fn mtl_errors_fail_strict_and_warn_lenient() {
+    let m = load("obj_mtl_parse_error.obj");
+    assert!(
+        m.warnings
+            .iter()
+            .any(|w| w.to_string().starts_with("kd_malformed.mtl:2:8: Kd:")),
+        "{:?}",
+        m.warnings
+    );
+    assert_eq!(m.runs[0].material, Some(0), "material a, without its Kd");
+    match load_obj(path("obj_mtl_parse_error.obj"), &strict()) {
+        Err(ObjError::Mtl(e)) => assert!(e.to_string().contains("kd_malformed.mtl:2:8"), "{e}"),
+        other => panic!("expected an MTL error, got {other:?}"),
+    }
+}
+
+#[test]
+fn two_libraries_on_one_line() {
+    let m = load("obj_mtllib_two_files.obj");
+    assert_eq!(
+        m.materials.len(),
+        3,
+        "red, blue from pippo.mtl, a from kd_one.mtl"
+    );
+    assert_eq!(m.runs[0].material, Some(0), "red");
+}
+
+#[test]
+fn line_continuation_and_w() {
+    assert_eq!(
+        load("obj_line_continuation.obj").triangles,
+        [[0, 1, 2]],
+        "joined"
+    );
+    let w = load("obj_vertex_w.obj");
+    assert_eq!(
+        w.positions[3],
+        Vec3::new(1.0, 1.0, 0.0),
+        "w ignored, not divided"
+    );
+    assert_eq!(w.warnings.len(), 1, "{:?}", w.warnings);
+}
+
+#[test]
+fn empty_nan_and_garbage_files_are_errors() {
+    let opts = ObjOptions::default();
+    let e = parse_obj(b"", "empty.obj", &opts, no_mtl).expect_err("empty");
+    assert!(e.to_string().starts_with("empty.obj:1: no faces"), "{e}");
+    let e = parse_obj(
+        b"v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n",
+        "nan.obj",
+        &opts,
+        no_mtl,
+    )
+    .expect_err("NaN");
+    assert_eq!(
+        e.to_string(),
+        "nan.obj:3:3: v: expected a finite number, found \"nan\"",
+        "NaN"
+    );
+    let e = parse_obj(b"v 0 0\nf 1 1 1\n", "short.obj", &opts, no_mtl).expect_err("2 values");
+    assert!(
+        e.to_string()
+            .starts_with("short.obj:1:1: v: expected 3 numbers, found 2"),
+        "{e}"
+    );
+    let e = parse_obj(b"\xff\xfe\x00garbage\n", "bin.obj", &opts, no_mtl).expect_err("binary");
+    assert!(e.to_string().contains("bin.obj"), "{e}");
+}
+
+#[test]
+fn real_files() {
+    let r#box = load("box.obj");
+    assert_eq!(
+        (r#box.positions.len(), r#box.triangles.len()),
+        (8, 12),
+        "Blender cube"
+    );
+    assert_eq!(r#box.runs.len(), 2, "two materials");
+    assert!(
+        r#box.normal_indices.iter().flatten().all(Option::is_some),
+        "file normals"
+    );
+    let cornell = load("cornell_box.obj");
+    assert_eq!(
+        (cornell.triangles.len(), cornell.materials.len()),
+        (36, 5),
+        "cornell box"
+    );
+    let covered: u32 = cornell.runs.iter().map(|r| r.count).sum();
+    assert_eq!(covered, 36, "runs cover all triangles");
+}

@@ -76,7 +76,7 @@ mod metrics;
 mod output;
 mod plot;
 mod report;
-//TMP mod run;
+mod run;
 mod timing;
 
 pub use config::{Candidate, MeshSpec, StudyConfig, power_name, shading_name};
@@ -85,7 +85,7 @@ pub use metrics::{ErrorMetrics, compare};
 pub use output::{output_names, write_outputs};
 pub use plot::{error_vs_time_svg, error_vs_triangles_svg};
 pub use report::{ConvergenceFit, Measurement, StudyReport};
-//TMP pub use run::{run, study_scene};
+pub use run::{run, study_scene};
 pub use timing::TimingStats;
 
 use std::path::PathBuf;

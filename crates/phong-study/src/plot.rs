@@ -25,7 +25,7 @@ fn colour(shading: Shading) -> RGBColor {
 }
 
 /// The exact-power measurements of one exponent, for one technique.
-fn series<'a>(report: &'a StudyReport, shading: Shading, n: f32) -> Vec<&'a Measurement> {
+fn series(report: &StudyReport, shading: Shading, n: f32) -> Vec<&Measurement> {
     report
         .measurements
         .iter()
@@ -36,6 +36,17 @@ fn series<'a>(report: &'a StudyReport, shading: Shading, n: f32) -> Vec<&'a Meas
                 && m.error.rmse > 0.0
         })
         .collect()
+}
+
+/// A tick label with two significant digits at most: `0.25`, `1.5`, `12`, `300`.
+fn short_number(v: f64) -> String {
+    if v >= 10.0 {
+        format!("{v:.0}")
+    } else if v >= 1.0 {
+        format!("{v:.1}")
+    } else {
+        format!("{v:.2}")
+    }
 }
 
 /// A log-scale range around positive values, widened by a factor on each side.
@@ -86,6 +97,7 @@ fn draw_error_vs_time<DB: DrawingBackend>(
     n: f32,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     root.fill(&WHITE)?;
+    let (upper, lower) = root.split_vertically(PLOT_SIZE.1 - 28);
     let all: Vec<&Measurement> = report
         .config
         .shadings
@@ -94,7 +106,7 @@ fn draw_error_vs_time<DB: DrawingBackend>(
         .collect();
     let xr = log_range(all.iter().map(|m| ms(m.time.median)));
     let yr = log_range(all.iter().map(|m| m.error.rmse));
-    let mut chart = ChartBuilder::on(root)
+    let mut chart = ChartBuilder::on(&upper)
         .caption(
             format!(
                 "RMSE against time per frame, n = {n} ({}×{}, {} thread)",
@@ -115,8 +127,11 @@ fn draw_error_vs_time<DB: DrawingBackend>(
         .configure_mesh()
         .x_desc("median time per frame (ms)")
         .y_desc("RMSE (linear intensity)")
+        .x_labels(10)
+        .x_label_formatter(&|v| short_number(*v))
         .y_label_formatter(&|v| format!("{v:.0e}"))
-        .light_line_style(RGBColor(235, 235, 235))
+        .max_light_lines(1)
+        .light_line_style(RGBColor(240, 240, 240))
         .draw()?;
     for &shading in &report.config.shadings {
         let pts = series(report, shading, n);
@@ -156,9 +171,10 @@ fn draw_error_vs_time<DB: DrawingBackend>(
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK.mix(0.4))
         .draw()?;
-    root.draw(&Text::new(
-        "● icosphere   ▲ UV sphere   lines: each technique's Pareto front",
-        (90, PLOT_SIZE.1 as i32 - 16),
+    lower.draw(&Text::new(
+        "markers: ● icosphere, ▲ UV sphere; thin lines: each technique's Pareto front; \
+         thick grey line: the Pareto front over all techniques",
+        (90, 4),
         ("sans-serif", 13),
     ))?;
     Ok(())
@@ -213,7 +229,8 @@ fn draw_error_vs_triangles<DB: DrawingBackend>(
         .y_desc("RMSE (linear intensity)")
         .x_label_formatter(&|v| format!("{v:.0}"))
         .y_label_formatter(&|v| format!("{v:.0e}"))
-        .light_line_style(RGBColor(235, 235, 235))
+        .max_light_lines(1)
+        .light_line_style(RGBColor(240, 240, 240))
         .draw()?;
     // Guide lines: error ∝ h ∝ T^(-1/2) and error ∝ h² ∝ T^(-1), through the
     // top-left corner region so that they do not cover the data.
@@ -248,7 +265,9 @@ fn draw_error_vs_triangles<DB: DrawingBackend>(
                 .fit(shading, family, n)
                 .map_or_else(|| "–".to_owned(), |f| format!("{:.2}", f.order));
             let label = format!("{} {family}: order {order}", shading_name(shading));
-            let style = c.stroke_width(2);
+            // Phong-SLERP often coincides with Phong: draw it thinner, on top.
+            let width = if shading == Shading::PhongSlerp { 1 } else { 3 };
+            let style = c.stroke_width(width);
             if family == "ico" {
                 chart
                     .draw_series(LineSeries::new(pts.clone(), style))?

@@ -89,7 +89,10 @@ fn build_mesh(spec: MeshSpec) -> Mesh {
 /// [`StudyError::InvalidConfig`] if [`StudyConfig::validate`] fails or the
 /// thread pool cannot be built, [`StudyError::Render`] if a render fails, and
 /// [`StudyError::Reference`] if the reference cannot be ray-cast.
-pub fn run(config: &StudyConfig, progress: &mut dyn FnMut(&str)) -> Result<StudyReport, StudyError> {
+pub fn run(
+    config: &StudyConfig,
+    progress: &mut dyn FnMut(&str),
+) -> Result<StudyReport, StudyError> {
     config.validate()?;
     let start = Instant::now();
     let candidates = config.candidates();
@@ -175,19 +178,19 @@ pub fn run(config: &StudyConfig, progress: &mut dyn FnMut(&str)) -> Result<Study
             for i in first..last {
                 let c = &candidates[i];
                 let scene = scene_for(&mut scenes, c);
-                let frame = render(scene, &options_for(c)).map_err(|source| {
-                    StudyError::Render {
+                let frame =
+                    render(scene, &options_for(c)).map_err(|source| StudyError::Render {
                         candidate: describe(c),
                         source,
-                    }
-                })?;
+                    })?;
                 let reference = &references
                     .iter()
                     .find(|(n, _)| *n == c.shininess)
                     .ok_or(StudyError::Reference)?
                     .1;
                 // Covered pixels are never black (see `study_scene`).
-                let covered: Vec<bool> = frame.color.iter().map(|p| *p != scene.background).collect();
+                let covered: Vec<bool> =
+                    frame.color.iter().map(|p| *p != scene.background).collect();
                 errors[i] = compare(&reference.color, &reference.covered, &frame.color, &covered)?;
                 triangles[i] = frame.stats.triangles;
             }
@@ -203,12 +206,11 @@ pub fn run(config: &StudyConfig, progress: &mut dyn FnMut(&str)) -> Result<Study
             rr.round(|i| {
                 let c = &candidates[i];
                 let scene = scene_for(&mut scenes, c);
-                let frame = render(scene, &options_for(c)).map_err(|source| {
-                    StudyError::Render {
+                let frame =
+                    render(scene, &options_for(c)).map_err(|source| StudyError::Render {
                         candidate: describe(c),
                         source,
-                    }
-                })?;
+                    })?;
                 std::hint::black_box(&frame);
                 Ok::<(), StudyError>(())
             })

@@ -73,8 +73,13 @@ pub struct FrameArgs {
     /// reflection].
     #[arg(long, value_enum)]
     pub specular: Option<SpecularName>,
-    /// Image size WIDTHxHEIGHT [default: the scene's resolution, else 640x480].
-    #[arg(long, value_parser = parse_size, value_name = "WxH")]
+    /// Image size `WxH` [default: the scene's resolution, else 640x480].
+    #[arg(
+        long,
+        value_parser = parse_size,
+        value_name = "WxH",
+        help = "Image size WIDTHxHEIGHT [default: the scene's resolution, else 640x480]"
+    )]
     pub size: Option<FrameSize>,
     /// Use this built-in material for every object (e.g. jade, "polished bronze").
     #[arg(long, value_name = "NAME")]
@@ -111,8 +116,12 @@ pub struct RenderArgs {
     /// Print triangles, pixels shaded and the time of each stage.
     #[arg(long)]
     pub stats: bool,
-    /// Write {"triangles", "pixels_shaded", "times_ms": {"load", "setup", "raster", "encode"}}.
-    #[arg(long, value_name = "FILE")]
+    /// Write `{"triangles", "pixels_shaded", "times_ms": {"load", "setup", "raster", "encode"}}`.
+    #[arg(
+        long,
+        value_name = "FILE",
+        help = "Write {\"triangles\", \"pixels_shaded\", \"times_ms\": {\"load\", \"setup\", \"raster\", \"encode\"}} as JSON"
+    )]
     pub stats_json: Option<PathBuf>,
     /// Run every stage N times after one warm-up run and report the medians.
     #[arg(long, default_value_t = 1, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=10_000))]
@@ -183,8 +192,15 @@ fn parse_size(s: &str) -> Result<FrameSize, String> {
 }
 
 fn parse_exponent(s: &str) -> Result<f32, String> {
-    let n: f32 = s.trim().parse().map_err(|_| format!("expected a number, got {s:?}"))?;
-    if n.is_finite() && n >= 0.0 { Ok(n) } else { Err(format!("exponents must be finite and ≥ 0, got {s}")) }
+    let n: f32 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("expected a number, got {s:?}"))?;
+    if n.is_finite() && n >= 0.0 {
+        Ok(n)
+    } else {
+        Err(format!("exponents must be finite and ≥ 0, got {s}"))
+    }
 }
 
 #[cfg(test)]
@@ -201,19 +217,40 @@ mod tests {
     fn every_command_has_an_example() {
         let cmd = Cli::command();
         for sub in cmd.get_subcommands() {
-            let help = sub.get_after_help().map(|h| h.to_string()).unwrap_or_default();
-            assert!(help.contains("Examples:\n  phong "), "{} has no example", sub.get_name());
+            let help = sub
+                .get_after_help()
+                .map(|h| h.to_string())
+                .unwrap_or_default();
+            assert!(
+                help.contains("Examples:\n  phong "),
+                "{} has no example",
+                sub.get_name()
+            );
         }
     }
 
     #[test]
     fn parses_render_options() {
         let cli = Cli::try_parse_from([
-            "phong", "render", "s.json", "-o", "x.png", "--shading", "phong-slerp", "--specular", "half-vector",
-            "--size", "320x200", "--repeat", "7", "--stats",
+            "phong",
+            "render",
+            "s.json",
+            "-o",
+            "x.png",
+            "--shading",
+            "phong-slerp",
+            "--specular",
+            "half-vector",
+            "--size",
+            "320x200",
+            "--repeat",
+            "7",
+            "--stats",
         ])
         .expect("valid command line");
-        let Command::Render(r) = cli.command else { panic!("render expected") };
+        let Command::Render(r) = cli.command else {
+            panic!("render expected")
+        };
         assert_eq!(r.frame.shading, Some(ShadingName::PhongSlerp), "shading");
         assert_eq!(r.frame.specular, Some(SpecularName::HalfVector), "specular");
         assert_eq!(r.frame.size, FrameSize::new(320, 200).ok(), "size");

@@ -9,7 +9,9 @@ use glam::DVec3;
 use phong_lighting::{Material, SpecularModel, builtin_materials};
 use phong_raster::{Frame, RenderOptions, Shading};
 
-use crate::cli::{Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, RenderArgs, ShininessArgs};
+use crate::cli::{
+    Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, RenderArgs, ShininessArgs,
+};
 use crate::label::{Canvas, Panel, compose};
 use crate::output::{check_writable, write_atomic};
 use crate::progress::{Progress, interactive};
@@ -60,7 +62,9 @@ impl Input {
     fn from_arg(arg: Option<&Path>, builtin: &'static str) -> Input {
         match arg {
             None => Input::Builtin(builtin),
-            Some(p) if p.extension().is_some_and(|e| e.eq_ignore_ascii_case("obj")) => Input::Model(p.to_path_buf()),
+            Some(p) if p.extension().is_some_and(|e| e.eq_ignore_ascii_case("obj")) => {
+                Input::Model(p.to_path_buf())
+            }
             Some(p) => Input::Scene(p.to_path_buf()),
         }
     }
@@ -95,7 +99,10 @@ fn model_scene(path: &Path, size: FrameSize) -> SceneFile {
         specular: SpecularName::Reflection,
         objects: vec![ObjectSpec {
             key: "objects[0]".into(),
-            mesh: MeshSpec::Obj { written: abs.display().to_string(), path: abs },
+            mesh: MeshSpec::Obj {
+                written: abs.display().to_string(),
+                path: abs,
+            },
             material: None,
             transform: TransformSpec::default(),
             normals: NormalsName::Computed,
@@ -114,7 +121,11 @@ fn model_scene(path: &Path, size: FrameSize) -> SceneFile {
 /// ```
 fn frame_model(file: &mut SceneFile, world: &mut World) {
     let (centre, radius) = world.bounding_sphere().unwrap_or((DVec3::ZERO, 1.0));
-    let radius = if radius > 0.0 && radius.is_finite() { radius } else { 1.0 };
+    let radius = if radius > 0.0 && radius.is_finite() {
+        radius
+    } else {
+        1.0
+    };
     let fovy = 40.0_f64;
     let half = (fovy / 2.0).to_radians();
     let aspect = f64::from(file.resolution.width) / f64::from(file.resolution.height);
@@ -134,7 +145,10 @@ fn frame_model(file: &mut SceneFile, world: &mut World) {
             position: centre + 4.0 * radius * DVec3::new(1.0, 1.2, 1.4).normalize(),
             intensity: DVec3::splat(0.8),
         },
-        LightSpec::Directional { to_light: DVec3::new(-1.0, 0.3, 0.6), intensity: DVec3::splat(0.25) },
+        LightSpec::Directional {
+            to_light: DVec3::new(-1.0, 0.3, 0.6),
+            intensity: DVec3::splat(0.25),
+        },
     ];
     world.scene.camera = crate::world::camera(&file.camera);
     world.scene.lights = file.lights.iter().map(crate::world::light).collect();
@@ -149,14 +163,30 @@ fn load(input: &Input, frame: &FrameArgs, model_size: FrameSize) -> Result<Loade
             cache.embed(base.join("bunny.obj"), DEFAULT_BUNNY);
             let file = SceneFile::parse(text, BUILTIN_LABEL, &base)?;
             let world = build_world(&file, material, &mut cache)?;
-            let warnings = file.notes().into_iter().chain(world.warnings.iter().cloned()).collect();
-            Ok(Loaded { file, world, warnings })
+            let warnings = file
+                .notes()
+                .into_iter()
+                .chain(world.warnings.iter().cloned())
+                .collect();
+            Ok(Loaded {
+                file,
+                world,
+                warnings,
+            })
         }
         Input::Scene(path) => {
             let file = SceneFile::load(path)?;
             let world = build_world(&file, material, &mut cache)?;
-            let warnings = file.notes().into_iter().chain(world.warnings.iter().cloned()).collect();
-            Ok(Loaded { file, world, warnings })
+            let warnings = file
+                .notes()
+                .into_iter()
+                .chain(world.warnings.iter().cloned())
+                .collect();
+            Ok(Loaded {
+                file,
+                world,
+                warnings,
+            })
         }
         Input::Model(path) => {
             let mut file = model_scene(path, model_size);
@@ -165,11 +195,18 @@ fn load(input: &Input, frame: &FrameArgs, model_size: FrameSize) -> Result<Loade
                 anyhow!("{}", e.message)
             })?;
             if world.triangles() == 0 {
-                bail!("{}: the model has no faces; nothing to render", path.display());
+                bail!(
+                    "{}: the model has no faces; nothing to render",
+                    path.display()
+                );
             }
             frame_model(&mut file, &mut world);
             let warnings = world.warnings.clone();
-            Ok(Loaded { file, world, warnings })
+            Ok(Loaded {
+                file,
+                world,
+                warnings,
+            })
         }
     }
 }
@@ -192,9 +229,17 @@ fn specular(s: SpecularName) -> SpecularModel {
 
 /// Render options for a frame of `size`, refused before anything is allocated if the
 /// frame would not fit in memory.
-fn options(size: FrameSize, shading_name: ShadingName, specular_name: SpecularName, f: &FrameArgs) -> Result<RenderOptions> {
+fn options(
+    size: FrameSize,
+    shading_name: ShadingName,
+    specular_name: SpecularName,
+    f: &FrameArgs,
+) -> Result<RenderOptions> {
     let ss = f.supersample;
-    let internal = (u64::from(size.width) * u64::from(ss), u64::from(size.height) * u64::from(ss));
+    let internal = (
+        u64::from(size.width) * u64::from(ss),
+        u64::from(size.height) * u64::from(ss),
+    );
     if internal.0.max(internal.1) > u64::from(phong_raster::MAX_DIMENSION)
         || internal.0 * internal.1 > phong_raster::MAX_PIXELS
     {
@@ -204,7 +249,8 @@ fn options(size: FrameSize, shading_name: ShadingName, specular_name: SpecularNa
             phong_raster::MAX_PIXELS
         );
     }
-    size.check_memory(ss, memory_budget()).with_context(|| format!("size {size}"))?;
+    size.check_memory(ss, memory_budget())
+        .with_context(|| format!("size {size}"))?;
     Ok(RenderOptions {
         width: size.width,
         height: size.height,
@@ -223,13 +269,20 @@ fn render_frame(world: &World, opts: &RenderOptions, what: &str) -> Result<Frame
 
 /// 8-bit bytes of a frame: linear `round(255·I)` or sRGB.
 fn frame_rgba(frame: &Frame, srgb: bool) -> Vec<u8> {
-    if srgb { frame.to_srgb8() } else { frame.to_rgba8() }
+    if srgb {
+        frame.to_srgb8()
+    } else {
+        frame.to_rgba8()
+    }
 }
 
 /// PNG bytes (RGB, 8 bits) of an RGBA8 buffer.
 fn encode_png(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>> {
     use image::ImageEncoder;
-    let rgb: Vec<u8> = rgba.chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect();
+    let rgb: Vec<u8> = rgba
+        .chunks_exact(4)
+        .flat_map(|p| [p[0], p[1], p[2]])
+        .collect();
     let mut out = Vec::new();
     image::codecs::png::PngEncoder::new(&mut out)
         .write_image(&rgb, width, height, image::ExtendedColorType::Rgb8)
@@ -274,10 +327,17 @@ fn render(a: &RenderArgs) -> Result<()> {
         check_writable(p)?;
     }
     let input = Input::from_arg(a.input.as_deref(), DEFAULT_SCENE);
-    let model_size = a.frame.size.unwrap_or(FrameSize { width: 640, height: 480 });
+    let model_size = a.frame.size.unwrap_or(FrameSize {
+        width: 640,
+        height: 480,
+    });
     let show = interactive(a.frame.quiet);
     let runs = if a.repeat > 1 { a.repeat + 1 } else { 1 };
-    let bar = if runs > 1 { Progress::bar(u64::from(runs), "rendering", show) } else { Progress::spinner("rendering", show) };
+    let bar = if runs > 1 {
+        Progress::bar(u64::from(runs), "rendering", show)
+    } else {
+        Progress::spinner("rendering", show)
+    };
     let mut times = Vec::new();
     let mut last = None;
     for run in 0..runs {
@@ -296,7 +356,12 @@ fn render(a: &RenderArgs) -> Result<()> {
         let png = encode_png(frame.width, frame.height, &frame_rgba(&frame, a.frame.srgb))?;
         let encode = t1.elapsed();
         if run > 0 || runs == 1 {
-            times.push(StageTimes { load: load_time, setup: frame.stats.setup, raster: frame.stats.raster, encode });
+            times.push(StageTimes {
+                load: load_time,
+                setup: frame.stats.setup,
+                raster: frame.stats.raster,
+                encode,
+            });
         }
         bar.inc();
         last = Some((loaded, frame, png, opts));
@@ -305,7 +370,11 @@ fn render(a: &RenderArgs) -> Result<()> {
     let (loaded, frame, png, opts) = last.ok_or_else(|| anyhow!("nothing rendered"))?;
     warn_all(&loaded.warnings);
     write_atomic(&a.output, &png)?;
-    let report = StatsReport::from_runs(frame.stats.triangles as u64, frame.stats.pixels_shaded as u64, &times);
+    let report = StatsReport::from_runs(
+        frame.stats.triangles as u64,
+        frame.stats.pixels_shaded as u64,
+        &times,
+    );
     if let Some(p) = &a.save_scene {
         save_scene(&loaded.file, &input, p)?;
     }
@@ -335,7 +404,9 @@ fn save_scene(file: &SceneFile, input: &Input, path: &Path) -> Result<()> {
     let text = crate::scene_json::to_json(file);
     if let Input::Builtin(_) = input {
         // The built-in scene names `bunny.obj` next to itself.
-        let bunny = path.parent().map_or_else(|| PathBuf::from("bunny.obj"), |d| d.join("bunny.obj"));
+        let bunny = path
+            .parent()
+            .map_or_else(|| PathBuf::from("bunny.obj"), |d| d.join("bunny.obj"));
         if !bunny.exists() {
             write_atomic(&bunny, DEFAULT_BUNNY.as_bytes())?;
         }
@@ -346,7 +417,13 @@ fn save_scene(file: &SceneFile, input: &Input, path: &Path) -> Result<()> {
 
 /// Renders one panel `repeat` times after a warm-up; returns the image and the median
 /// frame time (setup + raster).
-fn panel(world: &World, opts: &RenderOptions, repeat: u32, srgb: bool, what: &str) -> Result<(Canvas, Duration)> {
+fn panel(
+    world: &World,
+    opts: &RenderOptions,
+    repeat: u32,
+    srgb: bool,
+    what: &str,
+) -> Result<(Canvas, Duration)> {
     let mut samples = Vec::new();
     let mut frame = render_frame(world, opts, what)?;
     for _ in 0..repeat {
@@ -354,32 +431,51 @@ fn panel(world: &World, opts: &RenderOptions, repeat: u32, srgb: bool, what: &st
         samples.push(frame.stats.setup + frame.stats.raster);
     }
     let rgba = frame_rgba(&frame, srgb);
-    let canvas = Canvas::from_rgba8(frame.width, frame.height, &rgba).ok_or_else(|| anyhow!("{what}: frame size"))?;
+    let canvas = Canvas::from_rgba8(frame.width, frame.height, &rgba)
+        .ok_or_else(|| anyhow!("{what}: frame size"))?;
     Ok((canvas, crate::stats::median(&samples)))
 }
 
 fn write_figure(canvas: &Canvas, output: &Path, quiet: bool) -> Result<()> {
     let png = encode_png(canvas.width, canvas.height, &canvas.to_rgba8())?;
     write_atomic(output, &png)?;
-    say(quiet, &format!("wrote {} ({}x{})", output.display(), canvas.width, canvas.height));
+    say(
+        quiet,
+        &format!(
+            "wrote {} ({}x{})",
+            output.display(),
+            canvas.width,
+            canvas.height
+        ),
+    );
     Ok(())
 }
 
 /// `phong compare`.
 fn compare(a: &CompareArgs) -> Result<()> {
     if a.frame.shading.is_some() {
-        bail!("--shading does not apply to `phong compare`: it shows flat, Gouraud and Phong shading side by side");
+        bail!(
+            "--shading does not apply to `phong compare`: it shows flat, Gouraud and Phong shading side by side"
+        );
     }
     check_writable(&a.output)?;
     let input = Input::from_arg(a.input.as_deref(), COMPARE_SCENE);
-    let default_panel = FrameSize { width: 320, height: 320 };
+    let default_panel = FrameSize {
+        width: 320,
+        height: 320,
+    };
     let loaded = load(&input, &a.frame, a.frame.size.unwrap_or(default_panel))?;
     warn_all(&loaded.warnings);
     let size = a.frame.size.unwrap_or_else(|| {
         // Keep the scene's aspect at a panel height of 320 pixels.
         let r = loaded.file.resolution;
-        let w = (320.0 * f64::from(r.width) / f64::from(r.height)).round().clamp(1.0, 16_384.0) as u32;
-        FrameSize { width: w, height: 320 }
+        let w = (320.0 * f64::from(r.width) / f64::from(r.height))
+            .round()
+            .clamp(1.0, 16_384.0) as u32;
+        FrameSize {
+            width: w,
+            height: 320,
+        }
     });
     let spec = a.frame.specular.unwrap_or(loaded.file.specular);
     let mut modes = vec![
@@ -394,14 +490,26 @@ fn compare(a: &CompareArgs) -> Result<()> {
     let mut panels = Vec::new();
     for (mode, title, how) in &modes {
         let opts = options(size, *mode, spec, &a.frame)?;
-        let (image, t) = panel(&loaded.world, &opts, a.repeat, a.frame.srgb, &loaded.file.file)?;
-        panels.push(Panel { image, title: (*title).to_owned(), detail: format!("{how}, {:.2} ms", ms(t)) });
+        let (image, t) = panel(
+            &loaded.world,
+            &opts,
+            a.repeat,
+            a.frame.srgb,
+            &loaded.file.file,
+        )?;
+        panels.push(Panel {
+            image,
+            title: (*title).to_owned(),
+            detail: format!("{how}, {:.2} ms", ms(t)),
+        });
         bar.inc();
     }
     bar.finish();
     let what = match &input {
         Input::Builtin(_) => "icosphere level 1".to_owned(),
-        Input::Model(p) | Input::Scene(p) => p.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned()),
+        Input::Model(p) | Input::Scene(p) => p
+            .file_name()
+            .map_or_else(String::new, |n| n.to_string_lossy().into_owned()),
     };
     let heading = format!(
         "{what}: {} triangles, {}x{}, {} specular",
@@ -419,7 +527,10 @@ fn sphere_world(material: Material, lights: Vec<LightSpec>, ambient: f64) -> Wor
     let file = SceneFile {
         file: "<sphere>".into(),
         base_dir: PathBuf::from("."),
-        resolution: FrameSize { width: 160, height: 160 },
+        resolution: FrameSize {
+            width: 160,
+            height: 160,
+        },
         background: DVec3::ZERO,
         camera: CameraSpec {
             eye: DVec3::new(0.0, 0.0, 3.2),
@@ -460,7 +571,10 @@ fn materials(a: &MaterialsArgs) -> Result<()> {
         bail!("--material does not apply to `phong materials`: it shows every built-in material");
     }
     check_writable(&a.output)?;
-    let size = a.frame.size.unwrap_or(FrameSize { width: 160, height: 160 });
+    let size = a.frame.size.unwrap_or(FrameSize {
+        width: 160,
+        height: 160,
+    });
     let opts = options(
         size,
         a.frame.shading.unwrap_or(ShadingName::Phong),
@@ -469,19 +583,33 @@ fn materials(a: &MaterialsArgs) -> Result<()> {
     )?;
     // The lighting of the table's source, teapots.c: global ambient 0.2 and one white
     // directional light from (0, 3, 3).
-    let lights = vec![LightSpec::Directional { to_light: DVec3::new(0.0, 3.0, 3.0), intensity: DVec3::ONE }];
+    let lights = vec![LightSpec::Directional {
+        to_light: DVec3::new(0.0, 3.0, 3.0),
+        intensity: DVec3::ONE,
+    }];
     let table = builtin_materials();
     let bar = Progress::bar(table.len() as u64, "materials", interactive(a.frame.quiet));
     let mut panels = Vec::new();
     for b in table {
         let world = sphere_world(b.material, lights.clone(), 0.2);
         let (image, _) = panel(&world, &opts, 0, a.frame.srgb, b.name)?;
-        panels.push(Panel { image, title: b.name.to_owned(), detail: format!("n = {}", b.material.shininess) });
+        panels.push(Panel {
+            image,
+            title: b.name.to_owned(),
+            detail: format!("n = {}", b.material.shininess),
+        });
         bar.inc();
     }
     bar.finish();
-    let heading = format!("Built-in materials (OpenGL table), {} shading", opts_shading_name(&a.frame));
-    write_figure(&compose(&panels, a.columns as usize, Some(&heading)), &a.output, a.frame.quiet)
+    let heading = format!(
+        "Built-in materials (OpenGL table), {} shading",
+        opts_shading_name(&a.frame)
+    );
+    write_figure(
+        &compose(&panels, a.columns as usize, Some(&heading)),
+        &a.output,
+        a.frame.quiet,
+    )
 }
 
 fn opts_shading_name(f: &FrameArgs) -> &'static str {
@@ -501,7 +629,10 @@ const SHININESS_MATERIAL: Material = Material {
 /// `phong shininess`.
 fn shininess(a: &ShininessArgs) -> Result<()> {
     check_writable(&a.output)?;
-    let size = a.frame.size.unwrap_or(FrameSize { width: 240, height: 240 });
+    let size = a.frame.size.unwrap_or(FrameSize {
+        width: 240,
+        height: 240,
+    });
     let opts = options(
         size,
         a.frame.shading.unwrap_or(ShadingName::Phong),
@@ -512,20 +643,41 @@ fn shininess(a: &ShininessArgs) -> Result<()> {
         Some(name) => crate::world::builtin(name).map_err(|m| anyhow!("--material: {m}"))?,
         None => SHININESS_MATERIAL,
     };
-    let lights =
-        vec![LightSpec::Point { position: DVec3::new(-2.0, 2.5, 3.0), intensity: DVec3::splat(0.9) }];
-    let bar = Progress::bar(a.exponents.len() as u64, "exponents", interactive(a.frame.quiet));
+    let lights = vec![LightSpec::Point {
+        position: DVec3::new(-2.0, 2.5, 3.0),
+        intensity: DVec3::splat(0.9),
+    }];
+    let bar = Progress::bar(
+        a.exponents.len() as u64,
+        "exponents",
+        interactive(a.frame.quiet),
+    );
     let mut panels = Vec::new();
     for &n in &a.exponents {
-        let world = sphere_world(Material { shininess: n, ..base }, lights.clone(), 0.2);
+        let world = sphere_world(
+            Material {
+                shininess: n,
+                ..base
+            },
+            lights.clone(),
+            0.2,
+        );
         let (image, _) = panel(&world, &opts, 0, a.frame.srgb, "shininess")?;
-        panels.push(Panel { image, title: format!("n = {n}"), detail: String::new() });
+        panels.push(Panel {
+            image,
+            title: format!("n = {n}"),
+            detail: String::new(),
+        });
         bar.inc();
     }
     bar.finish();
     let heading = "Phong exponent n: the larger n, the smaller the highlight";
     let columns = a.exponents.len().min(6);
-    write_figure(&compose(&panels, columns, Some(heading)), &a.output, a.frame.quiet)
+    write_figure(
+        &compose(&panels, columns, Some(heading)),
+        &a.output,
+        a.frame.quiet,
+    )
 }
 
 fn fmt_v(v: glam::Vec3) -> String {
@@ -546,7 +698,14 @@ fn info(a: &InfoArgs) -> Result<()> {
         srgb: false,
         quiet: true,
     };
-    let loaded = load(&input, &frame, FrameSize { width: 640, height: 480 })?;
+    let loaded = load(
+        &input,
+        &frame,
+        FrameSize {
+            width: 640,
+            height: 480,
+        },
+    )?;
     let f = &loaded.file;
     let mut s = String::new();
     let kind = match &input {
@@ -577,10 +736,20 @@ fn info(a: &InfoArgs) -> Result<()> {
     s += &format!("  {} light(s)\n", f.lights.len());
     for (i, l) in f.lights.iter().enumerate() {
         s += &match l {
-            LightSpec::Point { position, intensity } => {
-                format!("    lights[{i}] point at {} intensity {}\n", fmt_v(position.as_vec3()), fmt_v(intensity.as_vec3()))
+            LightSpec::Point {
+                position,
+                intensity,
+            } => {
+                format!(
+                    "    lights[{i}] point at {} intensity {}\n",
+                    fmt_v(position.as_vec3()),
+                    fmt_v(intensity.as_vec3())
+                )
             }
-            LightSpec::Directional { to_light, intensity } => format!(
+            LightSpec::Directional {
+                to_light,
+                intensity,
+            } => format!(
                 "    lights[{i}] directional towards {} intensity {}\n",
                 fmt_v(to_light.as_vec3()),
                 fmt_v(intensity.as_vec3())
@@ -609,9 +778,16 @@ fn info(a: &InfoArgs) -> Result<()> {
             );
         }
     }
-    s += &format!("  total: {verts} vertices, {} triangles\n", loaded.world.triangles());
+    s += &format!(
+        "  total: {verts} vertices, {} triangles\n",
+        loaded.world.triangles()
+    );
     if let Some((centre, r)) = loaded.world.bounding_sphere() {
-        s += &format!("  bounding sphere: centre {} radius {}\n", fmt_v(centre.as_vec3()), r as f32);
+        s += &format!(
+            "  bounding sphere: centre {} radius {}\n",
+            fmt_v(centre.as_vec3()),
+            r as f32
+        );
     }
     if loaded.warnings.is_empty() {
         s += "  no warnings\n";

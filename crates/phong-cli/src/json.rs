@@ -59,7 +59,7 @@ pub(crate) fn quoted(s: &str) -> String {
     let short: String = s.chars().take(MAX_CHARS).collect();
     let mut out = serde_json::to_string(&short).unwrap_or_else(|_| format!("\"{short}\""));
     if s.chars().count() > MAX_CHARS {
-        out.insert_str(out.len() - 1, "…");
+        out.insert(out.len() - 1, '…');
     }
     out
 }
@@ -169,10 +169,17 @@ mod tests {
 
     #[test]
     fn descriptions_name_type_and_value() {
-        assert_eq!(Json::Str("0.5".into()).describe(), "the string \"0.5\"", "string");
+        assert_eq!(
+            Json::Str("0.5".into()).describe(),
+            "the string \"0.5\"",
+            "string"
+        );
         assert_eq!(Json::Int(3).describe(), "the number 3", "int");
         assert_eq!(Json::Null.describe(), "null", "null");
         let long = "x".repeat(100);
-        assert!(Json::Str(long).describe().ends_with("…\""), "long strings are cut");
+        assert!(
+            Json::Str(long).describe().ends_with("…\""),
+            "long strings are cut"
+        );
     }
 }

@@ -75,7 +75,11 @@ pub fn fit_text(text: &str, size: TextSize, max_width: u32) -> String {
 impl Canvas {
     /// A canvas filled with `fill`.
     pub fn new(width: u32, height: u32, fill: [u8; 4]) -> Canvas {
-        Canvas { width, height, pixels: vec![fill; width as usize * height as usize] }
+        Canvas {
+            width,
+            height,
+            pixels: vec![fill; width as usize * height as usize],
+        }
     }
 
     /// Wraps RGBA8 bytes (`width · height · 4` of them, as `Frame::to_rgba8` gives);
@@ -84,8 +88,15 @@ impl Canvas {
         if bytes.len() as u64 != u64::from(width) * u64::from(height) * 4 {
             return None;
         }
-        let pixels = bytes.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect();
-        Some(Canvas { width, height, pixels })
+        let pixels = bytes
+            .chunks_exact(4)
+            .map(|c| [c[0], c[1], c[2], c[3]])
+            .collect();
+        Some(Canvas {
+            width,
+            height,
+            pixels,
+        })
     }
 
     /// The pixels as RGBA8 bytes.
@@ -110,7 +121,8 @@ impl Canvas {
                 if dx >= self.width {
                     break;
                 }
-                self.pixels[(dy * self.width + dx) as usize] = src.pixels[(sy * src.width + sx) as usize];
+                self.pixels[(dy * self.width + dx) as usize] =
+                    src.pixels[(sy * src.width + sx) as usize];
             }
         }
     }
@@ -201,12 +213,22 @@ pub fn compose(panels: &[Panel], columns: usize, heading: Option<&str>) -> Canva
         let (col, row) = ((i % columns) as u32, (i / columns) as u32);
         let x = GAP + col * (cell_w + GAP);
         let y = GAP + head_h + row * (cell_h + label_h + GAP);
-        canvas.blit(&p.image, x + (cell_w - p.image.width) / 2, y + (cell_h - p.image.height) / 2);
+        canvas.blit(
+            &p.image,
+            x + (cell_w - p.image.width) / 2,
+            y + (cell_h - p.image.height) / 2,
+        );
         let ty = y + cell_h + 4;
         let title = fit_text(&p.title, TextSize::Title, cell_w);
         canvas.draw_text(x, ty, &title, TextSize::Title, TITLE_COLOR);
         let detail = fit_text(&p.detail, TextSize::Small, cell_w);
-        canvas.draw_text(x, ty + TextSize::Title.height(), &detail, TextSize::Small, DETAIL_COLOR);
+        canvas.draw_text(
+            x,
+            ty + TextSize::Title.height(),
+            &detail,
+            TextSize::Small,
+            DETAIL_COLOR,
+        );
     }
     canvas
 }
@@ -220,7 +242,11 @@ mod tests {
         for bg in [0u8, 7, 128, 255] {
             for fg in [0u8, 99, 255] {
                 assert_eq!(blend(bg, fg, 0), bg, "no coverage keeps the background");
-                assert_eq!(blend(bg, fg, 255), fg, "full coverage gives the text colour");
+                assert_eq!(
+                    blend(bg, fg, 255),
+                    fg,
+                    "full coverage gives the text colour"
+                );
             }
         }
         assert_eq!(blend(0, 255, 128), 128, "half coverage is half way");
@@ -237,7 +263,10 @@ mod tests {
                 let p = c.get(x, y).expect("inside");
                 if p[0] > 0 {
                     lit += 1;
-                    assert!((10..10 + w).contains(&x) && (5..25).contains(&y), "pixel ({x},{y}) outside");
+                    assert!(
+                        (10..10 + w).contains(&x) && (5..25).contains(&y),
+                        "pixel ({x},{y}) outside"
+                    );
                 }
             }
         }
@@ -247,7 +276,13 @@ mod tests {
     #[test]
     fn text_is_clipped_not_panicking() {
         let mut c = Canvas::new(8, 8, [0, 0, 0, 255]);
-        c.draw_text(4, 4, "clipped text with ×·é and 漢", TextSize::Heading, [255, 0, 0]);
+        c.draw_text(
+            4,
+            4,
+            "clipped text with ×·é and 漢",
+            TextSize::Heading,
+            [255, 0, 0],
+        );
         c.draw_text(400, 400, "far away", TextSize::Small, [255, 0, 0]);
     }
 
@@ -257,21 +292,41 @@ mod tests {
         let b = Canvas::new(20, 10, [0, 255, 0, 255]);
         let fig = compose(
             &[
-                Panel { image: a, title: "a".into(), detail: "1 ms".into() },
-                Panel { image: b, title: "b".into(), detail: String::new() },
+                Panel {
+                    image: a,
+                    title: "a".into(),
+                    detail: "1 ms".into(),
+                },
+                Panel {
+                    image: b,
+                    title: "b".into(),
+                    detail: String::new(),
+                },
             ],
             2,
             None,
         );
-        assert_eq!(fig.get(GAP, GAP), Some([255, 0, 0, 255]), "first panel at the margin");
-        assert_eq!(fig.get(GAP + 20 + GAP, GAP), Some([0, 255, 0, 255]), "second panel after a gap");
+        assert_eq!(
+            fig.get(GAP, GAP),
+            Some([255, 0, 0, 255]),
+            "first panel at the margin"
+        );
+        assert_eq!(
+            fig.get(GAP + 20 + GAP, GAP),
+            Some([0, 255, 0, 255]),
+            "second panel after a gap"
+        );
         assert_eq!(fig.get(0, 0), Some(FIGURE_BACKGROUND), "margin");
     }
 
     #[test]
     fn fit_text_cuts_long_labels() {
         let adv = TextSize::Small.advance();
-        assert_eq!(fit_text("short", TextSize::Small, 100 * adv), "short", "fits");
+        assert_eq!(
+            fit_text("short", TextSize::Small, 100 * adv),
+            "short",
+            "fits"
+        );
         let cut = fit_text("a very long label indeed", TextSize::Small, 10 * adv);
         assert_eq!(cut, "a very ...", "cut to ten characters");
     }

@@ -37,7 +37,9 @@ pub(crate) fn describe_io(e: &io::Error, what: &str) -> String {
             // "Read-only file system (os error 30)" → "read-only file system"
             let s = s.split(" (os error").next().unwrap_or(&s).to_owned();
             let mut c = s.chars();
-            c.next().map_or(s.clone(), |f| f.to_lowercase().collect::<String>() + c.as_str())
+            c.next().map_or(s.clone(), |f| {
+                f.to_lowercase().collect::<String>() + c.as_str()
+            })
         }
     };
     format!("{what}: {why}")
@@ -51,7 +53,9 @@ fn folder_of(path: &Path) -> PathBuf {
 }
 
 fn temp_name(path: &Path, tag: &str) -> PathBuf {
-    let name = path.file_name().map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
+    let name = path
+        .file_name()
+        .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
     folder_of(path).join(format!(".{name}.{tag}-{}", std::process::id()))
 }
 
@@ -61,19 +65,31 @@ fn temp_name(path: &Path, tag: &str) -> PathBuf {
 /// # Errors
 /// An [`OutputError`] naming the path and the reason.
 pub fn check_writable(path: &Path) -> Result<(), OutputError> {
-    let fail = |message: String| OutputError { path: path.to_path_buf(), message };
+    let fail = |message: String| OutputError {
+        path: path.to_path_buf(),
+        message,
+    };
     if path.as_os_str().is_empty() {
         return Err(fail("empty output path".into()));
     }
     if path.is_dir() {
-        return Err(fail("is a directory; give a file name such as out.png".into()));
+        return Err(fail(
+            "is a directory; give a file name such as out.png".into(),
+        ));
     }
     let folder = folder_of(path);
     if !folder.is_dir() {
-        return Err(fail(format!("cannot write the output: folder {} does not exist", folder.display())));
+        return Err(fail(format!(
+            "cannot write the output: folder {} does not exist",
+            folder.display()
+        )));
     }
     let probe = temp_name(path, "probe");
-    match fs::OpenOptions::new().write(true).create_new(true).open(&probe) {
+    match fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&probe)
+    {
         Ok(f) => {
             drop(f);
             let _ = fs::remove_file(&probe);
@@ -82,9 +98,13 @@ pub fn check_writable(path: &Path) -> Result<(), OutputError> {
     }
     if path.exists() {
         // Renaming over a read-only file works on Unix; refuse it so `chmod -w` protects.
-        let ro = fs::metadata(path).map(|m| m.permissions().readonly()).unwrap_or(false);
+        let ro = fs::metadata(path)
+            .map(|m| m.permissions().readonly())
+            .unwrap_or(false);
         if ro {
-            return Err(fail("cannot write the output: the file is read-only".into()));
+            return Err(fail(
+                "cannot write the output: the file is read-only".into(),
+            ));
         }
     }
     Ok(())
@@ -95,10 +115,16 @@ pub fn check_writable(path: &Path) -> Result<(), OutputError> {
 /// # Errors
 /// An [`OutputError`]; the temporary file is removed and `path` is left as it was.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
-    let fail = |e: &io::Error, what: &str| OutputError { path: path.to_path_buf(), message: describe_io(e, what) };
+    let fail = |e: &io::Error, what: &str| OutputError {
+        path: path.to_path_buf(),
+        message: describe_io(e, what),
+    };
     let tmp = temp_name(path, "part");
     let result = (|| {
-        let mut f = fs::OpenOptions::new().write(true).create_new(true).open(&tmp)?;
+        let mut f = fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&tmp)?;
         f.write_all(bytes)?;
         f.sync_all()?;
         Ok(())
@@ -119,7 +145,8 @@ mod tests {
     use super::*;
 
     fn scratch(name: &str) -> PathBuf {
-        let d = std::env::temp_dir().join(format!("phong-cli-output-{}-{name}", std::process::id()));
+        let d =
+            std::env::temp_dir().join(format!("phong-cli-output-{}-{name}", std::process::id()));
         let _ = fs::remove_dir_all(&d);
         fs::create_dir_all(&d).expect("temp dir");
         d
@@ -132,7 +159,10 @@ mod tests {
         write_atomic(&p, b"first").expect("write");
         write_atomic(&p, b"second").expect("overwrite");
         assert_eq!(fs::read(&p).expect("read back"), b"second", "content");
-        let names: Vec<_> = fs::read_dir(&d).expect("list").map(|e| e.expect("entry").file_name()).collect();
+        let names: Vec<_> = fs::read_dir(&d)
+            .expect("list")
+            .map(|e| e.expect("entry").file_name())
+            .collect();
         assert_eq!(names.len(), 1, "no temporary left: {names:?}");
         let _ = fs::remove_dir_all(&d);
     }
@@ -144,7 +174,10 @@ mod tests {
         assert!(e.message.contains("does not exist"), "{e}");
         let e = check_writable(&d).expect_err("a directory");
         assert!(e.message.contains("is a directory"), "{e}");
-        assert!(check_writable(&d.join("ok.png")).is_ok(), "a new file in an existing folder");
+        assert!(
+            check_writable(&d.join("ok.png")).is_ok(),
+            "a new file in an existing folder"
+        );
         assert!(!d.join("ok.png").exists(), "the check creates nothing");
         let e = write_atomic(&d.join("no/a.png"), b"x").expect_err("missing folder");
         assert!(e.message.contains("no such file"), "{e}");

@@ -23,7 +23,9 @@ impl Progress {
     /// A bar over `steps` steps labelled `what`; hidden unless `show`.
     pub(crate) fn bar(steps: u64, what: &str, show: bool) -> Progress {
         if !show {
-            return Progress { bar: ProgressBar::hidden() };
+            return Progress {
+                bar: ProgressBar::hidden(),
+            };
         }
         let bar = ProgressBar::new(steps);
         let style = ProgressStyle::with_template("{msg:>12} [{bar:30}] {pos}/{len} {elapsed}")
@@ -38,7 +40,9 @@ impl Progress {
     /// A spinner for one step of unknown length; hidden unless `show`.
     pub(crate) fn spinner(what: &str, show: bool) -> Progress {
         if !show {
-            return Progress { bar: ProgressBar::hidden() };
+            return Progress {
+                bar: ProgressBar::hidden(),
+            };
         }
         let bar = ProgressBar::new_spinner();
         let style = ProgressStyle::with_template("{spinner} {msg} {elapsed}")

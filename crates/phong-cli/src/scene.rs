@@ -241,7 +241,11 @@ pub struct TransformSpec {
 
 impl Default for TransformSpec {
     fn default() -> Self {
-        TransformSpec { scale: 1.0, rotate_deg: DVec3::ZERO, translate: DVec3::ZERO }
+        TransformSpec {
+            scale: 1.0,
+            rotate_deg: DVec3::ZERO,
+            translate: DVec3::ZERO,
+        }
     }
 }
 
@@ -294,8 +298,14 @@ impl SceneFile {
             key: None,
             message: format!("not UTF-8 text (byte {})", e.utf8_error().valid_up_to()),
         })?;
-        let base_dir = path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-        let base_dir = if base_dir.as_os_str().is_empty() { PathBuf::from(".") } else { base_dir };
+        let base_dir = path
+            .parent()
+            .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+        let base_dir = if base_dir.as_os_str().is_empty() {
+            PathBuf::from(".")
+        } else {
+            base_dir
+        };
         SceneFile::parse(&text, &file, &base_dir)
     }
 
@@ -328,8 +338,16 @@ impl SceneFile {
 }
 
 /// The keys of each object, in the order the format lists them.
-const TOP_KEYS: &[&str] =
-    &["resolution", "background", "camera", "ambient", "lights", "shading", "specular", "objects"];
+const TOP_KEYS: &[&str] = &[
+    "resolution",
+    "background",
+    "camera",
+    "ambient",
+    "lights",
+    "shading",
+    "specular",
+    "objects",
+];
 const CAMERA_KEYS: &[&str] = &["eye", "target", "up", "fovy_deg", "near", "far"];
 const OBJECT_KEYS: &[&str] = &["mesh", "material", "transform", "normals"];
 const TRANSFORM_KEYS: &[&str] = &["scale", "rotate_deg", "translate"];
@@ -349,11 +367,18 @@ impl<'j> Fields<'j> {
 }
 
 fn sub(key: &str, name: &str) -> String {
-    if key.is_empty() { name.to_owned() } else { format!("{key}.{name}") }
+    if key.is_empty() {
+        name.to_owned()
+    } else {
+        format!("{key}.{name}")
+    }
 }
 
 fn choices(list: &[&str]) -> String {
-    list.iter().map(|c| format!("\"{c}\"")).collect::<Vec<_>>().join(", ")
+    list.iter()
+        .map(|c| format!("\"{c}\""))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 impl Check<'_> {
@@ -374,10 +399,17 @@ impl Check<'_> {
         let rest = text
             .lines()
             .nth(e.line().saturating_sub(1))
-            .map(|l| l.chars().skip(e.column().saturating_sub(1)).collect::<String>())
+            .map(|l| {
+                l.chars()
+                    .skip(e.column().saturating_sub(1))
+                    .collect::<String>()
+            })
             .unwrap_or_default();
         let rest = rest.trim_start_matches(|c: char| c.is_whitespace() || c == '-' || c == '+');
-        let hint = if ["NaN", "nan", "Infinity", "inf"].iter().any(|t| rest.starts_with(t)) {
+        let hint = if ["NaN", "nan", "Infinity", "inf"]
+            .iter()
+            .any(|t| rest.starts_with(t))
+        {
             " (NaN and Infinity are not JSON numbers; scene values must be finite)"
         } else {
             ""
@@ -417,7 +449,9 @@ impl Check<'_> {
                     .map(|a| (strsim::damerau_levenshtein(&k.to_lowercase(), a), *a))
                     .filter(|(d, _)| *d <= 2)
                     .min();
-                let hint = near.map(|(_, a)| format!("did you mean '{a}'? ")).unwrap_or_default();
+                let hint = near
+                    .map(|(_, a)| format!("did you mean '{a}'? "))
+                    .unwrap_or_default();
                 return self.fail(
                     &sub(key, k),
                     format!("unknown key ({hint}allowed here: {})", allowed.join(", ")),
@@ -434,16 +468,26 @@ impl Check<'_> {
 
     fn num(&self, v: &Json, key: &str) -> Result<f64, SceneError> {
         match v {
-            #[expect(clippy::cast_precision_loss, reason = "JSON numbers are f64 by definition")]
+            #[expect(
+                clippy::cast_precision_loss,
+                reason = "JSON numbers are f64 by definition"
+            )]
             Json::Int(i) => Ok(*i as f64),
             Json::Float(x) if x.is_finite() => Ok(*x),
-            _ => self.fail(key, format!("expected a finite number, got {}", v.describe())),
+            _ => self.fail(
+                key,
+                format!("expected a finite number, got {}", v.describe()),
+            ),
         }
     }
 
     fn num_above(&self, v: &Json, key: &str, lo: f64) -> Result<f64, SceneError> {
         let x = self.num(v, key)?;
-        if x > lo { Ok(x) } else { self.fail(key, format!("must be > {lo}, got {x}")) }
+        if x > lo {
+            Ok(x)
+        } else {
+            self.fail(key, format!("must be > {lo}, got {x}"))
+        }
     }
 
     fn uint(&self, v: &Json, key: &str, lo: u32) -> Result<u32, SceneError> {
@@ -463,14 +507,20 @@ impl Check<'_> {
                 self.num(&a[1], &format!("{key}[1]"))?,
                 self.num(&a[2], &format!("{key}[2]"))?,
             )),
-            _ => self.fail(key, format!("expected an array of 3 numbers, got {}", v.describe())),
+            _ => self.fail(
+                key,
+                format!("expected an array of 3 numbers, got {}", v.describe()),
+            ),
         }
     }
 
     fn string<'j>(&self, v: &'j Json, key: &str) -> Result<&'j str, SceneError> {
         match v {
             Json::Str(s) if !s.is_empty() => Ok(s),
-            _ => self.fail(key, format!("expected a non-empty string, got {}", v.describe())),
+            _ => self.fail(
+                key,
+                format!("expected a non-empty string, got {}", v.describe()),
+            ),
         }
     }
 
@@ -480,28 +530,42 @@ impl Check<'_> {
                 return Ok(c);
             }
         }
-        self.fail(key, format!("expected one of {}, got {}", choices(list), v.describe()))
+        self.fail(
+            key,
+            format!("expected one of {}, got {}", choices(list), v.describe()),
+        )
     }
 
     fn scene(&self, root: &Json, base_dir: &Path) -> Result<SceneFile, SceneError> {
         let top = self.object(root, "", TOP_KEYS, &["resolution", "camera", "objects"])?;
         let resolution = self.resolution(top.get("resolution").unwrap_or(&Json::Null))?;
-        let background = top.get("background").map_or(Ok(DVec3::ZERO), |v| self.vec3(v, "background"))?;
+        let background = top
+            .get("background")
+            .map_or(Ok(DVec3::ZERO), |v| self.vec3(v, "background"))?;
         let camera = self.camera(top.get("camera").unwrap_or(&Json::Null))?;
-        let ambient = top.get("ambient").map_or(Ok(DVec3::ZERO), |v| self.vec3(v, "ambient"))?;
+        let ambient = top
+            .get("ambient")
+            .map_or(Ok(DVec3::ZERO), |v| self.vec3(v, "ambient"))?;
         let lights = match top.get("lights") {
             None => Vec::new(),
-            Some(Json::Array(a)) => {
-                a.iter().enumerate().map(|(i, l)| self.light(l, &format!("lights[{i}]"))).collect::<Result<_, _>>()?
+            Some(Json::Array(a)) => a
+                .iter()
+                .enumerate()
+                .map(|(i, l)| self.light(l, &format!("lights[{i}]")))
+                .collect::<Result<_, _>>()?,
+            Some(v) => {
+                return self.fail("lights", format!("expected an array, got {}", v.describe()));
             }
-            Some(v) => return self.fail("lights", format!("expected an array, got {}", v.describe())),
         };
         let shading_words: Vec<&str> = ShadingName::ALL.iter().map(|s| s.as_str()).collect();
         let shading = match top.get("shading") {
             None => ShadingName::default(),
             Some(v) => {
                 let w = self.word(v, "shading", &shading_words)?;
-                ShadingName::ALL.into_iter().find(|s| s.as_str() == w).unwrap_or_default()
+                ShadingName::ALL
+                    .into_iter()
+                    .find(|s| s.as_str() == w)
+                    .unwrap_or_default()
             }
         };
         let specular_words: Vec<&str> = SpecularName::ALL.iter().map(|s| s.as_str()).collect();
@@ -509,7 +573,10 @@ impl Check<'_> {
             None => SpecularName::default(),
             Some(v) => {
                 let w = self.word(v, "specular", &specular_words)?;
-                SpecularName::ALL.into_iter().find(|s| s.as_str() == w).unwrap_or_default()
+                SpecularName::ALL
+                    .into_iter()
+                    .find(|s| s.as_str() == w)
+                    .unwrap_or_default()
             }
         };
         let objects = match top.get("objects") {
@@ -518,7 +585,12 @@ impl Check<'_> {
                 .enumerate()
                 .map(|(i, o)| self.object_spec(o, &format!("objects[{i}]"), base_dir))
                 .collect::<Result<_, _>>()?,
-            Some(v) => return self.fail("objects", format!("expected an array, got {}", v.describe())),
+            Some(v) => {
+                return self.fail(
+                    "objects",
+                    format!("expected an array, got {}", v.describe()),
+                );
+            }
             None => return self.fail("objects", "required key is missing"),
         };
         Ok(SceneFile {
@@ -537,10 +609,16 @@ impl Check<'_> {
 
     fn resolution(&self, v: &Json) -> Result<FrameSize, SceneError> {
         let Json::Array(a) = v else {
-            return self.fail("resolution", format!("expected [width, height], got {}", v.describe()));
+            return self.fail(
+                "resolution",
+                format!("expected [width, height], got {}", v.describe()),
+            );
         };
         if a.len() != 2 {
-            return self.fail("resolution", format!("expected [width, height], got {}", v.describe()));
+            return self.fail(
+                "resolution",
+                format!("expected [width, height], got {}", v.describe()),
+            );
         }
         let w = self.uint(&a[0], "resolution[0]", 1)?;
         let h = self.uint(&a[1], "resolution[1]", 1)?;
@@ -565,9 +643,19 @@ impl Check<'_> {
         }
         // The same threshold as the harness: sin of the angle between them ≤ 1e-12.
         if view.cross(up).length() <= 1e-12 * view.length() * up.length() {
-            return self.fail("camera.up", "must not be zero or parallel to the viewing direction");
+            return self.fail(
+                "camera.up",
+                "must not be zero or parallel to the viewing direction",
+            );
         }
-        Ok(CameraSpec { eye, target, up, fovy_deg, near, far })
+        Ok(CameraSpec {
+            eye,
+            target,
+            up,
+            fovy_deg,
+            near,
+            far,
+        })
     }
 
     fn light(&self, v: &Json, key: &str) -> Result<LightSpec, SceneError> {
@@ -576,28 +664,41 @@ impl Check<'_> {
         };
         let ty = entries.iter().find(|(k, _)| k == "type").map(|(_, v)| v);
         let Some(ty) = ty else {
-            return self.fail(&sub(key, "type"), "required key is missing (\"point\" or \"directional\")");
+            return self.fail(
+                &sub(key, "type"),
+                "required key is missing (\"point\" or \"directional\")",
+            );
         };
         match self.word(ty, &sub(key, "type"), &["point", "directional"])? {
             "point" => {
                 let all = ["type", "position", "intensity"];
                 let l = self.object(v, key, &all, &all)?;
                 Ok(LightSpec::Point {
-                    position: self.vec3(l.get("position").unwrap_or(&Json::Null), &sub(key, "position"))?,
-                    intensity: self.vec3(l.get("intensity").unwrap_or(&Json::Null), &sub(key, "intensity"))?,
+                    position: self.vec3(
+                        l.get("position").unwrap_or(&Json::Null),
+                        &sub(key, "position"),
+                    )?,
+                    intensity: self.vec3(
+                        l.get("intensity").unwrap_or(&Json::Null),
+                        &sub(key, "intensity"),
+                    )?,
                 })
             }
             _ => {
                 let all = ["type", "direction_to_light", "intensity"];
                 let l = self.object(v, key, &all, &all)?;
                 let dkey = sub(key, "direction_to_light");
-                let to_light = self.vec3(l.get("direction_to_light").unwrap_or(&Json::Null), &dkey)?;
+                let to_light =
+                    self.vec3(l.get("direction_to_light").unwrap_or(&Json::Null), &dkey)?;
                 if to_light == DVec3::ZERO {
                     return self.fail(&dkey, "must not be the zero vector");
                 }
                 Ok(LightSpec::Directional {
                     to_light,
-                    intensity: self.vec3(l.get("intensity").unwrap_or(&Json::Null), &sub(key, "intensity"))?,
+                    intensity: self.vec3(
+                        l.get("intensity").unwrap_or(&Json::Null),
+                        &sub(key, "intensity"),
+                    )?,
                 })
             }
         }
@@ -605,7 +706,11 @@ impl Check<'_> {
 
     fn object_spec(&self, v: &Json, key: &str, base_dir: &Path) -> Result<ObjectSpec, SceneError> {
         let o = self.object(v, key, OBJECT_KEYS, &["mesh"])?;
-        let mesh = self.mesh(o.get("mesh").unwrap_or(&Json::Null), &sub(key, "mesh"), base_dir)?;
+        let mesh = self.mesh(
+            o.get("mesh").unwrap_or(&Json::Null),
+            &sub(key, "mesh"),
+            base_dir,
+        )?;
         let material = o
             .get("material")
             .map(|m| self.material(m, &sub(key, "material"), base_dir))
@@ -617,10 +722,12 @@ impl Check<'_> {
                 let t = self.object(t, &tkey, TRANSFORM_KEYS, &[])?;
                 let d = TransformSpec::default();
                 TransformSpec {
-                    scale: t.get("scale").map_or(Ok(d.scale), |s| self.num_above(s, &sub(&tkey, "scale"), 0.0))?,
-                    rotate_deg: t
-                        .get("rotate_deg")
-                        .map_or(Ok(d.rotate_deg), |r| self.vec3(r, &sub(&tkey, "rotate_deg")))?,
+                    scale: t.get("scale").map_or(Ok(d.scale), |s| {
+                        self.num_above(s, &sub(&tkey, "scale"), 0.0)
+                    })?,
+                    rotate_deg: t.get("rotate_deg").map_or(Ok(d.rotate_deg), |r| {
+                        self.vec3(r, &sub(&tkey, "rotate_deg"))
+                    })?,
                     translate: t
                         .get("translate")
                         .map_or(Ok(d.translate), |r| self.vec3(r, &sub(&tkey, "translate")))?,
@@ -634,7 +741,13 @@ impl Check<'_> {
                 _ => NormalsName::Computed,
             },
         };
-        Ok(ObjectSpec { key: key.to_owned(), mesh, material, transform, normals })
+        Ok(ObjectSpec {
+            key: key.to_owned(),
+            mesh,
+            material,
+            transform,
+            normals,
+        })
     }
 
     fn mesh(&self, v: &Json, key: &str, base_dir: &Path) -> Result<MeshSpec, SceneError> {
@@ -645,7 +758,10 @@ impl Check<'_> {
         if has("path") {
             let m = self.object(v, key, &["path"], &["path"])?;
             let written = self.string(m.get("path").unwrap_or(&Json::Null), &sub(key, "path"))?;
-            return Ok(MeshSpec::Obj { path: base_dir.join(written), written: written.to_owned() });
+            return Ok(MeshSpec::Obj {
+                path: base_dir.join(written),
+                written: written.to_owned(),
+            });
         }
         if !has("generator") {
             return self.fail(
@@ -654,7 +770,10 @@ impl Check<'_> {
             );
         }
         let gkey = sub(key, "generator");
-        let generator = entries.iter().find(|(k, _)| k == "generator").map_or(&Json::Null, |(_, v)| v);
+        let generator = entries
+            .iter()
+            .find(|(k, _)| k == "generator")
+            .map_or(&Json::Null, |(_, v)| v);
         match self.word(generator, &gkey, &["icosphere", "uv-sphere"])? {
             "icosphere" => {
                 let m = self.object(v, key, &["generator", "level"], &["level"])?;
@@ -669,14 +788,30 @@ impl Check<'_> {
                 Ok(MeshSpec::Icosphere { level })
             }
             _ => {
-                let m = self.object(v, key, &["generator", "rings", "segments"], &["rings", "segments"])?;
-                let rings = self.uint(m.get("rings").unwrap_or(&Json::Null), &sub(key, "rings"), 2)?;
-                let segments = self.uint(m.get("segments").unwrap_or(&Json::Null), &sub(key, "segments"), 3)?;
+                let m = self.object(
+                    v,
+                    key,
+                    &["generator", "rings", "segments"],
+                    &["rings", "segments"],
+                )?;
+                let rings =
+                    self.uint(m.get("rings").unwrap_or(&Json::Null), &sub(key, "rings"), 2)?;
+                let segments = self.uint(
+                    m.get("segments").unwrap_or(&Json::Null),
+                    &sub(key, "segments"),
+                    3,
+                )?;
                 if rings > MAX_UV_RINGS {
-                    return self.fail(&sub(key, "rings"), format!("at most {MAX_UV_RINGS}, got {rings}"));
+                    return self.fail(
+                        &sub(key, "rings"),
+                        format!("at most {MAX_UV_RINGS}, got {rings}"),
+                    );
                 }
                 if segments > MAX_UV_SEGMENTS {
-                    return self.fail(&sub(key, "segments"), format!("at most {MAX_UV_SEGMENTS}, got {segments}"));
+                    return self.fail(
+                        &sub(key, "segments"),
+                        format!("at most {MAX_UV_SEGMENTS}, got {segments}"),
+                    );
                 }
                 Ok(MeshSpec::UvSphere { rings, segments })
             }
@@ -766,12 +901,18 @@ mod tests {
         assert_eq!(o.normals, NormalsName::Computed, "normals default");
         assert_eq!(o.transform, TransformSpec::default(), "identity transform");
         assert_eq!(o.mesh, MeshSpec::Icosphere { level: 2 }, "mesh");
-        assert_eq!((s.resolution.width, s.resolution.height), (64, 48), "resolution");
+        assert_eq!(
+            (s.resolution.width, s.resolution.height),
+            (64, 48),
+            "resolution"
+        );
     }
 
     #[test]
     fn wrong_type_names_key_and_value() {
-        let t = with_objects(r#"[{"mesh": {"generator": "icosphere", "level": 1}}, {"mesh": {"generator": "icosphere", "level": 1}, "transform": {"scale": "0.5"}}]"#);
+        let t = with_objects(
+            r#"[{"mesh": {"generator": "icosphere", "level": 1}}, {"mesh": {"generator": "icosphere", "level": 1}, "transform": {"scale": "0.5"}}]"#,
+        );
         assert_eq!(
             err(&t),
             "s.json: key 'objects[1].transform.scale': expected a finite number, got the string \"0.5\"",
@@ -781,25 +922,39 @@ mod tests {
 
     #[test]
     fn unknown_keys_are_rejected_with_a_suggestion() {
-        let t = with_objects(r#"[{"mesh": {"generator": "icosphere", "level": 1}, "trasform": {}}]"#);
+        let t =
+            with_objects(r#"[{"mesh": {"generator": "icosphere", "level": 1}, "trasform": {}}]"#);
         let e = err(&t);
-        assert!(e.starts_with("s.json: key 'objects[0].trasform': unknown key"), "{e}");
+        assert!(
+            e.starts_with("s.json: key 'objects[0].trasform': unknown key"),
+            "{e}"
+        );
         assert!(e.contains("did you mean 'transform'?"), "{e}");
         let t = MINIMAL.replacen("\"near\"", "\"nearr\"", 1);
-        assert!(err(&t).contains("key 'camera.nearr': unknown key"), "camera keys are strict too");
+        assert!(
+            err(&t).contains("key 'camera.nearr': unknown key"),
+            "camera keys are strict too"
+        );
     }
 
     #[test]
     fn duplicate_keys_are_rejected() {
         let t = MINIMAL.replacen("\"fovy_deg\": 45", "\"fovy_deg\": 45, \"fovy_deg\": 50", 1);
-        assert_eq!(err(&t), "s.json: key 'camera.fovy_deg': appears twice in one object", "duplicate");
+        assert_eq!(
+            err(&t),
+            "s.json: key 'camera.fovy_deg': appears twice in one object",
+            "duplicate"
+        );
     }
 
     #[test]
     fn nan_gets_a_hint() {
         let t = MINIMAL.replacen("\"fovy_deg\": 45", "\"fovy_deg\": NaN", 1);
         let e = err(&t);
-        assert!(e.starts_with("s.json: invalid JSON at line 2 column"), "{e}");
+        assert!(
+            e.starts_with("s.json: invalid JSON at line 2 column"),
+            "{e}"
+        );
         assert!(e.contains("NaN and Infinity are not JSON numbers"), "{e}");
     }
 
@@ -812,9 +967,15 @@ mod tests {
             "64.0 is not an integer in JSON terms"
         );
         let t = MINIMAL.replacen("[64, 48]", "[0, 48]", 1);
-        assert!(err(&t).contains("key 'resolution[0]': must be ≥ 1, got 0"), "zero width");
+        assert!(
+            err(&t).contains("key 'resolution[0]': must be ≥ 1, got 0"),
+            "zero width"
+        );
         let t = MINIMAL.replacen("\"level\": 2", "\"level\": 11", 1);
-        assert!(err(&t).contains("key 'objects[0].mesh.level': 11 is too fine"), "level limit");
+        assert!(
+            err(&t).contains("key 'objects[0].mesh.level': 11 is too fine"),
+            "level limit"
+        );
         let t = MINIMAL.replacen("\"level\": 2", "\"level\": 10", 1);
         assert!(parse(&t).is_ok(), "level 10 is the largest accepted");
     }
@@ -830,17 +991,27 @@ mod tests {
     fn camera_degeneracies() {
         let cases = [
             ("\"up\": [0, 1, 0]", "\"up\": [0, 0, 1]", "camera.up"),
-            ("\"target\": [0, 0, 0]", "\"target\": [0, 0, 3]", "camera.target"),
+            (
+                "\"target\": [0, 0, 0]",
+                "\"target\": [0, 0, 3]",
+                "camera.target",
+            ),
             ("\"far\": 100", "\"far\": 0.1", "camera.far"),
             ("\"near\": 0.1", "\"near\": 0", "camera.near"),
             ("\"fovy_deg\": 45", "\"fovy_deg\": 180", "camera.fovy_deg"),
         ];
         for (from, to, key) in cases {
             let t = MINIMAL.replacen(from, to, 1);
-            assert!(err(&t).contains(&format!("key '{key}'")), "{to} must be refused naming {key}");
+            assert!(
+                err(&t).contains(&format!("key '{key}'")),
+                "{to} must be refused naming {key}"
+            );
         }
         let t = MINIMAL.replacen(", \"far\": 100", "", 1);
-        assert!(err(&t).contains("key 'camera.far': required key is missing"), "all six keys required");
+        assert!(
+            err(&t).contains("key 'camera.far': required key is missing"),
+            "all six keys required"
+        );
     }
 
     #[test]
@@ -855,17 +1026,40 @@ mod tests {
         let s = parse(&ok).expect("two lights parse");
         assert_eq!(
             s.lights[1],
-            LightSpec::Directional { to_light: DVec3::Y, intensity: DVec3::splat(0.5) },
+            LightSpec::Directional {
+                to_light: DVec3::Y,
+                intensity: DVec3::splat(0.5)
+            },
             "directional light"
         );
-        let bad = ok.replacen("\"direction_to_light\": [0, 1, 0]", "\"direction_to_light\": [0, 0, 0]", 1);
-        assert!(err(&bad).contains("key 'lights[1].direction_to_light': must not be the zero vector"), "zero");
+        let bad = ok.replacen(
+            "\"direction_to_light\": [0, 1, 0]",
+            "\"direction_to_light\": [0, 0, 0]",
+            1,
+        );
+        assert!(
+            err(&bad).contains("key 'lights[1].direction_to_light': must not be the zero vector"),
+            "zero"
+        );
         let bad = ok.replacen("\"type\": \"point\"", "\"type\": \"spot\"", 1);
-        assert!(err(&bad).contains("key 'lights[0].type': expected one of \"point\", \"directional\""), "enum");
-        let bad = ok.replacen("\"position\": [1, 2, 3]", "\"position\": [1, 2, 3], \"diffuse\": [1, 1, 1]", 1);
-        assert!(err(&bad).contains("key 'lights[0].diffuse': unknown key"), "harness-only light keys");
+        assert!(
+            err(&bad).contains("key 'lights[0].type': expected one of \"point\", \"directional\""),
+            "enum"
+        );
+        let bad = ok.replacen(
+            "\"position\": [1, 2, 3]",
+            "\"position\": [1, 2, 3], \"diffuse\": [1, 1, 1]",
+            1,
+        );
+        assert!(
+            err(&bad).contains("key 'lights[0].diffuse': unknown key"),
+            "harness-only light keys"
+        );
         let bad = ok.replacen(", \"intensity\": [1, 1, 1]", "", 1);
-        assert!(err(&bad).contains("key 'lights[0].intensity': required key is missing"), "intensity");
+        assert!(
+            err(&bad).contains("key 'lights[0].intensity': required key is missing"),
+            "intensity"
+        );
     }
 
     #[test]
@@ -885,42 +1079,97 @@ mod tests {
             }),
             "mtl form, relative to the scene folder"
         );
-        assert_eq!(s.objects[1].material, Some(MaterialSpec::Builtin("Polished-Bronze".into())), "name");
-        assert!(matches!(s.objects[2].material, Some(MaterialSpec::Inline { shininess, .. }) if shininess == 32.0), "inline");
+        assert_eq!(
+            s.objects[1].material,
+            Some(MaterialSpec::Builtin("Polished-Bronze".into())),
+            "name"
+        );
+        assert!(
+            matches!(s.objects[2].material, Some(MaterialSpec::Inline { shininess, .. }) if shininess == 32.0),
+            "inline"
+        );
         let bad = t.replacen(", \"shininess\": 32", "", 1);
-        assert!(err(&bad).contains("key 'objects[2].material.shininess': required key is missing"), "all four");
+        assert!(
+            err(&bad).contains("key 'objects[2].material.shininess': required key is missing"),
+            "all four"
+        );
         let bad = t.replacen("\"shininess\": 32", "\"shininess\": -1", 1);
         assert!(err(&bad).contains("must be ≥ 0"), "negative exponent");
         let bad = t.replacen("\"mtl\": \"m/x.mtl\", ", "", 1);
-        assert!(err(&bad).contains("key 'objects[0].material.mtl': required key is missing"), "mtl form needs both");
+        assert!(
+            err(&bad).contains("key 'objects[0].material.mtl': required key is missing"),
+            "mtl form needs both"
+        );
         let bad = t.replacen("\"Polished-Bronze\"", "42", 1);
-        assert!(err(&bad).contains("key 'objects[1].material': expected a material name"), "{}", err(&bad));
+        assert!(
+            err(&bad).contains("key 'objects[1].material': expected a material name"),
+            "{}",
+            err(&bad)
+        );
     }
 
     #[test]
     fn meshes_need_their_parameters() {
         let t = with_objects(r#"[{"mesh": {"generator": "uv-sphere", "rings": 16}}]"#);
-        assert!(err(&t).contains("key 'objects[0].mesh.segments': required key is missing"), "segments");
-        let t = with_objects(r#"[{"mesh": {"generator": "uv-sphere", "rings": 1, "segments": 8}}]"#);
-        assert!(err(&t).contains("key 'objects[0].mesh.rings': must be ≥ 2"), "rings");
+        assert!(
+            err(&t).contains("key 'objects[0].mesh.segments': required key is missing"),
+            "segments"
+        );
+        let t =
+            with_objects(r#"[{"mesh": {"generator": "uv-sphere", "rings": 1, "segments": 8}}]"#);
+        assert!(
+            err(&t).contains("key 'objects[0].mesh.rings': must be ≥ 2"),
+            "rings"
+        );
         let t = with_objects(r#"[{"mesh": {"generator": "cube"}}]"#);
-        assert!(err(&t).contains("key 'objects[0].mesh.generator': expected one of"), "generator");
+        assert!(
+            err(&t).contains("key 'objects[0].mesh.generator': expected one of"),
+            "generator"
+        );
         let t = with_objects(r#"[{"mesh": {}}]"#);
-        assert!(err(&t).contains("key 'objects[0].mesh': needs 'path' or 'generator'"), "empty mesh");
+        assert!(
+            err(&t).contains("key 'objects[0].mesh': needs 'path' or 'generator'"),
+            "empty mesh"
+        );
         let t = with_objects(r#"[{"mesh": {"path": "a.obj", "level": 2}}]"#);
-        assert!(err(&t).contains("key 'objects[0].mesh.level': unknown key"), "path form is strict");
-        let t = with_objects(r#"[{"mesh": {"generator": "icosphere", "level": 1}, "transform": {"scale": 0}}]"#);
-        assert!(err(&t).contains("key 'objects[0].transform.scale': must be > 0"), "scale > 0");
+        assert!(
+            err(&t).contains("key 'objects[0].mesh.level': unknown key"),
+            "path form is strict"
+        );
+        let t = with_objects(
+            r#"[{"mesh": {"generator": "icosphere", "level": 1}, "transform": {"scale": 0}}]"#,
+        );
+        assert!(
+            err(&t).contains("key 'objects[0].transform.scale': must be > 0"),
+            "scale > 0"
+        );
     }
 
     #[test]
     fn top_level_shape() {
-        assert!(err("[1, 2]").contains("s.json: expected an object, got an array"), "array");
-        assert!(err("{}").contains("key 'resolution': required key is missing"), "empty");
-        let t = MINIMAL.replacen("\"objects\"", "\"shading\": \"phong-slerp\", \"specular\": \"half-vector\", \"objects\"", 1);
+        assert!(
+            err("[1, 2]").contains("s.json: expected an object, got an array"),
+            "array"
+        );
+        assert!(
+            err("{}").contains("key 'resolution': required key is missing"),
+            "empty"
+        );
+        let t = MINIMAL.replacen(
+            "\"objects\"",
+            "\"shading\": \"phong-slerp\", \"specular\": \"half-vector\", \"objects\"",
+            1,
+        );
         let s = parse(&t).expect("enums parse");
-        assert_eq!((s.shading, s.specular), (ShadingName::PhongSlerp, SpecularName::HalfVector), "enums");
+        assert_eq!(
+            (s.shading, s.specular),
+            (ShadingName::PhongSlerp, SpecularName::HalfVector),
+            "enums"
+        );
         let t = MINIMAL.replacen("\"objects\"", "\"shading\": \"Phong\", \"objects\"", 1);
-        assert!(err(&t).contains("key 'shading': expected one of \"flat\""), "enum values are exact");
+        assert!(
+            err(&t).contains("key 'shading': expected one of \"flat\""),
+            "enum values are exact"
+        );
     }
 }

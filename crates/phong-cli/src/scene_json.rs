@@ -86,7 +86,8 @@ mod tests {
     fn written_scene_parses_back_to_the_same() {
         let text = include_str!("../scenes/default.json");
         let a = SceneFile::parse(text, "a.json", Path::new("d")).expect("built-in scene parses");
-        let b = SceneFile::parse(&to_json(&a), "a.json", Path::new("d")).expect("written scene parses");
+        let b =
+            SceneFile::parse(&to_json(&a), "a.json", Path::new("d")).expect("written scene parses");
         assert_eq!(a, b, "round trip keeps every value");
     }
 }

@@ -56,7 +56,10 @@ impl fmt::Display for SizeError {
         match self {
             SizeError::Syntax(s) => write!(f, "expected WIDTHxHEIGHT such as 640x480, got {s:?}"),
             SizeError::Zero => write!(f, "width and height must be at least 1 pixel"),
-            SizeError::TooLong(s) => write!(f, "a side of {s} pixels is more than the {MAX_SIDE} allowed"),
+            SizeError::TooLong(s) => write!(
+                f,
+                "a side of {s} pixels is more than the {MAX_SIDE} allowed"
+            ),
             SizeError::TooBig { needed, budget } => write!(
                 f,
                 "the frame would need about {} of memory, but only {} is available",
@@ -79,7 +82,11 @@ fn human_bytes(b: u64) -> String {
         x /= 1024.0;
         unit += 1;
     }
-    if unit == 0 { format!("{b} B") } else { format!("{x:.1} {}", UNITS[unit]) }
+    if unit == 0 {
+        format!("{b} B")
+    } else {
+        format!("{x:.1} {}", UNITS[unit])
+    }
 }
 
 impl FrameSize {
@@ -134,7 +141,11 @@ impl FrameSize {
     /// [`SizeError::TooBig`].
     pub fn check_memory(self, supersample: u32, budget: u64) -> Result<(), SizeError> {
         let needed = self.bytes_needed(supersample);
-        if needed > budget { Err(SizeError::TooBig { needed, budget }) } else { Ok(()) }
+        if needed > budget {
+            Err(SizeError::TooBig { needed, budget })
+        } else {
+            Ok(())
+        }
     }
 }
 
@@ -171,13 +182,38 @@ mod tests {
 
     #[test]
     fn refuses_bad_sizes() {
-        assert_eq!(FrameSize::parse("0x480"), Err(SizeError::Zero), "zero width");
-        assert_eq!(FrameSize::parse("640x0"), Err(SizeError::Zero), "zero height");
-        assert!(matches!(FrameSize::parse("640"), Err(SizeError::Syntax(_))), "no x");
-        assert!(matches!(FrameSize::parse("-1x5"), Err(SizeError::Syntax(_))), "sign");
-        assert!(matches!(FrameSize::parse("1.5x5"), Err(SizeError::Syntax(_))), "fraction");
-        assert_eq!(FrameSize::parse("99999999999x2"), Err(SizeError::TooLong(u32::MAX)), "overflow");
-        assert_eq!(FrameSize::parse("16385x1"), Err(SizeError::TooLong(16_385)), "side limit");
+        assert_eq!(
+            FrameSize::parse("0x480"),
+            Err(SizeError::Zero),
+            "zero width"
+        );
+        assert_eq!(
+            FrameSize::parse("640x0"),
+            Err(SizeError::Zero),
+            "zero height"
+        );
+        assert!(
+            matches!(FrameSize::parse("640"), Err(SizeError::Syntax(_))),
+            "no x"
+        );
+        assert!(
+            matches!(FrameSize::parse("-1x5"), Err(SizeError::Syntax(_))),
+            "sign"
+        );
+        assert!(
+            matches!(FrameSize::parse("1.5x5"), Err(SizeError::Syntax(_))),
+            "fraction"
+        );
+        assert_eq!(
+            FrameSize::parse("99999999999x2"),
+            Err(SizeError::TooLong(u32::MAX)),
+            "overflow"
+        );
+        assert_eq!(
+            FrameSize::parse("16385x1"),
+            Err(SizeError::TooLong(16_385)),
+            "side limit"
+        );
     }
 
     #[test]
@@ -188,7 +224,10 @@ mod tests {
         let big = FrameSize::new(MAX_SIDE, MAX_SIDE).expect("valid");
         assert!(big.check_memory(1, 8 << 30).is_err(), "16384² needs 10 GiB");
         assert!(f.check_memory(1, 24 << 30).is_ok(), "640×480 fits");
-        assert!(f.check_memory(u32::MAX, u64::MAX - 1).is_err(), "saturates instead of wrapping");
+        assert!(
+            f.check_memory(u32::MAX, u64::MAX - 1).is_err(),
+            "saturates instead of wrapping"
+        );
     }
 
     #[test]

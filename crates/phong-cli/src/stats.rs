@@ -76,7 +76,8 @@ fn ms(d: Duration) -> f64 {
 impl StatsReport {
     /// The report of `runs` (the timed runs only, warm-up excluded): the median per stage.
     pub fn from_runs(triangles: u64, pixels_shaded: u64, runs: &[StageTimes]) -> StatsReport {
-        let stage = |f: fn(&StageTimes) -> Duration| ms(median(&runs.iter().map(f).collect::<Vec<_>>()));
+        let stage =
+            |f: fn(&StageTimes) -> Duration| ms(median(&runs.iter().map(f).collect::<Vec<_>>()));
         StatsReport {
             triangles,
             pixels_shaded,
@@ -99,7 +100,11 @@ impl StatsReport {
     /// Lines for the terminal.
     pub fn to_text(&self, runs: usize) -> String {
         let t = &self.times_ms;
-        let what = if runs > 1 { format!(" (median of {runs} runs after 1 warm-up)") } else { String::new() };
+        let what = if runs > 1 {
+            format!(" (median of {runs} runs after 1 warm-up)")
+        } else {
+            String::new()
+        };
         format!(
             "triangles      {}\npixels shaded  {}\ntimes{what}\n  load    {:9.3} ms\n  setup   {:9.3} ms\n  raster  {:9.3} ms\n  encode  {:9.3} ms\n  frame   {:9.3} ms (setup + raster)\n",
             self.triangles,
@@ -124,8 +129,16 @@ mod tests {
 
     #[test]
     fn median_of_odd_even_and_empty() {
-        assert_eq!(median(&[d(5), d(1), d(9)]), d(5), "odd count: the middle one");
-        assert_eq!(median(&[d(4), d(1), d(9), d(2)]), d(3), "even count: mean of 2 and 4");
+        assert_eq!(
+            median(&[d(5), d(1), d(9)]),
+            d(5),
+            "odd count: the middle one"
+        );
+        assert_eq!(
+            median(&[d(4), d(1), d(9), d(2)]),
+            d(3),
+            "even count: mean of 2 and 4"
+        );
         assert_eq!(median(&[]), Duration::ZERO, "empty");
     }
 
@@ -133,7 +146,10 @@ mod tests {
     fn one_outlier_does_not_move_the_median() {
         let runs: Vec<_> = [10, 11, 500, 10, 12]
             .iter()
-            .map(|&r| StageTimes { raster: d(r), ..StageTimes::default() })
+            .map(|&r| StageTimes {
+                raster: d(r),
+                ..StageTimes::default()
+            })
             .collect();
         let r = StatsReport::from_runs(1, 2, &runs);
         assert_eq!(r.times_ms.raster, 11.0, "median of 10 10 11 12 500");
@@ -144,8 +160,17 @@ mod tests {
         let r = StatsReport::from_runs(3674, 92_000, &[StageTimes::default()]);
         let v: serde_json::Value = serde_json::from_str(&r.to_json()).expect("valid JSON");
         let top: Vec<_> = v.as_object().expect("object").keys().cloned().collect();
-        assert_eq!(top, ["pixels_shaded", "times_ms", "triangles"], "top-level keys (sorted by serde_json)");
-        let times: Vec<_> = v["times_ms"].as_object().expect("object").keys().cloned().collect();
+        assert_eq!(
+            top,
+            ["pixels_shaded", "times_ms", "triangles"],
+            "top-level keys (sorted by serde_json)"
+        );
+        let times: Vec<_> = v["times_ms"]
+            .as_object()
+            .expect("object")
+            .keys()
+            .cloned()
+            .collect();
         assert_eq!(times, ["encode", "load", "raster", "setup"], "stage keys");
         assert_eq!(v["triangles"], 3674, "triangles");
     }

@@ -28,7 +28,8 @@ use phong_mtl::{ObjModel, ObjOptions, Strictness};
 use phong_raster::{Camera, MaterialRun, Mesh, Scene, Transform};
 
 use crate::scene::{
-    CameraSpec, LightSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, SceneError, SceneFile, quote,
+    CameraSpec, LightSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, SceneError, SceneFile,
+    quote,
 };
 
 /// What one object of the scene turned into, for `phong info` and messages.
@@ -76,7 +77,13 @@ impl World {
     /// Centre and radius of a sphere around every vertex (centre of the bounding box,
     /// radius to the farthest vertex); `None` without finite vertices.
     pub fn bounding_sphere(&self) -> Option<(DVec3, f64)> {
-        let points = || self.scene.meshes.iter().flat_map(|m| m.positions.iter()).filter(|p| p.is_finite());
+        let points = || {
+            self.scene
+                .meshes
+                .iter()
+                .flat_map(|m| m.positions.iter())
+                .filter(|p| p.is_finite())
+        };
         let mut lo = DVec3::splat(f64::INFINITY);
         let mut hi = DVec3::splat(f64::NEG_INFINITY);
         for p in points() {
@@ -87,13 +94,19 @@ impl World {
             return None;
         }
         let centre = 0.5 * (lo + hi);
-        let radius = points().map(|p| (p.as_dvec3() - centre).length()).fold(0.0, f64::max);
+        let radius = points()
+            .map(|p| (p.as_dvec3() - centre).length())
+            .fold(0.0, f64::max);
         Some((centre, radius))
     }
 }
 
 fn err(file: &SceneFile, key: &str, message: impl Into<String>) -> SceneError {
-    SceneError { file: file.file.clone(), key: Some(key.to_owned()), message: message.into() }
+    SceneError {
+        file: file.file.clone(),
+        key: Some(key.to_owned()),
+        message: message.into(),
+    }
 }
 
 /// The built-in material `name`, or an error suggesting the closest names.
@@ -106,9 +119,18 @@ pub(crate) fn builtin(name: &str) -> Result<Material, String> {
         let hint = if near.is_empty() {
             String::new()
         } else {
-            format!("; did you mean {}?", near.iter().map(|n| quote(n)).collect::<Vec<_>>().join(" or "))
+            format!(
+                "; did you mean {}?",
+                near.iter()
+                    .map(|n| quote(n))
+                    .collect::<Vec<_>>()
+                    .join(" or ")
+            )
         };
-        format!("unknown built-in material {}{hint} (`phong materials` shows all of them)", quote(name))
+        format!(
+            "unknown built-in material {}{hint} (`phong materials` shows all of them)",
+            quote(name)
+        )
     })
 }
 
@@ -131,12 +153,20 @@ pub(crate) fn camera(c: &CameraSpec) -> Camera {
 /// The renderer's light for a scene light.
 pub(crate) fn light(l: &LightSpec) -> Light {
     match *l {
-        LightSpec::Point { position, intensity } => {
-            Light::Point { position: to_vec3(position), intensity: to_vec3(intensity) }
-        }
-        LightSpec::Directional { to_light, intensity } => {
-            Light::Directional { to_light: to_vec3(to_light), intensity: to_vec3(intensity) }
-        }
+        LightSpec::Point {
+            position,
+            intensity,
+        } => Light::Point {
+            position: to_vec3(position),
+            intensity: to_vec3(intensity),
+        },
+        LightSpec::Directional {
+            to_light,
+            intensity,
+        } => Light::Directional {
+            to_light: to_vec3(to_light),
+            intensity: to_vec3(intensity),
+        },
     }
 }
 
@@ -155,9 +185,14 @@ impl ObjCache {
         if !self.models.contains_key(path) {
             let model = match self.embedded.get(path) {
                 Some(text) => {
-                    let name = path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+                    let name = path
+                        .file_name()
+                        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
                     phong_mtl::parse_obj(text.as_bytes(), &name, &ObjOptions::default(), |lib| {
-                        Err(std::io::Error::new(std::io::ErrorKind::NotFound, lib.to_owned()))
+                        Err(std::io::Error::new(
+                            std::io::ErrorKind::NotFound,
+                            lib.to_owned(),
+                        ))
                     })
                     .map_err(|e| e.to_string())
                 }
@@ -166,7 +201,9 @@ impl ObjCache {
             .map_err(|m| err(file, key, m))?;
             self.models.insert(path.to_path_buf(), model);
         }
-        self.models.get(path).ok_or_else(|| err(file, key, "internal: OBJ cache"))
+        self.models
+            .get(path)
+            .ok_or_else(|| err(file, key, "internal: OBJ cache"))
     }
 }
 
@@ -175,10 +212,14 @@ impl ObjCache {
 /// [`mtl_material`]), not `phong-mtl`'s defaults.
 pub(crate) fn load_obj_file(path: &Path) -> Result<ObjModel, String> {
     if !path.is_file() {
-        return Err(format!("OBJ file {} not found", quote(&path.display().to_string())));
+        return Err(format!(
+            "OBJ file {} not found",
+            quote(&path.display().to_string())
+        ));
     }
     let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| crate::output::describe_io(&e, &format!("{name}: cannot read")))?;
+    let bytes = std::fs::read(path)
+        .map_err(|e| crate::output::describe_io(&e, &format!("{name}: cannot read")))?;
     let dir = path.parent().unwrap_or(Path::new(""));
     let mut libraries: Vec<(String, Vec<u8>)> = Vec::new();
     let mut model = phong_mtl::parse_obj(&bytes, &name, &ObjOptions::default(), |lib| {
@@ -235,7 +276,14 @@ pub(crate) fn mtl_material(raw: &phong_mtl::MtlMaterial) -> (Material, Vec<Strin
     let kd = color(&raw.kd, "Kd");
     let ks = color(&raw.ks, "Ks");
     let illum = raw.illum.map_or(Illum::Specular, |n| Illum::from_mtl(n).0);
-    let m = Material { ka, kd, ks, ke: Vec3::ZERO, shininess: raw.ns.unwrap_or(1.0).max(0.0), illum };
+    let m = Material {
+        ka,
+        kd,
+        ks,
+        ke: Vec3::ZERO,
+        shininess: raw.ns.unwrap_or(1.0).max(0.0),
+        illum,
+    };
     (m, notes)
 }
 
@@ -251,7 +299,13 @@ pub fn build_world(
     cache: &mut ObjCache,
 ) -> Result<World, SceneError> {
     let override_material = material_override
-        .map(|name| builtin(name).map_err(|m| SceneError { file: "--material".into(), key: None, message: m }))
+        .map(|name| {
+            builtin(name).map_err(|m| SceneError {
+                file: "--material".into(),
+                key: None,
+                message: m,
+            })
+        })
         .transpose()?;
     let mut scene = Scene {
         camera: camera(&file.camera),
@@ -270,13 +324,20 @@ pub fn build_world(
         if mesh.runs.is_empty() && !mesh.triangles.is_empty() {
             // An empty list means material 0 *of the scene*: make this object's own explicit.
             let count = u32::try_from(mesh.triangles.len()).unwrap_or(u32::MAX);
-            mesh.runs.push(MaterialRun { first: 0, count, material: 0 });
+            mesh.runs.push(MaterialRun {
+                first: 0,
+                count,
+                material: 0,
+            });
         }
         for run in &mut mesh.runs {
             run.material += first;
         }
         if mesh.triangles.is_empty() {
-            notes.push(format!("{}: {}: the mesh has no faces; nothing drawn", file.file, object.key));
+            notes.push(format!(
+                "{}: {}: the mesh has no faces; nothing drawn",
+                file.file, object.key
+            ));
         }
         objects.push(ObjectReport {
             key: object.key.clone(),
@@ -286,11 +347,17 @@ pub fn build_world(
             normals: object.normals,
             materials: materials.clone(),
         });
-        scene.materials.extend(materials.into_iter().map(|(_, m)| m));
+        scene
+            .materials
+            .extend(materials.into_iter().map(|(_, m)| m));
         scene.meshes.push(mesh);
         warnings.append(&mut notes);
     }
-    Ok(World { scene, objects, warnings })
+    Ok(World {
+        scene,
+        objects,
+        warnings,
+    })
 }
 
 type ObjectParts = (Mesh, Vec<(String, Material)>, Vec<String>);
@@ -311,7 +378,15 @@ fn object_mesh(
             let m = builtin(name).map_err(|msg| err(file, &format!("{key}.material"), msg))?;
             Some((format!("built-in {}", quote(&name.to_lowercase())), m))
         }
-        (None, Some(MaterialSpec::Inline { ka, kd, ks, shininess })) => Some((
+        (
+            None,
+            Some(MaterialSpec::Inline {
+                ka,
+                kd,
+                ks,
+                shininess,
+            }),
+        ) => Some((
             "inline".to_owned(),
             Material {
                 ka: to_vec3(*ka),
@@ -322,23 +397,39 @@ fn object_mesh(
                 illum: Illum::Specular,
             },
         )),
-        (None, Some(MaterialSpec::Mtl { path, written, name })) => {
+        (
+            None,
+            Some(MaterialSpec::Mtl {
+                path,
+                written,
+                name,
+            }),
+        ) => {
             let mkey = format!("{key}.material.mtl");
             if !path.is_file() {
                 return Err(err(
                     file,
                     &mkey,
-                    format!("MTL file {} not found (paths are relative to the scene file)", quote(written)),
+                    format!(
+                        "MTL file {} not found (paths are relative to the scene file)",
+                        quote(written)
+                    ),
                 ));
             }
-            let lib = phong_mtl::load_mtl(path, Strictness::default()).map_err(|e| err(file, &mkey, e.to_string()))?;
+            let lib = phong_mtl::load_mtl(path, Strictness::default())
+                .map_err(|e| err(file, &mkey, e.to_string()))?;
             notes.extend(lib.warnings.iter().map(ToString::to_string));
             let Some(mtl) = lib.get(name) else {
                 let names: Vec<String> = lib.materials.iter().map(|m| quote(&m.name)).collect();
                 return Err(err(
                     file,
                     &format!("{key}.material.name"),
-                    format!("no material {} in {} (it has: {})", quote(name), quote(written), names.join(", ")),
+                    format!(
+                        "no material {} in {} (it has: {})",
+                        quote(name),
+                        quote(written),
+                        names.join(", ")
+                    ),
                 ));
             };
             let (m, more) = mtl_material(mtl);
@@ -354,7 +445,10 @@ fn object_mesh(
                 m.normals = None;
             }
             m.runs.clear();
-            (m, vec![material.unwrap_or_else(|| ("default grey".to_owned(), Material::DEFAULT))])
+            (
+                m,
+                vec![material.unwrap_or_else(|| ("default grey".to_owned(), Material::DEFAULT))],
+            )
         }
         MeshSpec::UvSphere { rings, segments } => {
             let mut m = phong_raster::uv_sphere(*rings, *segments);
@@ -362,7 +456,10 @@ fn object_mesh(
                 m.normals = None;
             }
             m.runs.clear();
-            (m, vec![material.unwrap_or_else(|| ("default grey".to_owned(), Material::DEFAULT))])
+            (
+                m,
+                vec![material.unwrap_or_else(|| ("default grey".to_owned(), Material::DEFAULT))],
+            )
         }
         MeshSpec::Obj { path, written } => {
             let pkey = format!("{key}.mesh.path");
@@ -370,7 +467,10 @@ fn object_mesh(
                 return Err(err(
                     file,
                     &pkey,
-                    format!("OBJ file {} not found (paths are relative to the scene file)", quote(written)),
+                    format!(
+                        "OBJ file {} not found (paths are relative to the scene file)",
+                        quote(written)
+                    ),
                 ));
             }
             let model = cache.load(path, file, &pkey)?;
@@ -379,7 +479,12 @@ fn object_mesh(
         }
     };
     let t = object.transform;
-    Transform { scale: t.scale, rotate_deg: t.rotate_deg, translate: t.translate }.apply(&mut mesh);
+    Transform {
+        scale: t.scale,
+        rotate_deg: t.rotate_deg,
+        translate: t.translate,
+    }
+    .apply(&mut mesh);
     Ok((mesh, materials, notes))
 }
 
@@ -391,7 +496,14 @@ fn obj_mesh(
 ) -> (Mesh, Vec<(String, Material)>) {
     let count = u32::try_from(model.triangles.len()).unwrap_or(u32::MAX);
     let (runs, materials) = match material {
-        Some(m) => (vec![MaterialRun { first: 0, count, material: 0 }], vec![m]),
+        Some(m) => (
+            vec![MaterialRun {
+                first: 0,
+                count,
+                material: 0,
+            }],
+            vec![m],
+        ),
         None => {
             // Material 0 is the default grey; the OBJ's materials follow it.
             let mut materials = vec![("default grey".to_owned(), Material::DEFAULT)];
@@ -399,7 +511,11 @@ fn obj_mesh(
             let runs = model
                 .runs
                 .iter()
-                .map(|r| MaterialRun { first: r.first, count: r.count, material: r.material.map_or(0, |i| i + 1) })
+                .map(|r| MaterialRun {
+                    first: r.first,
+                    count: r.count,
+                    material: r.material.map_or(0, |i| i + 1),
+                })
                 .collect();
             (runs, materials)
         }
@@ -419,8 +535,9 @@ fn obj_mesh(
 /// Vertices split on (`v`, `vn`) pairs; corners without a usable `vn` keep the computed
 /// normal of their `v`.
 fn split_file_normals(model: &ObjModel, runs: Vec<MaterialRun>) -> Mesh {
-    let computed = phong_math::vertex_normals(&model.positions, &model.triangles, NormalWeighting::Uniform)
-        .unwrap_or_else(|_| vec![Vec3::ZERO; model.positions.len()]);
+    let computed =
+        phong_math::vertex_normals(&model.positions, &model.triangles, NormalWeighting::Uniform)
+            .unwrap_or_else(|_| vec![Vec3::ZERO; model.positions.len()]);
     let mut index: HashMap<(u32, Option<u32>), u32> = HashMap::new();
     let mut positions = Vec::new();
     let mut normals = Vec::new();
@@ -431,10 +548,19 @@ fn split_file_normals(model: &ObjModel, runs: Vec<MaterialRun>) -> Mesh {
         for k in 0..3 {
             let v = tri[k];
             let vn = corners[k].filter(|&n| {
-                model.normals.get(n as usize).is_some_and(|n| n.is_finite() && *n != Vec3::ZERO)
+                model
+                    .normals
+                    .get(n as usize)
+                    .is_some_and(|n| n.is_finite() && *n != Vec3::ZERO)
             });
             out[k] = *index.entry((v, vn)).or_insert_with(|| {
-                positions.push(model.positions.get(v as usize).copied().unwrap_or(Vec3::ZERO));
+                positions.push(
+                    model
+                        .positions
+                        .get(v as usize)
+                        .copied()
+                        .unwrap_or(Vec3::ZERO),
+                );
                 let n = match vn {
                     Some(n) => model.normals[n as usize].normalize_or_zero(),
                     None => computed.get(v as usize).copied().unwrap_or(Vec3::ZERO),
@@ -445,5 +571,10 @@ fn split_file_normals(model: &ObjModel, runs: Vec<MaterialRun>) -> Mesh {
         }
         triangles.push(out);
     }
-    Mesh { positions, normals: Some(normals), triangles, runs }
+    Mesh {
+        positions,
+        normals: Some(normals),
+        triangles,
+        runs,
+    }
 }

@@ -4,7 +4,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn data(rel: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(rel)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(rel)
 }
 
 /// A fresh scratch folder for one test's outputs.
@@ -16,7 +18,10 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 fn phong(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_phong")).args(args).output().expect("the binary runs")
+    Command::new(env!("CARGO_BIN_EXE_phong"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
 }
 
 fn text(bytes: &[u8]) -> String {
@@ -28,8 +33,15 @@ fn text(bytes: &[u8]) -> String {
 fn fails(args: &[&str], code: i32, needles: &[&str]) -> String {
     let out = phong(args);
     let err = text(&out.stderr);
-    assert_eq!(out.status.code(), Some(code), "exit code of {args:?}; stderr: {err}");
-    assert!(!err.contains("panicked") && !err.contains("backtrace"), "{args:?} panicked: {err}");
+    assert_eq!(
+        out.status.code(),
+        Some(code),
+        "exit code of {args:?}; stderr: {err}"
+    );
+    assert!(
+        !err.contains("panicked") && !err.contains("backtrace"),
+        "{args:?} panicked: {err}"
+    );
     let lines: Vec<&str> = err.lines().filter(|l| !l.starts_with("warning:")).collect();
     assert_eq!(lines.len(), 1, "one line for {args:?}, got: {err}");
     assert!(lines[0].starts_with("error: "), "{args:?}: {err}");
@@ -47,18 +59,36 @@ fn bad_scene(name: &str, needles: &[&str]) {
     let scene = data(&format!("bad/{name}"));
     let mut all = vec![name];
     all.extend_from_slice(needles);
-    fails(&["render", scene.to_str().expect("utf-8 path"), "-o", out.to_str().expect("utf-8 path")], 1, &all);
+    fails(
+        &[
+            "render",
+            scene.to_str().expect("utf-8 path"),
+            "-o",
+            out.to_str().expect("utf-8 path"),
+        ],
+        1,
+        &all,
+    );
     assert!(!out.exists(), "{name}: nothing may be written");
-    assert_eq!(std::fs::read_dir(&dir).expect("list").count(), 0, "{name}: no temporary left");
+    assert_eq!(
+        std::fs::read_dir(&dir).expect("list").count(),
+        0,
+        "{name}: no temporary left"
+    );
 }
 
 fn png(path: &Path) -> image::RgbImage {
-    image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_rgb8()
+    image::open(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgb8()
 }
 
 /// Share of pixels brighter than `level` in any channel.
 fn lit_share(img: &image::RgbImage, level: u8) -> f64 {
-    let lit = img.pixels().filter(|p| p.0.iter().any(|&c| c > level)).count();
+    let lit = img
+        .pixels()
+        .filter(|p| p.0.iter().any(|&c| c > level))
+        .count();
     lit as f64 / (img.width() * img.height()) as f64
 }
 
@@ -66,12 +96,23 @@ fn lit_share(img: &image::RgbImage, level: u8) -> f64 {
 
 #[test]
 fn missing_scene_file() {
-    fails(&["render", "no/such/scene.json", "-o", "never.png"], 1, &["no/such/scene.json", "no such file"]);
+    fails(
+        &["render", "no/such/scene.json", "-o", "never.png"],
+        1,
+        &["no/such/scene.json", "no such file"],
+    );
 }
 
 #[test]
 fn unknown_key_suggests_the_right_one() {
-    bad_scene("unknown_key.json", &["key 'objects[0].trasform'", "unknown key", "did you mean 'transform'"]);
+    bad_scene(
+        "unknown_key.json",
+        &[
+            "key 'objects[0].trasform'",
+            "unknown key",
+            "did you mean 'transform'",
+        ],
+    );
 }
 
 #[test]
@@ -84,12 +125,21 @@ fn wrong_type_names_key_and_value() {
 
 #[test]
 fn duplicate_key() {
-    bad_scene("duplicate_key.json", &["key 'camera.fovy_deg': appears twice"]);
+    bad_scene(
+        "duplicate_key.json",
+        &["key 'camera.fovy_deg': appears twice"],
+    );
 }
 
 #[test]
 fn nan_in_the_scene() {
-    bad_scene("nan.json", &["invalid JSON at line", "NaN and Infinity are not JSON numbers"]);
+    bad_scene(
+        "nan.json",
+        &[
+            "invalid JSON at line",
+            "NaN and Infinity are not JSON numbers",
+        ],
+    );
 }
 
 #[test]
@@ -100,48 +150,118 @@ fn truncated_and_non_object_json() {
 
 #[test]
 fn unknown_material_suggests_close_names() {
-    bad_scene("unknown_material.json", &["key 'objects[0].material'", "\"jdae\"", "did you mean \"jade\""]);
-    fails(&["render", "--material", "polished brnze", "-o", "never.png"], 1, &["--material", "\"polished bronze\""]);
+    bad_scene(
+        "unknown_material.json",
+        &[
+            "key 'objects[0].material'",
+            "\"jdae\"",
+            "did you mean \"jade\"",
+        ],
+    );
+    fails(
+        &["render", "--material", "polished brnze", "-o", "never.png"],
+        1,
+        &["--material", "\"polished bronze\""],
+    );
 }
 
 #[test]
 fn zero_and_absurd_resolutions() {
-    bad_scene("zero_resolution.json", &["key 'resolution[0]': must be ≥ 1, got 0"]);
+    bad_scene(
+        "zero_resolution.json",
+        &["key 'resolution[0]': must be ≥ 1, got 0"],
+    );
     bad_scene("absurd_resolution.json", &["key 'resolution'", "100000"]);
     let e = phong(&["render", "--size", "0x480"]);
     assert_eq!(e.status.code(), Some(2), "clap refuses a zero size");
-    assert!(text(&e.stderr).contains("at least 1 pixel"), "{}", text(&e.stderr));
-    fails(&["render", "--size", "16000x16000", "--supersample", "4", "-o", "never.png"], 1, &["too large"]);
+    assert!(
+        text(&e.stderr).contains("at least 1 pixel"),
+        "{}",
+        text(&e.stderr)
+    );
+    fails(
+        &[
+            "render",
+            "--size",
+            "16000x16000",
+            "--supersample",
+            "4",
+            "-o",
+            "never.png",
+        ],
+        1,
+        &["too large"],
+    );
 }
 
 #[test]
 fn frame_that_does_not_fit_in_memory_is_refused_before_rendering() {
     // 16384² at 1 sample is within the renderer's side limit but over its pixel limit.
-    fails(&["render", "--size", "16384x16384", "-o", "never.png"], 1, &["16384x16384", "too large"]);
+    fails(
+        &["render", "--size", "16384x16384", "-o", "never.png"],
+        1,
+        &["16384x16384", "too large"],
+    );
 }
 
 #[test]
 fn missing_and_broken_obj() {
-    bad_scene("missing_obj.json", &["key 'objects[0].mesh.path'", "\"nope.obj\" not found"]);
-    bad_scene("broken_obj.json", &["key 'objects[0].mesh.path'", "broken.obj:3"]);
+    bad_scene(
+        "missing_obj.json",
+        &["key 'objects[0].mesh.path'", "\"nope.obj\" not found"],
+    );
+    bad_scene(
+        "broken_obj.json",
+        &["key 'objects[0].mesh.path'", "broken.obj:3"],
+    );
     let obj = data("bad/broken.obj");
-    fails(&["render", obj.to_str().expect("utf-8"), "-o", "never.png"], 1, &["broken.obj:3"]);
-    fails(&["render", "no_such_model.obj", "-o", "never.png"], 1, &["no_such_model.obj", "not found"]);
+    fails(
+        &["render", obj.to_str().expect("utf-8"), "-o", "never.png"],
+        1,
+        &["broken.obj:3"],
+    );
+    fails(
+        &["render", "no_such_model.obj", "-o", "never.png"],
+        1,
+        &["no_such_model.obj", "not found"],
+    );
 }
 
 #[test]
 fn missing_and_broken_mtl() {
-    bad_scene("missing_mtl.json", &["key 'objects[0].material.mtl'", "\"nope.mtl\" not found"]);
-    bad_scene("broken_mtl.json", &["key 'objects[0].material.mtl'", "broken.mtl:2"]);
-    bad_scene("mtl_name.json", &["key 'objects[0].material.name'", "no material \"green\"", "\"red\", \"blue\""]);
+    bad_scene(
+        "missing_mtl.json",
+        &["key 'objects[0].material.mtl'", "\"nope.mtl\" not found"],
+    );
+    bad_scene(
+        "broken_mtl.json",
+        &["key 'objects[0].material.mtl'", "broken.mtl:2"],
+    );
+    bad_scene(
+        "mtl_name.json",
+        &[
+            "key 'objects[0].material.name'",
+            "no material \"green\"",
+            "\"red\", \"blue\"",
+        ],
+    );
 }
 
 #[test]
 fn other_scene_errors() {
-    bad_scene("scale_zero.json", &["key 'objects[0].transform.scale': must be > 0"]);
+    bad_scene(
+        "scale_zero.json",
+        &["key 'objects[0].transform.scale': must be > 0"],
+    );
     bad_scene("light_type.json", &["key 'lights[0].type'", "\"spot\""]);
-    bad_scene("missing_camera_key.json", &["key 'camera.far': required key is missing"]);
-    bad_scene("uv_sphere_params.json", &["key 'objects[0].mesh.segments': required key is missing"]);
+    bad_scene(
+        "missing_camera_key.json",
+        &["key 'camera.far': required key is missing"],
+    );
+    bad_scene(
+        "uv_sphere_params.json",
+        &["key 'objects[0].mesh.segments': required key is missing"],
+    );
 }
 
 #[test]
@@ -150,19 +270,42 @@ fn unwritable_outputs() {
     let scene = data("ok/sphere.json");
     let scene = scene.to_str().expect("utf-8");
     let missing = dir.join("no/such/folder/out.png");
-    fails(&["render", scene, "-o", missing.to_str().expect("utf-8")], 1, &["out.png", "does not exist"]);
-    fails(&["render", scene, "-o", dir.to_str().expect("utf-8")], 1, &["is a directory"]);
     fails(
-        &["render", scene, "-o", dir.join("a.png").to_str().expect("utf-8"), "--stats-json", missing.to_str().expect("utf-8")],
+        &["render", scene, "-o", missing.to_str().expect("utf-8")],
+        1,
+        &["out.png", "does not exist"],
+    );
+    fails(
+        &["render", scene, "-o", dir.to_str().expect("utf-8")],
+        1,
+        &["is a directory"],
+    );
+    fails(
+        &[
+            "render",
+            scene,
+            "-o",
+            dir.join("a.png").to_str().expect("utf-8"),
+            "--stats-json",
+            missing.to_str().expect("utf-8"),
+        ],
         1,
         &["does not exist"],
     );
-    assert_eq!(std::fs::read_dir(&dir).expect("list").count(), 0, "nothing written when any output is bad");
+    assert_eq!(
+        std::fs::read_dir(&dir).expect("list").count(),
+        0,
+        "nothing written when any output is bad"
+    );
 }
 
 #[test]
 fn usage_errors_exit_with_2() {
-    for args in [&["render", "--shading", "smooth"][..], &["frobnicate"], &["render", "--repeat", "0"]] {
+    for args in [
+        &["render", "--shading", "smooth"][..],
+        &["frobnicate"],
+        &["render", "--repeat", "0"],
+    ] {
         let out = phong(args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");
     }
@@ -175,10 +318,17 @@ fn help_has_an_example_for_every_command_and_version_works() {
     for cmd in ["render", "compare", "materials", "shininess", "info"] {
         let out = phong(&[cmd, "--help"]);
         assert!(out.status.success(), "{cmd} --help");
-        assert!(text(&out.stdout).contains(&format!("Examples:\n  phong {cmd}")), "{cmd} --help has an example");
+        assert!(
+            text(&out.stdout).contains(&format!("Examples:\n  phong {cmd}")),
+            "{cmd} --help has an example"
+        );
     }
     let out = phong(&["--version"]);
-    assert_eq!(text(&out.stdout).trim(), format!("phong {}", env!("CARGO_PKG_VERSION")), "--version");
+    assert_eq!(
+        text(&out.stdout).trim(),
+        format!("phong {}", env!("CARGO_PKG_VERSION")),
+        "--version"
+    );
 }
 
 #[test]
@@ -188,19 +338,34 @@ fn builtin_scene_renders_a_lit_picture() {
     let r = phong(&["render", "-o", out.to_str().expect("utf-8")]);
     assert!(r.status.success(), "{}", text(&r.stderr));
     let img = png(&out);
-    assert_eq!(img.dimensions(), (800, 480), "the built-in scene's resolution");
+    assert_eq!(
+        img.dimensions(),
+        (800, 480),
+        "the built-in scene's resolution"
+    );
     let share = lit_share(&img, 60);
-    assert!((0.10..0.8).contains(&share), "objects cover a fair part of the frame: {share}");
+    assert!(
+        (0.10..0.8).contains(&share),
+        "objects cover a fair part of the frame: {share}"
+    );
 }
 
 #[test]
 fn scene_with_obj_and_its_own_materials() {
     let dir = scratch("sphere");
     let out = dir.join("s.png");
-    let r = phong(&["render", data("ok/sphere.json").to_str().expect("utf-8"), "-o", out.to_str().expect("utf-8")]);
+    let r = phong(&[
+        "render",
+        data("ok/sphere.json").to_str().expect("utf-8"),
+        "-o",
+        out.to_str().expect("utf-8"),
+    ]);
     assert!(r.status.success(), "{}", text(&r.stderr));
     let err = text(&r.stderr);
-    assert!(err.contains("missing"), "the unknown usemtl is reported: {err}");
+    assert!(
+        err.contains("missing"),
+        "the unknown usemtl is reported: {err}"
+    );
     let img = png(&out);
     assert_eq!(img.dimensions(), (96, 64), "scene resolution");
     assert!(lit_share(&img, 30) > 0.1, "something is lit");
@@ -211,16 +376,30 @@ fn model_is_framed_automatically() {
     let dir = scratch("model");
     let out = dir.join("bunny.png");
     let bunny = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/bunny.obj");
-    let r = phong(&["render", bunny.to_str().expect("utf-8"), "-o", out.to_str().expect("utf-8"), "--size", "200x150"]);
+    let r = phong(&[
+        "render",
+        bunny.to_str().expect("utf-8"),
+        "-o",
+        out.to_str().expect("utf-8"),
+        "--size",
+        "200x150",
+    ]);
     assert!(r.status.success(), "{}", text(&r.stderr));
     let img = png(&out);
     assert_eq!(img.dimensions(), (200, 150), "--size");
     let share = lit_share(&img, 30);
-    assert!((0.15..0.7).contains(&share), "the bunny fills the frame but is not cut: {share}");
+    assert!(
+        (0.15..0.7).contains(&share),
+        "the bunny fills the frame but is not cut: {share}"
+    );
     // The border rows and columns are background: the whole bounding sphere is in view.
     for x in 0..200 {
         assert_eq!(img.get_pixel(x, 0).0, [0, 0, 0], "top row is background");
-        assert_eq!(img.get_pixel(x, 149).0, [0, 0, 0], "bottom row is background");
+        assert_eq!(
+            img.get_pixel(x, 149).0,
+            [0, 0, 0],
+            "bottom row is background"
+        );
     }
 }
 
@@ -241,20 +420,37 @@ fn stats_json_has_exactly_the_documented_shape() {
         json.to_str().expect("utf-8"),
     ]);
     assert!(r.status.success(), "{}", text(&r.stderr));
-    assert!(text(&r.stdout).contains("median of 3 runs"), "{}", text(&r.stdout));
-    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).expect("stats file")).expect("JSON");
+    assert!(
+        text(&r.stdout).contains("median of 3 runs"),
+        "{}",
+        text(&r.stdout)
+    );
+    let v: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&json).expect("stats file")).expect("JSON");
     let obj = v.as_object().expect("object");
     let mut keys: Vec<&str> = obj.keys().map(String::as_str).collect();
     keys.sort_unstable();
-    assert_eq!(keys, ["pixels_shaded", "times_ms", "triangles"], "top-level keys");
+    assert_eq!(
+        keys,
+        ["pixels_shaded", "times_ms", "triangles"],
+        "top-level keys"
+    );
     let times = v["times_ms"].as_object().expect("times");
     let mut tk: Vec<&str> = times.keys().map(String::as_str).collect();
     tk.sort_unstable();
     assert_eq!(tk, ["encode", "load", "raster", "setup"], "stage keys");
-    assert!(times.values().all(|t| t.as_f64().is_some_and(|x| x >= 0.0)), "times are numbers ≥ 0");
+    assert!(
+        times.values().all(|t| t.as_f64().is_some_and(|x| x >= 0.0)),
+        "times are numbers ≥ 0"
+    );
     // icosphere level 2 (320) + the cube (12 triangles).
     assert_eq!(v["triangles"], 332, "triangles");
-    assert!(v["pixels_shaded"].as_u64().is_some_and(|p| p > 0 && p <= 96 * 64 * 2), "pixels shaded");
+    assert!(
+        v["pixels_shaded"]
+            .as_u64()
+            .is_some_and(|p| p > 0 && p <= 96 * 64 * 2),
+        "pixels shaded"
+    );
 }
 
 #[test]
@@ -273,9 +469,18 @@ fn saved_scene_renders_the_same_image() {
         s.to_str().expect("utf-8"),
     ]);
     assert!(r.status.success(), "{}", text(&r.stderr));
-    let r = phong(&["render", s.to_str().expect("utf-8"), "-o", b.to_str().expect("utf-8")]);
+    let r = phong(&[
+        "render",
+        s.to_str().expect("utf-8"),
+        "-o",
+        b.to_str().expect("utf-8"),
+    ]);
     assert!(r.status.success(), "{}", text(&r.stderr));
-    assert_eq!(png(&a), png(&b), "the saved scene is the scene that was rendered");
+    assert_eq!(
+        png(&a),
+        png(&b),
+        "the saved scene is the scene that was rendered"
+    );
 }
 
 #[test]
@@ -285,13 +490,31 @@ fn figures_have_their_panels() {
     let r = phong(&["compare", "-o", c.to_str().expect("utf-8"), "--repeat", "1"]);
     assert!(r.status.success(), "{}", text(&r.stderr));
     let img = png(&c);
-    assert!(img.width() > 3 * 320 && img.height() > 320, "three 320² panels: {:?}", img.dimensions());
+    assert!(
+        img.width() > 3 * 320 && img.height() > 320,
+        "three 320² panels: {:?}",
+        img.dimensions()
+    );
     let m = dir.join("materials.png");
-    let r = phong(&["materials", "-o", m.to_str().expect("utf-8"), "--size", "64x64"]);
+    let r = phong(&[
+        "materials",
+        "-o",
+        m.to_str().expect("utf-8"),
+        "--size",
+        "64x64",
+    ]);
     assert!(r.status.success(), "{}", text(&r.stderr));
     assert!(png(&m).width() > 6 * 64, "six columns");
     let s = dir.join("shininess.png");
-    let r = phong(&["shininess", "-o", s.to_str().expect("utf-8"), "--exponents", "5,10,500", "--size", "80x80"]);
+    let r = phong(&[
+        "shininess",
+        "-o",
+        s.to_str().expect("utf-8"),
+        "--exponents",
+        "5,10,500",
+        "--size",
+        "80x80",
+    ]);
     assert!(r.status.success(), "{}", text(&r.stderr));
     assert!(png(&s).width() > 3 * 80, "three panels");
 }
@@ -301,10 +524,22 @@ fn info_reports_counts_materials_and_warnings() {
     let out = phong(&["info", data("ok/sphere.json").to_str().expect("utf-8")]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let s = text(&out.stdout);
-    assert!(s.contains("objects[0] icosphere 2: 162 vertices, 320 triangles"), "{s}");
-    assert!(s.contains("objects[1] cube: 8 vertices, 12 triangles"), "{s}");
-    assert!(s.contains("\"red\""), "the cube's MTL materials are listed: {s}");
-    assert!(s.contains("missing"), "the unknown usemtl is a warning: {s}");
+    assert!(
+        s.contains("objects[0] icosphere 2: 162 vertices, 320 triangles"),
+        "{s}"
+    );
+    assert!(
+        s.contains("objects[1] cube: 8 vertices, 12 triangles"),
+        "{s}"
+    );
+    assert!(
+        s.contains("\"red\""),
+        "the cube's MTL materials are listed: {s}"
+    );
+    assert!(
+        s.contains("missing"),
+        "the unknown usemtl is a warning: {s}"
+    );
     let bunny = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/bunny.obj");
     let out = phong(&["info", bunny.to_str().expect("utf-8")]);
     let s = text(&out.stdout);

@@ -1,0 +1,112 @@
+//! The llvmpipe harness's example scenes, rendered by `phong`, against the images llvmpipe
+//! made from the same files: the two renderers must read every scene the same way.
+//!
+//! A different reading (a material name, an MTL default, a rotation convention, computed
+//! against file normals, the uv-sphere layout) changes large areas of the image; rounding
+//! differences between two correct rasterizers change a few pixels by one or two levels.
+//! The thresholds separate the two.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Two correct renderers differ by float rounding (f32 on both sides, in a different
+/// order): a value near a rounding boundary of `round(255·I)` lands one level apart.
+const CHANNEL_TOLERANCE: u8 = 1;
+/// Share of pixels allowed above the tolerance (0.05 %, 153 of 640×480): silhouette pixels
+/// whose sample lies exactly on an edge may differ in coverage. A misread scene changes
+/// tens of thousands (see `a_misread_scene_fails_the_comparison`). Measured on
+/// 2026-12-14: 0 pixels above 1/255 in all three scenes.
+const MAX_SHARE_OFF: f64 = 0.0005;
+
+fn data(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/harness")
+        .join(rel)
+}
+
+/// Share of pixels differing by more than the tolerance, rendering `scene` with `extra`
+/// arguments.
+fn share_off(scene: &str, extra: &[&str]) -> f64 {
+    let tag: String = extra
+        .concat()
+        .chars()
+        .filter(char::is_ascii_alphanumeric)
+        .collect();
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("harness-{scene}-{tag}.png"));
+    let r = Command::new(env!("CARGO_BIN_EXE_phong"))
+        .args(["render", "-q"])
+        .args(extra)
+        .arg("-o")
+        .arg(&out)
+        .arg(data(&format!("{scene}.json")))
+        .output()
+        .expect("the binary runs");
+    assert!(
+        r.status.success(),
+        "{scene}: {}",
+        String::from_utf8_lossy(&r.stderr)
+    );
+    let ours = image::open(&out).expect("our PNG").to_rgb8();
+    let theirs = image::open(data(&format!("{scene}.png")))
+        .expect("reference PNG")
+        .to_rgb8();
+    assert_eq!(ours.dimensions(), theirs.dimensions(), "{scene}: size");
+    let mut off = 0usize;
+    let mut max = 0u8;
+    for (a, b) in ours.pixels().zip(theirs.pixels()) {
+        let d =
+            a.0.iter()
+                .zip(b.0.iter())
+                .map(|(x, y)| x.abs_diff(*y))
+                .max()
+                .unwrap_or(0);
+        max = max.max(d);
+        if d > CHANNEL_TOLERANCE {
+            off += 1;
+        }
+    }
+    let share = off as f64 / f64::from(ours.width() * ours.height());
+    eprintln!(
+        "{scene} {extra:?}: {off} pixels off by more than {CHANNEL_TOLERANCE}/255 ({share:.5}), max {max}"
+    );
+    share
+}
+
+fn compare(scene: &str) {
+    let share = share_off(scene, &[]);
+    assert!(
+        share <= MAX_SHARE_OFF,
+        "{scene}: {share:.5} of the pixels differ by more than {CHANNEL_TOLERANCE}/255"
+    );
+}
+
+#[test]
+fn a_misread_scene_fails_the_comparison() {
+    // The bunny scene asks for Blinn's half vector; (R·V)^n moves the highlights.
+    let share = share_off("bunny_phong_blinn", &["--specular", "reflection"]);
+    assert!(
+        share > 20.0 * MAX_SHARE_OFF,
+        "the comparison must see a different specular model: {share}"
+    );
+    // Gouraud read as Phong.
+    let share = share_off("icosphere_gouraud", &["--shading", "phong"]);
+    assert!(
+        share > 20.0 * MAX_SHARE_OFF,
+        "the comparison must see a different shading: {share}"
+    );
+}
+
+#[test]
+fn bunny_with_an_mtl_material_and_blinn_specular() {
+    compare("bunny_phong_blinn");
+}
+
+#[test]
+fn cornell_box_with_obj_materials_builtin_name_and_file_normals() {
+    compare("cornell_mixed");
+}
+
+#[test]
+fn icosphere_gouraud_with_a_builtin_material() {
+    compare("icosphere_gouraud");
+}

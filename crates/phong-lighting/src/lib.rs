@@ -40,7 +40,7 @@
 //! # Precision
 //!
 //! f32 (`glam::Vec3`) at the crate root; the same names for f64
-//! (`glam::DVec3`) in [`f64`], generated from one body so the two cannot drift
+//! (`glam::DVec3`) in [`f64`](mod@f64), generated from one body so the two cannot drift
 //! apart. The f64 path is the reference the tests compare the f32 path with.
 //!
 //! # Feature flags

@@ -81,7 +81,7 @@ macro_rules! material_items {
         /// Graphics, 1994; 24 materials, `GL_SHININESS` = fraction × 128) and
         /// "Table 7: Parameters for Common Materials" of the SIGGRAPH course
         /// notes *Advanced Graphics Programming Techniques Using OpenGL*
-        /// (McReynolds & Blythe; 5 more). The lecture's table shows 12 of them.
+        /// (SIGGRAPH 1997–2000; 5 more). The lecture's table shows 12 of them.
         #[derive(Debug, Clone, Copy, PartialEq)]
         pub struct BuiltinMaterial {
             /// Lower-case name with spaces, as in the table (`"polished bronze"`).

@@ -40,7 +40,7 @@ pub enum SpecularPower {
     /// `exp2(n·log2 x)` with a short polynomial `log2` and `exp2`: no library call.
     Fast,
     /// Schlick's rational replacement `x / (n − n·x + x)` (1994): a different,
-    /// wider lobe, absolute difference from `xⁿ` up to about 0.2.
+    /// lobe, absolute difference from `xⁿ` up to 0.2036 for n ≥ 1.
     Schlick,
 }
 

@@ -194,8 +194,9 @@ macro_rules! power_items {
         /// Powf     ≤ 2 ULP relative (glibc, libm)
         /// Integer  ≤ 2 ULP relative in f32 (f64 squaring: ≤ n·2⁻⁵³ before the final rounding)
         /// Fast     ≤ 1e-5 relative in f32 and f64 (see `docs/lighting.md` for the measured maximum)
-        /// Schlick  a different function: same value at x = 0, x = 1 and n = 0,
-        ///          absolute difference up to ~0.2 elsewhere
+        /// Schlick  a different function: the same value at x = 0, x = 1, n = 0 and n = 1;
+        ///          for n ≥ 1 the absolute difference is below 0.2036 (its limit as n → ∞);
+        ///          for 0 < n < 1 it is larger (0.45 at n = 0.25)
         /// ```
         ///
         /// Source of the rational form: C. Schlick, "A Fast Alternative to

@@ -14,7 +14,8 @@ macro_rules! shade_items {
             const HI: $t = (1u128 << 100) as $t;
             let d2 = dir.dot(dir);
             if (LO..=HI).contains(&d2) {
-                Some(dir * (1.0 / crate::float::Real::sqrt_(d2)))
+                // A division, not a reciprocal: one rounding, and `(0, 0, h)` gives exactly `z`.
+                Some(dir / crate::float::Real::sqrt_(d2))
             } else {
                 to_unit_slow(dir)
             }
@@ -117,11 +118,12 @@ macro_rules! shade_items {
         ///
         #[doc = concat!("```\nuse ", $path, "::{shade, Light, Material, ShadeOptions, SurfacePoint};")]
         #[doc = concat!("use glam::", stringify!($V), ";\n")]
-        #[doc = "let m = Material { ks: Vec3::splat(0.5), shininess: 10.0, ..Material::default() };"]
-        #[doc = "let light = Light::Directional { to_light: Vec3::Z, intensity: Vec3::ONE };"]
-        #[doc = "let p = SurfacePoint { position: Vec3::ZERO, normal: Vec3::Z, to_viewer: Vec3::Z };"]
-        #[doc = "let i = shade(&m, Vec3::ZERO, &[light], &p, &ShadeOptions::default());"]
-        #[doc = "assert_eq!(i, Vec3::splat(0.8 + 0.5)); // kd + ks: unclamped\n```"]
+        #[doc = concat!("let m = Material { ks: ", stringify!($V), "::splat(0.5), shininess: 10.0, ..Material::default() };")]
+        #[doc = concat!("let z = ", stringify!($V), "::Z;")]
+        #[doc = concat!("let light = Light::Directional { to_light: z, intensity: ", stringify!($V), "::ONE };")]
+        #[doc = concat!("let p = SurfacePoint { position: ", stringify!($V), "::ZERO, normal: z, to_viewer: z };")]
+        #[doc = concat!("let i = shade(&m, ", stringify!($V), "::ZERO, &[light], &p, &ShadeOptions::default());")]
+        #[doc = concat!("assert_eq!(i, ", stringify!($V), "::splat(0.8 + 0.5)); // kd + ks: unclamped\n```")]
         #[inline]
         #[must_use]
         pub fn shade(

@@ -1,0 +1,207 @@
+//! The built-in materials table against the TSV text it is parsed from.
+
+use phong_lighting::{Illum, Material, builtin_materials, closest_material_names};
+
+const TSV: &str = include_str!("../data/materials-opengl.tsv");
+
+/// The data lines of the TSV, split into fields.
+fn rows() -> Vec<Vec<&'static str>> {
+    TSV.lines()
+        .skip(1)
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| l.split('\t').collect())
+        .collect()
+}
+
+#[test]
+fn every_row_round_trips_exactly_f32() {
+    let table = builtin_materials();
+    let rows = rows();
+    assert_eq!(table.len(), rows.len(), "one material per data line");
+    assert_eq!(table.len(), 29, "29 materials (SOURCES.md)");
+    for (entry, row) in table.iter().zip(&rows) {
+        let f = |i: usize| -> f32 { row[i].parse().expect("numeric column") };
+        assert_eq!(entry.name, row[0], "name");
+        let m = &entry.material;
+        assert_eq!(
+            m.ka.to_array(),
+            [f(1), f(2), f(3)],
+            "ambient of {}",
+            entry.name
+        );
+        assert_eq!(
+            m.kd.to_array(),
+            [f(4), f(5), f(6)],
+            "diffuse of {}",
+            entry.name
+        );
+        assert_eq!(
+            m.ks.to_array(),
+            [f(7), f(8), f(9)],
+            "specular of {}",
+            entry.name
+        );
+        assert_eq!(m.shininess, f(10), "shininess_gl of {}", entry.name);
+        assert_eq!(entry.alpha, [f(12); 3], "alpha of {}", entry.name);
+        assert_eq!(m.ke, glam::Vec3::ZERO, "no emission");
+        assert_eq!(m.illum, Illum::Specular, "illum 2");
+        assert_eq!(
+            Material::named(entry.name),
+            Some(*m),
+            "lookup by the table name"
+        );
+    }
+}
+
+#[test]
+fn every_row_round_trips_exactly_f64() {
+    let table = phong_lighting::f64::builtin_materials();
+    let rows = rows();
+    assert_eq!(table.len(), rows.len(), "one material per data line");
+    for (entry, row) in table.iter().zip(&rows) {
+        let f = |i: usize| -> f64 { row[i].parse().expect("numeric column") };
+        assert_eq!(entry.name, row[0], "name");
+        let m = &entry.material;
+        assert_eq!(
+            m.ka.to_array(),
+            [f(1), f(2), f(3)],
+            "ambient of {}",
+            entry.name
+        );
+        assert_eq!(
+            m.kd.to_array(),
+            [f(4), f(5), f(6)],
+            "diffuse of {}",
+            entry.name
+        );
+        assert_eq!(
+            m.ks.to_array(),
+            [f(7), f(8), f(9)],
+            "specular of {}",
+            entry.name
+        );
+        assert_eq!(m.shininess, f(10), "shininess_gl of {}", entry.name);
+        assert_eq!(entry.alpha, [f(12); 3], "alpha of {}", entry.name);
+        assert_eq!(
+            phong_lighting::f64::Material::named(entry.name),
+            Some(*m),
+            "lookup by the table name"
+        );
+    }
+}
+
+/// GL shininess = fraction × 128 (teapots.c); the fraction column is rounded in the TSV.
+#[test]
+fn shininess_gl_is_128_times_the_fraction() {
+    // The SIGGRAPH-only rows give the GL value to 5–10 significant digits.
+    const REL: f64 = 1e-5;
+    for row in rows() {
+        let gl: f64 = row[10].parse().expect("shininess_gl");
+        let fraction: f64 = row[11].parse().expect("shininess_fraction");
+        assert!(
+            ((gl - 128.0 * fraction) / gl).abs() < REL,
+            "{}: {gl} vs 128·{fraction}",
+            row[0]
+        );
+    }
+}
+
+#[test]
+fn the_lectures_twelve_are_present() {
+    for name in [
+        "Emerald",
+        "Jade",
+        "Obsidian",
+        "Pearl",
+        "Ruby",
+        "Turquoise",
+        "Black Plastic",
+        "Black Rubber",
+        "Brass",
+        "Bronze",
+        "Polished Bronze",
+        "Chrome",
+    ] {
+        assert!(Material::named(name).is_some(), "{name}");
+    }
+}
+
+#[test]
+fn lookup_is_case_insensitive_with_separators_alike() {
+    let expected = Material::named("polished bronze").expect("in the table");
+    for spelling in [
+        "Polished Bronze",
+        "Polished-Bronze",
+        "POLISHED_BRONZE",
+        "polished_bronze",
+    ] {
+        assert_eq!(Material::named(spelling), Some(expected), "{spelling}");
+    }
+    assert_eq!(expected.ka.x, 0.25, "ambient red of polished bronze");
+    for not_a_name in [
+        "",
+        " polished bronze",
+        "polished  bronze",
+        "polishedbronze",
+        "bronze ",
+    ] {
+        assert_eq!(Material::named(not_a_name), None, "{not_a_name:?}");
+    }
+    // Non-ASCII input: no match, no panic.
+    assert_eq!(Material::named("jadé"), None, "non-ASCII");
+    assert_eq!(
+        Material::named("JADE"),
+        Material::named("jade"),
+        "upper case"
+    );
+}
+
+#[test]
+fn suggestions() {
+    assert_eq!(
+        closest_material_names("jade", 3)[0],
+        "jade",
+        "exact match first"
+    );
+    assert_eq!(
+        closest_material_names("Gren-Plastic", 1),
+        ["green plastic"],
+        "one edit"
+    );
+    assert_eq!(
+        closest_material_names("emrald", 2)[0],
+        "emerald",
+        "one deletion"
+    );
+    assert!(closest_material_names("jade", 0).is_empty(), "k = 0");
+    assert!(
+        closest_material_names("", 5).is_empty(),
+        "nothing is close to nothing"
+    );
+    let plastics = closest_material_names("plastic", 10);
+    assert!(plastics.len() <= 10, "at most k");
+    assert!(
+        plastics.iter().all(|n| n.ends_with("plastic")),
+        "{plastics:?}"
+    );
+    // Long and non-ASCII input must not panic.
+    let long = "x".repeat(10_000);
+    assert!(
+        closest_material_names(&long, 3).is_empty(),
+        "far from everything"
+    );
+    let _ = closest_material_names("ruby\u{1F48E}", 3);
+    assert_eq!(
+        phong_lighting::f64::closest_material_names("rubby", 1),
+        ["ruby"],
+        "the same function in f64"
+    );
+}
+
+#[test]
+fn every_name_suggests_itself_first() {
+    for entry in builtin_materials() {
+        let upper = entry.name.to_uppercase().replace(' ', "-");
+        assert_eq!(closest_material_names(&upper, 1), [entry.name], "{upper}");
+    }
+}

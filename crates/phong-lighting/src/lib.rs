@@ -92,6 +92,7 @@ shade::shade_items!(f32, Vec3, "phong_lighting");
 /// ```
 pub mod f64 {
     use glam::DVec3;
+    use phong_math::f64::normalize;
 
     pub use crate::illum::Illum;
     pub use crate::names::closest_material_names;
@@ -105,3 +106,4 @@ pub mod f64 {
 }
 
 use glam::Vec3;
+use phong_math::normalize;

@@ -3,38 +3,6 @@
 /// Defines `shade`, `shade_clamped` and their private helpers for one float type.
 macro_rules! shade_items {
     ($t:ident, $V:ident, $path:literal) => {
-        /// `dir / ‖dir‖`, or `None` for zero (or non-finite) `dir`.
-        ///
-        /// Fast path where `‖dir‖²` is far from underflow and overflow
-        /// (2⁻¹⁰⁰ ≤ ‖dir‖² ≤ 2¹⁰⁰, so no component square loses more than 2⁻⁵⁰ of
-        /// it); otherwise a robust normalisation that rescales first.
-        #[inline(always)]
-        fn to_unit(dir: $V) -> Option<$V> {
-            const LO: $t = 1.0 / (1u128 << 100) as $t;
-            const HI: $t = (1u128 << 100) as $t;
-            let d2 = dir.dot(dir);
-            if (LO..=HI).contains(&d2) {
-                // A division, not a reciprocal: one rounding, and `(0, 0, h)` gives exactly `z`.
-                Some(dir / crate::float::Real::sqrt_(d2))
-            } else {
-                to_unit_slow(dir)
-            }
-        }
-
-        #[cold]
-        #[inline(never)]
-        #[expect(clippy::neg_cmp_op_on_partial_ord, reason = "NaN must take the early return")]
-        fn to_unit_slow(dir: $V) -> Option<$V> {
-            let scale = dir.abs().max_element();
-            // Zero, NaN (the comparison fails) and infinity have no direction.
-            if !(scale > 0.0) || scale == $t::INFINITY {
-                return None;
-            }
-            let d = dir / scale;
-            let len = crate::float::Real::sqrt_(d.dot(d));
-            Some(d / len)
-        }
-
         /// Σ Il·max(0, L·N) and Σ Il·power(cos) over the lights with L·N > 0.
         /// `cos` is `R·V = 2(L·N)(N·V) − L·V` (the same as forming
         /// `R = 2(L·N)N − L`, one dot product cheaper) or `N·H = (L·N + N·V)/‖L + V‖`.
@@ -55,7 +23,8 @@ macro_rules! shade_items {
                     Light::Point { position, intensity } => (position - point.position, intensity),
                     Light::Directional { to_light, intensity } => (to_light, intensity),
                 };
-                let Some(l) = to_unit(dir) else { continue };
+                // Robust at any finite scale; `None` (no direction) for a zero vector.
+                let Some(l) = normalize(dir) else { continue };
                 let n_dot_l = n.dot(l);
                 // Also skips a NaN from a non-finite normal.
                 if !(n_dot_l > 0.0) {

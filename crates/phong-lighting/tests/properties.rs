@@ -337,3 +337,75 @@ proptest! {
         prop_assert!((i - j).abs().max_element() <= 2.0 * tol, "scale {s:e}: {i} vs {j}");
     }
 }
+
+/// The lighting equation written out directly in f64, with `R` from
+/// `phong_math::f64::reflect` and `H` normalised explicitly: an independent
+/// evaluation of what `shade` computes with the identity R·V = 2(L·N)(N·V) − L·V.
+fn direct(
+    m: &p64::Material,
+    ia: DVec3,
+    lights: &[p64::Light],
+    p: &p64::SurfacePoint,
+    half: bool,
+) -> DVec3 {
+    if m.illum == Illum::Color {
+        return m.kd;
+    }
+    let mut i = m.ke + m.ka * ia;
+    for light in lights {
+        let (l, il) = match *light {
+            p64::Light::Directional {
+                to_light,
+                intensity,
+            } => (to_light.normalize(), intensity),
+            p64::Light::Point {
+                position,
+                intensity,
+            } => ((position - p.position).normalize(), intensity),
+        };
+        let n_dot_l = p.normal.dot(l);
+        if n_dot_l <= 0.0 {
+            continue;
+        }
+        i += il * m.kd * n_dot_l.min(1.0);
+        if m.illum == Illum::Specular {
+            let cos = if half {
+                p.normal.dot((l + p.to_viewer).normalize())
+            } else {
+                phong_math::f64::reflect(l, p.normal).dot(p.to_viewer)
+            };
+            let s = if cos > 0.0 {
+                cos.min(1.0).powf(m.shininess)
+            } else {
+                0.0
+            };
+            // The flush of tiny powers (2⁻³²) is part of the model.
+            let s = if s < p64::FLUSH_THRESHOLD { 0.0 } else { s };
+            i += il * m.ks * s;
+        }
+    }
+    i
+}
+
+proptest! {
+    #[test]
+    fn f64_matches_a_direct_evaluation(
+        m in material64(),
+        normal in unit_dvec3(),
+        to_viewer in unit_dvec3(),
+        lights in prop::collection::vec(test_light(), 0..4),
+        model in 0usize..2,
+    ) {
+        let (_, l64) = both_lights(&lights, Vec3::ZERO);
+        let p = p64::SurfacePoint { position: DVec3::ZERO, normal, to_viewer };
+        prop_assume!(!near_discontinuity(normal, to_viewer, &l64, DVec3::ZERO, 1e-9));
+        let options = ShadeOptions { specular: MODELS[model], power: SpecularPower::Powf };
+        let ia = DVec3::splat(0.2);
+        let got = p64::shade(&m, ia, &l64, &p, &options);
+        let expected = direct(&m, ia, &l64, &p, model == 1);
+        // Both evaluate the same cosines to a few f64 ULP; xⁿ moves by n times
+        // that (a power just at the flush threshold may flip: 2⁻³² ≪ tolerance).
+        let tol = 32.0 * f64::EPSILON * (1.0 + m.shininess) * (1.0 + lights.len() as f64) + 1e-9;
+        prop_assert!((got - expected).abs().max_element() <= tol, "{got} vs {expected}");
+    }
+}

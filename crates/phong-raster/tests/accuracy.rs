@@ -12,8 +12,8 @@ mod common;
 use glam::{DVec3, Vec3};
 use phong_lighting::{Light, Material, SpecularModel};
 use phong_raster::{
-    AnalyticSphere, ReferenceDifference, ReferenceOptions, RenderOptions, Scene, Shading, raycast_sphere, render,
-    uv_sphere,
+    AnalyticSphere, ReferenceDifference, ReferenceOptions, RenderOptions, Scene, Shading,
+    raycast_sphere, render, uv_sphere,
 };
 
 /// Silhouette margin in pixels: the tessellated outline lies inside the
@@ -29,26 +29,47 @@ fn scene(rings: u32) -> Scene {
         camera: common::camera(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO),
         background: Vec3::ZERO,
         ambient: Vec3::splat(0.1),
-        lights: vec![Light::Point { position: Vec3::new(3.0, 3.0, 4.0), intensity: Vec3::ONE }],
+        lights: vec![Light::Point {
+            position: Vec3::new(3.0, 3.0, 4.0),
+            intensity: Vec3::ONE,
+        }],
         materials: vec![material()],
         meshes: vec![uv_sphere(rings, 2 * rings)],
     }
 }
 
 fn material() -> Material {
-    Material { ka: Vec3::new(0.2, 0.2, 0.2), kd: Vec3::new(0.6, 0.45, 0.3), ks: Vec3::splat(0.4), shininess: 32.0,
-               ..Material::default() }
+    Material {
+        ka: Vec3::new(0.2, 0.2, 0.2),
+        kd: Vec3::new(0.6, 0.45, 0.3),
+        ks: Vec3::splat(0.4),
+        shininess: 32.0,
+        ..Material::default()
+    }
 }
 
 fn error(rings: u32, shading: Shading) -> ReferenceDifference {
     let sc = scene(rings);
-    let options = RenderOptions { width: SIZE, height: SIZE, shading, ..RenderOptions::default() };
+    let options = RenderOptions {
+        width: SIZE,
+        height: SIZE,
+        shading,
+        ..RenderOptions::default()
+    };
     let frame = render(&sc, &options).expect("renders");
-    let sphere = AnalyticSphere { center: DVec3::ZERO, radius: 1.0, material: material() };
+    let sphere = AnalyticSphere {
+        center: DVec3::ZERO,
+        radius: 1.0,
+        material: material(),
+    };
     let reference = raycast_sphere(
         &sc,
         &sphere,
-        &ReferenceOptions { width: SIZE, height: SIZE, specular: SpecularModel::Reflection },
+        &ReferenceOptions {
+            width: SIZE,
+            height: SIZE,
+            specular: SpecularModel::Reflection,
+        },
     )
     .expect("a valid camera");
     reference.compare(&frame.color, MARGIN).expect("same size")
@@ -80,7 +101,8 @@ fn error_ordering_flat_gouraud_phong() {
         );
         assert!(phong.interior_pixels > 10_000, "the sphere fills the image");
         assert!(
-            flat.rmse_interior > gouraud.rmse_interior && gouraud.rmse_interior > phong.rmse_interior,
+            flat.rmse_interior > gouraud.rmse_interior
+                && gouraud.rmse_interior > phong.rmse_interior,
             "uv {rings}: RMSE flat {} > Gouraud {} > Phong {} does not hold",
             flat.rmse_interior,
             gouraud.rmse_interior,
@@ -92,7 +114,10 @@ fn error_ordering_flat_gouraud_phong() {
 #[test]
 fn phong_error_is_second_order() {
     let levels = [16, 32, 64, 128];
-    let errors: Vec<f64> = levels.iter().map(|&r| error(r, Shading::Phong).rmse_interior).collect();
+    let errors: Vec<f64> = levels
+        .iter()
+        .map(|&r| error(r, Shading::Phong).rmse_interior)
+        .collect();
     for (k, pair) in errors.windows(2).enumerate() {
         let ratio = pair[0] / pair[1];
         eprintln!(
@@ -103,7 +128,10 @@ fn phong_error_is_second_order() {
             pair[1],
             ratio.log2()
         );
-        assert!(ratio >= 3.0, "halving the edge length must divide Phong's error by ≥ 3, got {ratio}");
+        assert!(
+            ratio >= 3.0,
+            "halving the edge length must divide Phong's error by ≥ 3, got {ratio}"
+        );
     }
 }
 
@@ -111,10 +139,30 @@ fn phong_error_is_second_order() {
 fn convergence_orders_of_every_technique() {
     // Measured and printed for the docs; only Phong has a hard requirement
     // (above). Each must at least converge.
-    for shading in [Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::PhongSlerp] {
-        let e: Vec<f64> = [16, 32, 64].iter().map(|&r| error(r, shading).rmse_interior).collect();
-        let orders: Vec<String> = e.windows(2).map(|p| format!("{:.2}", (p[0] / p[1]).log2())).collect();
-        eprintln!("{shading:?}: RMSE at uv 16/32/64: {:.3e} {:.3e} {:.3e}; orders {}", e[0], e[1], e[2], orders.join(", "));
-        assert!(e[0] > e[1] && e[1] > e[2], "{shading:?} does not converge: {e:?}");
+    for shading in [
+        Shading::Flat,
+        Shading::Gouraud,
+        Shading::Phong,
+        Shading::PhongSlerp,
+    ] {
+        let e: Vec<f64> = [16, 32, 64]
+            .iter()
+            .map(|&r| error(r, shading).rmse_interior)
+            .collect();
+        let orders: Vec<String> = e
+            .windows(2)
+            .map(|p| format!("{:.2}", (p[0] / p[1]).log2()))
+            .collect();
+        eprintln!(
+            "{shading:?}: RMSE at uv 16/32/64: {:.3e} {:.3e} {:.3e}; orders {}",
+            e[0],
+            e[1],
+            e[2],
+            orders.join(", ")
+        );
+        assert!(
+            e[0] > e[1] && e[1] > e[2],
+            "{shading:?} does not converge: {e:?}"
+        );
     }
 }

@@ -7,7 +7,10 @@ mod common;
 
 use glam::{DVec3, Vec3};
 use phong_lighting::{Light, Material, SpecularModel};
-use phong_raster::{Camera, MaterialRun, Mesh, RenderOptions, Scene, Shading, Transform, icosphere, render, uv_sphere};
+use phong_raster::{
+    Camera, MaterialRun, Mesh, RenderOptions, Scene, Shading, Transform, icosphere, render,
+    uv_sphere,
+};
 
 /// Per-channel tolerance in 1/255 units: one step of 8-bit rounding, which a
 /// last-bit difference in `powf` or an FMA contraction can flip.
@@ -21,8 +24,14 @@ const H: u32 = 72;
 
 fn lights() -> Vec<Light> {
     vec![
-        Light::Point { position: Vec3::new(3.0, 3.0, 4.0), intensity: Vec3::splat(0.8) },
-        Light::Directional { to_light: Vec3::new(-1.0, 0.3, 0.5), intensity: Vec3::new(0.2, 0.25, 0.4) },
+        Light::Point {
+            position: Vec3::new(3.0, 3.0, 4.0),
+            intensity: Vec3::splat(0.8),
+        },
+        Light::Directional {
+            to_light: Vec3::new(-1.0, 0.3, 0.5),
+            intensity: Vec3::new(0.2, 0.25, 0.4),
+        },
     ]
 }
 
@@ -38,12 +47,23 @@ fn sphere_scene(mesh: Mesh, material: Material) -> Scene {
 }
 
 fn opts(shading: Shading, specular: SpecularModel) -> RenderOptions {
-    RenderOptions { width: W, height: H, shading, specular, ..RenderOptions::default() }
+    RenderOptions {
+        width: W,
+        height: H,
+        shading,
+        specular,
+        ..RenderOptions::default()
+    }
 }
 
 fn plastic() -> Material {
-    Material { ka: Vec3::new(0.2, 0.05, 0.05), kd: Vec3::new(0.7, 0.15, 0.15), ks: Vec3::splat(0.5), shininess: 32.0,
-               ..Material::default() }
+    Material {
+        ka: Vec3::new(0.2, 0.05, 0.05),
+        kd: Vec3::new(0.7, 0.15, 0.15),
+        ks: Vec3::splat(0.5),
+        shininess: 32.0,
+        ..Material::default()
+    }
 }
 
 fn golden(name: &str, scene: &Scene, options: &RenderOptions) {
@@ -53,30 +73,50 @@ fn golden(name: &str, scene: &Scene, options: &RenderOptions) {
 
 #[test]
 fn golden_icosphere_flat() {
-    golden("icosphere2_flat", &sphere_scene(icosphere(2), plastic()), &opts(Shading::Flat, SpecularModel::Reflection));
+    golden(
+        "icosphere2_flat",
+        &sphere_scene(icosphere(2), plastic()),
+        &opts(Shading::Flat, SpecularModel::Reflection),
+    );
 }
 
 #[test]
 fn golden_icosphere_gouraud() {
     let mut m = icosphere(2);
     m.normals = None; // computed, as the scene format's default
-    golden("icosphere2_gouraud", &sphere_scene(m, plastic()), &opts(Shading::Gouraud, SpecularModel::Reflection));
+    golden(
+        "icosphere2_gouraud",
+        &sphere_scene(m, plastic()),
+        &opts(Shading::Gouraud, SpecularModel::Reflection),
+    );
 }
 
 #[test]
 fn golden_icosphere_phong() {
-    golden("icosphere2_phong", &sphere_scene(icosphere(2), plastic()), &opts(Shading::Phong, SpecularModel::Reflection));
+    golden(
+        "icosphere2_phong",
+        &sphere_scene(icosphere(2), plastic()),
+        &opts(Shading::Phong, SpecularModel::Reflection),
+    );
 }
 
 #[test]
 fn golden_icosphere_phong_slerp() {
-    golden("icosphere2_phong_slerp", &sphere_scene(icosphere(2), plastic()), &opts(Shading::PhongSlerp, SpecularModel::Reflection));
+    golden(
+        "icosphere2_phong_slerp",
+        &sphere_scene(icosphere(2), plastic()),
+        &opts(Shading::PhongSlerp, SpecularModel::Reflection),
+    );
 }
 
 #[test]
 fn golden_uv_sphere_blinn_jade() {
     let m = Material::named("jade").expect("built-in");
-    golden("uvsphere8x16_blinn_jade", &sphere_scene(uv_sphere(8, 16), m), &opts(Shading::Phong, SpecularModel::HalfVector));
+    golden(
+        "uvsphere8x16_blinn_jade",
+        &sphere_scene(uv_sphere(8, 16), m),
+        &opts(Shading::Phong, SpecularModel::HalfVector),
+    );
 }
 
 /// Two objects, three materials (one mesh with two runs), rotations, and a
@@ -84,14 +124,31 @@ fn golden_uv_sphere_blinn_jade() {
 #[test]
 fn golden_multi_object_with_clipped_floor() {
     let mut ball = icosphere(3);
-    Transform { scale: 0.6, translate: DVec3::new(-0.5, 0.0, 0.0), ..Default::default() }.apply(&mut ball);
+    Transform {
+        scale: 0.6,
+        translate: DVec3::new(-0.5, 0.0, 0.0),
+        ..Default::default()
+    }
+    .apply(&mut ball);
     let mut cube_like = uv_sphere(2, 4); // an octahedron
-    Transform { scale: 0.5, rotate_deg: DVec3::new(20.0, 30.0, 0.0), translate: DVec3::new(0.7, 0.1, 0.3) }
-        .apply(&mut cube_like);
+    Transform {
+        scale: 0.5,
+        rotate_deg: DVec3::new(20.0, 30.0, 0.0),
+        translate: DVec3::new(0.7, 0.1, 0.3),
+    }
+    .apply(&mut cube_like);
     cube_like.normals = None;
     cube_like.runs = vec![
-        MaterialRun { first: 0, count: 4, material: 1 },
-        MaterialRun { first: 4, count: 4, material: 2 },
+        MaterialRun {
+            first: 0,
+            count: 4,
+            material: 1,
+        },
+        MaterialRun {
+            first: 4,
+            count: 4,
+            material: 2,
+        },
     ];
     let floor = Mesh {
         positions: vec![
@@ -102,11 +159,21 @@ fn golden_multi_object_with_clipped_floor() {
         ],
         normals: None,
         triangles: vec![[0, 1, 2], [0, 2, 3]],
-        runs: vec![MaterialRun { first: 0, count: 2, material: 3 }],
+        runs: vec![MaterialRun {
+            first: 0,
+            count: 2,
+            material: 3,
+        }],
     };
     let scene = Scene {
-        camera: Camera { eye: Vec3::new(0.0, 0.3, 2.5), target: Vec3::new(0.0, -0.1, 0.0), up: Vec3::Y, fovy_deg: 50.0,
-                         near: 0.1, far: 50.0 },
+        camera: Camera {
+            eye: Vec3::new(0.0, 0.3, 2.5),
+            target: Vec3::new(0.0, -0.1, 0.0),
+            up: Vec3::Y,
+            fovy_deg: 50.0,
+            near: 0.1,
+            far: 50.0,
+        },
         background: Vec3::new(0.05, 0.05, 0.1),
         ambient: Vec3::splat(0.15),
         lights: lights(),
@@ -114,10 +181,22 @@ fn golden_multi_object_with_clipped_floor() {
             Material::named("polished bronze").expect("built-in"),
             Material::named("ruby").expect("built-in"),
             Material::named("turquoise").expect("built-in"),
-            Material { ks: Vec3::splat(0.2), shininess: 8.0, ..Material::default() },
+            Material {
+                ks: Vec3::splat(0.2),
+                shininess: 8.0,
+                ..Material::default()
+            },
         ],
         meshes: vec![ball, cube_like, floor],
     };
-    golden("multi_object_phong", &scene, &opts(Shading::Phong, SpecularModel::Reflection));
-    golden("multi_object_gouraud", &scene, &opts(Shading::Gouraud, SpecularModel::HalfVector));
+    golden(
+        "multi_object_phong",
+        &scene,
+        &opts(Shading::Phong, SpecularModel::Reflection),
+    );
+    golden(
+        "multi_object_gouraud",
+        &scene,
+        &opts(Shading::Gouraud, SpecularModel::HalfVector),
+    );
 }

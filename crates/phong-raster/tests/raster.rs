@@ -87,9 +87,15 @@ fn covered(frame: &Frame) -> Vec<bool> {
 fn hit_counts(camera: Camera, m: &Mesh, w: u32, h: u32) -> Vec<u32> {
     let mut counts = vec![0u32; (w * h) as usize];
     for t in &m.triangles {
-        let single = mesh(t.iter().map(|&i| m.positions[i as usize]).collect(), vec![[0, 1, 2]]);
-        let frame = render(&coverage_scene(camera, vec![single]), &options(w, h, Shading::Flat))
-            .expect("a valid scene renders");
+        let single = mesh(
+            t.iter().map(|&i| m.positions[i as usize]).collect(),
+            vec![[0, 1, 2]],
+        );
+        let frame = render(
+            &coverage_scene(camera, vec![single]),
+            &options(w, h, Shading::Flat),
+        )
+        .expect("a valid scene renders");
         for (c, hit) in counts.iter_mut().zip(covered(&frame)) {
             *c += u32::from(hit);
         }
@@ -100,7 +106,11 @@ fn hit_counts(camera: Camera, m: &Mesh, w: u32, h: u32) -> Vec<u32> {
 fn count_map(counts: &[u32], w: u32) -> String {
     counts
         .chunks(w as usize)
-        .map(|r| r.iter().map(|c| char::from_digit(*c, 10).unwrap_or('#')).collect::<String>())
+        .map(|r| {
+            r.iter()
+                .map(|c| char::from_digit(*c, 10).unwrap_or('#'))
+                .collect::<String>()
+        })
         .collect::<Vec<_>>()
         .join("\n")
 }
@@ -119,12 +129,28 @@ fn count_map(counts: &[u32], w: u32) -> String {
 fn top_left_rule_on_edges_through_pixel_centres() {
     let p = |x: f32, y: f32| at_pixel(x, y);
     // Counter-clockwise in world space (y up).
-    let upper_left = mesh(vec![p(4.5, 4.5), p(4.5, 12.5), p(12.5, 4.5)], vec![[0, 1, 2]]);
-    let lower_right = mesh(vec![p(12.5, 4.5), p(4.5, 12.5), p(12.5, 12.5)], vec![[0, 1, 2]]);
-    let a = covered(&render(&coverage_scene(screen_camera(), vec![upper_left]), &options(N, N, Shading::Flat))
-        .expect("renders"));
-    let b = covered(&render(&coverage_scene(screen_camera(), vec![lower_right]), &options(N, N, Shading::Flat))
-        .expect("renders"));
+    let upper_left = mesh(
+        vec![p(4.5, 4.5), p(4.5, 12.5), p(12.5, 4.5)],
+        vec![[0, 1, 2]],
+    );
+    let lower_right = mesh(
+        vec![p(12.5, 4.5), p(4.5, 12.5), p(12.5, 12.5)],
+        vec![[0, 1, 2]],
+    );
+    let a = covered(
+        &render(
+            &coverage_scene(screen_camera(), vec![upper_left]),
+            &options(N, N, Shading::Flat),
+        )
+        .expect("renders"),
+    );
+    let b = covered(
+        &render(
+            &coverage_scene(screen_camera(), vec![lower_right]),
+            &options(N, N, Shading::Flat),
+        )
+        .expect("renders"),
+    );
     for y in 0..N {
         for x in 0..N {
             let i = (y * N + x) as usize;
@@ -143,13 +169,23 @@ fn top_left_rule_on_edges_through_pixel_centres() {
 fn top_left_rule_does_not_depend_on_winding_or_diagonal() {
     let p = |x: f32, y: f32| at_pixel(x, y);
     let quad = [p(3.5, 5.5), p(13.5, 5.5), p(13.5, 10.5), p(3.5, 10.5)];
-    for tris in [[[0u32, 1, 2], [0, 2, 3]], [[0, 2, 1], [0, 3, 2]], [[0, 1, 3], [1, 2, 3]], [[1, 0, 3], [2, 1, 3]]] {
+    for tris in [
+        [[0u32, 1, 2], [0, 2, 3]],
+        [[0, 2, 1], [0, 3, 2]],
+        [[0, 1, 3], [1, 2, 3]],
+        [[1, 0, 3], [2, 1, 3]],
+    ] {
         let m = mesh(quad.to_vec(), tris.to_vec());
         let counts = hit_counts(screen_camera(), &m, N, N);
         for y in 0..N {
             for x in 0..N {
                 let want = u32::from((3..=12).contains(&x) && (5..=9).contains(&y));
-                assert_eq!(counts[(y * N + x) as usize], want, "{tris:?}: pixel ({x}, {y})\n{}", count_map(&counts, N));
+                assert_eq!(
+                    counts[(y * N + x) as usize],
+                    want,
+                    "{tris:?}: pixel ({x}, {y})\n{}",
+                    count_map(&counts, N)
+                );
             }
         }
     }
@@ -195,7 +231,7 @@ fn jittered_grid(cells: usize, jitter: &[(i32, i32)], diagonals: &[bool]) -> Mes
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(32))]
+    #![proptest_config(common::cases(32))]
 
     /// A mesh that covers the screen hits every pixel exactly once.
     #[test]
@@ -273,21 +309,40 @@ fn ray_hits(cam: &Camera, w: u32, h: u32, sx: f64, sy: f64, t: &[Vec3; 3]) -> bo
     let qv = tv.cross(e1);
     let bv = d.dot(qv) / det;
     let depth = e2.dot(qv) / det; // along d, with d·f = 1: the eye depth
-    bu >= 0.0 && bv >= 0.0 && bu + bv <= 1.0 && depth >= f64::from(cam.near) && depth <= f64::from(cam.far)
+    bu >= 0.0
+        && bv >= 0.0
+        && bu + bv <= 1.0
+        && depth >= f64::from(cam.near)
+        && depth <= f64::from(cam.far)
 }
 
 /// Expected coverage of one triangle: `Some(hit)` where the answer is the
 /// same for the pixel centre moved by ±`margin` pixels in x and y, `None`
 /// (not checked) within `margin` of an edge.
-fn expected_coverage(cam: &Camera, w: u32, h: u32, t: &[Vec3; 3], margin: f64) -> Vec<Option<bool>> {
+fn expected_coverage(
+    cam: &Camera,
+    w: u32,
+    h: u32,
+    t: &[Vec3; 3],
+    margin: f64,
+) -> Vec<Option<bool>> {
     let mut out = Vec::with_capacity((w * h) as usize);
     for y in 0..h {
         for x in 0..w {
             let (cx, cy) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
             let centre = ray_hits(cam, w, h, cx, cy, t);
-            let stable = [(-1.0, 0.0), (1.0, 0.0), (0.0, -1.0), (0.0, 1.0), (-1.0, -1.0), (1.0, 1.0), (-1.0, 1.0), (1.0, -1.0)]
-                .iter()
-                .all(|(dx, dy)| ray_hits(cam, w, h, cx + dx * margin, cy + dy * margin, t) == centre);
+            let stable = [
+                (-1.0, 0.0),
+                (1.0, 0.0),
+                (0.0, -1.0),
+                (0.0, 1.0),
+                (-1.0, -1.0),
+                (1.0, 1.0),
+                (-1.0, 1.0),
+                (1.0, -1.0),
+            ]
+            .iter()
+            .all(|(dx, dy)| ray_hits(cam, w, h, cx + dx * margin, cy + dy * margin, t) == centre);
             out.push(stable.then_some(centre));
         }
     }
@@ -300,8 +355,11 @@ fn expected_coverage(cam: &Camera, w: u32, h: u32, t: &[Vec3; 3], margin: f64) -
 const EDGE_MARGIN: f64 = 0.01;
 
 fn assert_coverage_matches(cam: Camera, t: [Vec3; 3], w: u32, h: u32, what: &str) {
-    let frame = render(&coverage_scene(cam, vec![mesh(t.to_vec(), vec![[0, 1, 2]])]), &options(w, h, Shading::Flat))
-        .unwrap_or_else(|e| panic!("{what}: {e}"));
+    let frame = render(
+        &coverage_scene(cam, vec![mesh(t.to_vec(), vec![[0, 1, 2]])]),
+        &options(w, h, Shading::Flat),
+    )
+    .unwrap_or_else(|e| panic!("{what}: {e}"));
     let got = covered(&frame);
     let want = expected_coverage(&cam, w, h, &t, EDGE_MARGIN);
     let mut wrong = Vec::new();
@@ -312,36 +370,87 @@ fn assert_coverage_matches(cam: Camera, t: [Vec3; 3], w: u32, h: u32, what: &str
             wrong.push((i as u32 % w, i as u32 / w, *e));
         }
     }
-    assert!(wrong.is_empty(), "{what}: {} pixels wrong (x, y, expected): {:?}", wrong.len(), &wrong[..wrong.len().min(12)]);
+    assert!(
+        wrong.is_empty(),
+        "{what}: {} pixels wrong (x, y, expected): {:?}",
+        wrong.len(),
+        &wrong[..wrong.len().min(12)]
+    );
 }
 
 #[test]
 fn a_triangle_through_the_eye_plane_renders_its_visible_part() {
-    let cam = Camera { eye: Vec3::ZERO, target: Vec3::NEG_Z, up: Vec3::Y, fovy_deg: 60.0, near: 0.1, far: 100.0 };
+    let cam = Camera {
+        eye: Vec3::ZERO,
+        target: Vec3::NEG_Z,
+        up: Vec3::Y,
+        fovy_deg: 60.0,
+        near: 0.1,
+        far: 100.0,
+    };
     // A floor triangle reaching from far in front of the eye to behind it
     // (one vertex at w < 0), and one with two vertices behind the eye.
     let cases = [
-        [Vec3::new(-2.0, -0.5, -6.0), Vec3::new(2.0, -0.5, -6.0), Vec3::new(0.0, -0.5, 5.0)],
-        [Vec3::new(0.0, -0.4, -3.0), Vec3::new(3.0, -0.4, 4.0), Vec3::new(-3.0, -0.4, 4.0)],
+        [
+            Vec3::new(-2.0, -0.5, -6.0),
+            Vec3::new(2.0, -0.5, -6.0),
+            Vec3::new(0.0, -0.5, 5.0),
+        ],
+        [
+            Vec3::new(0.0, -0.4, -3.0),
+            Vec3::new(3.0, -0.4, 4.0),
+            Vec3::new(-3.0, -0.4, 4.0),
+        ],
         // Exactly in the eye plane (w = 0 at one vertex).
-        [Vec3::new(-1.0, -0.3, -2.0), Vec3::new(1.0, -0.3, -2.0), Vec3::new(0.0, -0.3, 0.0)],
+        [
+            Vec3::new(-1.0, -0.3, -2.0),
+            Vec3::new(1.0, -0.3, -2.0),
+            Vec3::new(0.0, -0.3, 0.0),
+        ],
         // Crossing the near plane sideways, partly off-screen.
-        [Vec3::new(-5.0, 0.2, 0.05), Vec3::new(1.0, -1.0, -1.0), Vec3::new(0.5, 1.0, -0.5)],
+        [
+            Vec3::new(-5.0, 0.2, 0.05),
+            Vec3::new(1.0, -1.0, -1.0),
+            Vec3::new(0.5, 1.0, -0.5),
+        ],
     ];
     for (k, t) in cases.into_iter().enumerate() {
         assert_coverage_matches(cam, t, 48, 36, &format!("case {k}"));
         // And every winding.
-        assert_coverage_matches(cam, [t[0], t[2], t[1]], 48, 36, &format!("case {k} reversed"));
+        assert_coverage_matches(
+            cam,
+            [t[0], t[2], t[1]],
+            48,
+            36,
+            &format!("case {k} reversed"),
+        );
     }
 }
 
 #[test]
 fn a_triangle_entirely_behind_the_eye_draws_nothing() {
-    let cam = Camera { eye: Vec3::ZERO, target: Vec3::NEG_Z, up: Vec3::Y, fovy_deg: 60.0, near: 0.1, far: 100.0 };
-    let t = [Vec3::new(-1.0, -1.0, 1.0), Vec3::new(1.0, -1.0, 1.0), Vec3::new(0.0, 1.0, 1.0)];
-    let frame = render(&coverage_scene(cam, vec![mesh(t.to_vec(), vec![[0, 1, 2]])]), &options(16, 16, Shading::Flat))
-        .expect("renders");
-    assert!(covered(&frame).iter().all(|&c| !c), "nothing behind the eye is visible");
+    let cam = Camera {
+        eye: Vec3::ZERO,
+        target: Vec3::NEG_Z,
+        up: Vec3::Y,
+        fovy_deg: 60.0,
+        near: 0.1,
+        far: 100.0,
+    };
+    let t = [
+        Vec3::new(-1.0, -1.0, 1.0),
+        Vec3::new(1.0, -1.0, 1.0),
+        Vec3::new(0.0, 1.0, 1.0),
+    ];
+    let frame = render(
+        &coverage_scene(cam, vec![mesh(t.to_vec(), vec![[0, 1, 2]])]),
+        &options(16, 16, Shading::Flat),
+    )
+    .expect("renders");
+    assert!(
+        covered(&frame).iter().all(|&c| !c),
+        "nothing behind the eye is visible"
+    );
 }
 
 #[test]
@@ -349,13 +458,25 @@ fn huge_triangles_do_not_overflow_the_rasterizer() {
     let cam = screen_camera();
     for scale in [1e3f32, 1e5, 1e7, 1e9] {
         // Covers the whole screen.
-        let t = [Vec3::new(-scale, -scale, 0.0), Vec3::new(scale, -scale, 0.0), Vec3::new(0.0, scale, 0.0)];
+        let t = [
+            Vec3::new(-scale, -scale, 0.0),
+            Vec3::new(scale, -scale, 0.0),
+            Vec3::new(0.0, scale, 0.0),
+        ];
         assert_coverage_matches(cam, t, N, N, &format!("covering, scale {scale}"));
         // Off screen to the right: nothing.
-        let t = [Vec3::new(2.0, -scale, 0.0), Vec3::new(scale, 0.0, 0.0), Vec3::new(2.0, scale, 0.0)];
+        let t = [
+            Vec3::new(2.0, -scale, 0.0),
+            Vec3::new(scale, 0.0, 0.0),
+            Vec3::new(2.0, scale, 0.0),
+        ];
         assert_coverage_matches(cam, t, N, N, &format!("off screen, scale {scale}"));
         // A huge sliver whose edge crosses the screen diagonally.
-        let t = [Vec3::new(-scale, -scale, 0.0), Vec3::new(scale, scale, 0.0), Vec3::new(-scale, scale, 0.0)];
+        let t = [
+            Vec3::new(-scale, -scale, 0.0),
+            Vec3::new(scale, scale, 0.0),
+            Vec3::new(-scale, scale, 0.0),
+        ];
         assert_coverage_matches(cam, t, N, N, &format!("diagonal, scale {scale}"));
     }
 }
@@ -364,16 +485,26 @@ fn huge_triangles_do_not_overflow_the_rasterizer() {
 fn extreme_coordinates_never_panic() {
     let cam = screen_camera();
     for v in [1e30f32, f32::MAX / 4.0, 1e-30] {
-        let t = [Vec3::new(-v, -v, 0.0), Vec3::new(v, -v, -v), Vec3::new(0.0, v, 0.0)];
+        let t = [
+            Vec3::new(-v, -v, 0.0),
+            Vec3::new(v, -v, -v),
+            Vec3::new(0.0, v, 0.0),
+        ];
         // Ok or a clear error, never a panic; and no NaN in the picture.
-        if let Ok(frame) = render(&coverage_scene(cam, vec![mesh(t.to_vec(), vec![[0, 1, 2]])]), &options(N, N, Shading::Phong)) {
-            assert!(frame.color.iter().all(|c| c.is_finite()), "finite colours at {v}");
+        if let Ok(frame) = render(
+            &coverage_scene(cam, vec![mesh(t.to_vec(), vec![[0, 1, 2]])]),
+            &options(N, N, Shading::Phong),
+        ) {
+            assert!(
+                frame.color.iter().all(|c| c.is_finite()),
+                "finite colours at {v}"
+            );
         }
     }
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(common::cases(64))]
 
     /// Random triangles, including ones crossing the near plane, partly
     /// behind the eye and far off-screen: coverage is exactly the set of
@@ -408,9 +539,19 @@ impl Floor {
     fn new() -> Self {
         let n = |x: f32, z: f32| Vec3::new(x, 1.0, z).normalize();
         Self {
-            cam: Camera { eye: Vec3::new(0.0, 1.0, 0.0), target: Vec3::new(0.0, 0.0, -4.0), up: Vec3::Y,
-                          fovy_deg: 60.0, near: 0.1, far: 100.0 },
-            tri: [Vec3::new(-3.0, 0.0, -1.5), Vec3::new(3.0, 0.0, -1.5), Vec3::new(0.0, 0.0, -20.0)],
+            cam: Camera {
+                eye: Vec3::new(0.0, 1.0, 0.0),
+                target: Vec3::new(0.0, 0.0, -4.0),
+                up: Vec3::Y,
+                fovy_deg: 60.0,
+                near: 0.1,
+                far: 100.0,
+            },
+            tri: [
+                Vec3::new(-3.0, 0.0, -1.5),
+                Vec3::new(3.0, 0.0, -1.5),
+                Vec3::new(0.0, 0.0, -20.0),
+            ],
             normals: [n(0.2, 0.1), n(-1.2, 0.4), n(0.5, -2.0)],
             w: 64,
             h: 48,
@@ -422,8 +563,16 @@ impl Floor {
             camera: self.cam,
             background: Vec3::ZERO,
             ambient: Vec3::ZERO,
-            lights: vec![Light::Directional { to_light: Vec3::Y, intensity: Vec3::ONE }],
-            materials: vec![Material { ka: Vec3::ZERO, kd: Vec3::ONE, ks: Vec3::ZERO, ..Material::default() }],
+            lights: vec![Light::Directional {
+                to_light: Vec3::Y,
+                intensity: Vec3::ONE,
+            }],
+            materials: vec![Material {
+                ka: Vec3::ZERO,
+                kd: Vec3::ONE,
+                ks: Vec3::ZERO,
+                ..Material::default()
+            }],
             meshes: vec![Mesh {
                 positions: self.tri.to_vec(),
                 normals: Some(self.normals.to_vec()),
@@ -449,9 +598,15 @@ impl Floor {
         let p = eye + d * (-eye.y / d.y);
         let bary = |p: glam::DVec2, a: glam::DVec2, b: glam::DVec2, c: glam::DVec2| {
             let area = (b - a).perp_dot(c - a);
-            DVec3::new((b - p).perp_dot(c - p) / area, (c - p).perp_dot(a - p) / area, (a - p).perp_dot(b - p) / area)
+            DVec3::new(
+                (b - p).perp_dot(c - p) / area,
+                (c - p).perp_dot(a - p) / area,
+                (a - p).perp_dot(b - p) / area,
+            )
         };
-        let [a, b, c] = self.tri.map(|v| glam::DVec2::new(f64::from(v.x), f64::from(v.z)));
+        let [a, b, c] = self
+            .tri
+            .map(|v| glam::DVec2::new(f64::from(v.x), f64::from(v.z)));
         let world = bary(glam::DVec2::new(p.x, p.z), a, b, c);
         // Screen-space weights: the same construction on projected vertices.
         let proj = |v: Vec3| {
@@ -483,14 +638,20 @@ fn check_interpolation(shading: Shading, expected: impl Fn(DVec3) -> f64) {
             }
             let want = expected(world) as f32;
             let got = frame.color[(y * floor.w + x) as usize].x;
-            assert!((got - want).abs() <= INTERP_TOL, "{shading:?}: pixel ({x}, {y}): {got} vs {want}");
+            assert!(
+                (got - want).abs() <= INTERP_TOL,
+                "{shading:?}: pixel ({x}, {y}): {got} vs {want}"
+            );
             worst_affine = worst_affine.max((expected(screen) - f64::from(want)).abs());
             checked += 1;
         }
     }
     assert!(checked > 300, "{checked} pixels checked");
     // The test can tell perspective-correct from affine interpolation.
-    assert!(worst_affine > 50.0 * f64::from(INTERP_TOL), "affine would differ by only {worst_affine}");
+    assert!(
+        worst_affine > 50.0 * f64::from(INTERP_TOL),
+        "affine would differ by only {worst_affine}"
+    );
 }
 
 #[test]
@@ -505,7 +666,12 @@ fn gouraud_colours_are_interpolated_perspective_correctly() {
 #[test]
 fn phong_normals_are_interpolated_perspective_correctly() {
     let n = Floor::new().normals.map(|v| v.as_dvec3());
-    check_interpolation(Shading::Phong, |b| (n[0] * b.x + n[1] * b.y + n[2] * b.z).normalize().y.max(0.0));
+    check_interpolation(Shading::Phong, |b| {
+        (n[0] * b.x + n[1] * b.y + n[2] * b.z)
+            .normalize()
+            .y
+            .max(0.0)
+    });
 }
 
 // ---------------------------------------------------------------------------
@@ -542,21 +708,37 @@ fn plane_scene(light: Vec3, material: Material) -> Scene {
     let cells = 5u32;
     for j in 0..=cells {
         for i in 0..=cells {
-            positions.push(Vec3::new(-1.5 + 3.0 * i as f32 / cells as f32, -1.5 + 3.0 * j as f32 / cells as f32, 0.0));
+            positions.push(Vec3::new(
+                -1.5 + 3.0 * i as f32 / cells as f32,
+                -1.5 + 3.0 * j as f32 / cells as f32,
+                0.0,
+            ));
         }
     }
     for j in 0..cells {
         for i in 0..cells {
             let v = |i: u32, j: u32| j * (cells + 1) + i;
-            triangles.extend([[v(i, j), v(i + 1, j), v(i + 1, j + 1)], [v(i, j), v(i + 1, j + 1), v(i, j + 1)]]);
+            triangles.extend([
+                [v(i, j), v(i + 1, j), v(i + 1, j + 1)],
+                [v(i, j), v(i + 1, j + 1), v(i, j + 1)],
+            ]);
         }
     }
     Scene {
-        camera: Camera { eye: Vec3::new(0.3, -0.2, 20_000.0), target: Vec3::ZERO, up: Vec3::Y,
-                         fovy_deg: 0.006, near: 10_000.0, far: 30_000.0 },
+        camera: Camera {
+            eye: Vec3::new(0.3, -0.2, 20_000.0),
+            target: Vec3::ZERO,
+            up: Vec3::Y,
+            fovy_deg: 0.006,
+            near: 10_000.0,
+            far: 30_000.0,
+        },
         background: Vec3::new(0.0, 0.0, 1.0),
         ambient: Vec3::splat(0.2),
-        lights: vec![Light::Directional { to_light: light, intensity: Vec3::ONE }],
+        lights: vec![Light::Directional {
+            to_light: light,
+            intensity: Vec3::ONE,
+        }],
         materials: vec![material],
         meshes: vec![mesh(positions, triangles)],
     }
@@ -564,7 +746,10 @@ fn plane_scene(light: Vec3, material: Material) -> Scene {
 
 fn assert_modes_agree(scene: &Scene, specular: SpecularModel) {
     let render_mode = |shading| {
-        let opts = RenderOptions { specular, ..options(48, 40, shading) };
+        let opts = RenderOptions {
+            specular,
+            ..options(48, 40, shading)
+        };
         common::Rgb8::from_frame(&render(scene, &opts).expect("renders"))
     };
     let flat = render_mode(Shading::Flat);
@@ -577,16 +762,25 @@ fn assert_modes_agree(scene: &Scene, specular: SpecularModel) {
 
 #[test]
 fn flat_gouraud_and_phong_agree_on_a_plane() {
-    let m = Material { ka: Vec3::new(0.2, 0.2, 0.2), kd: Vec3::new(0.6, 0.4, 0.2), ks: Vec3::splat(0.5), shininess: 20.0,
-                       ..Material::default() };
-    for light in [Vec3::new(0.3, 0.5, 0.8), Vec3::Z, Vec3::new(-1.0, 0.0, 0.05)] {
+    let m = Material {
+        ka: Vec3::new(0.2, 0.2, 0.2),
+        kd: Vec3::new(0.6, 0.4, 0.2),
+        ks: Vec3::splat(0.5),
+        shininess: 20.0,
+        ..Material::default()
+    };
+    for light in [
+        Vec3::new(0.3, 0.5, 0.8),
+        Vec3::Z,
+        Vec3::new(-1.0, 0.0, 0.05),
+    ] {
         assert_modes_agree(&plane_scene(light, m), SpecularModel::Reflection);
         assert_modes_agree(&plane_scene(light, m), SpecularModel::HalfVector);
     }
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(24))]
+    #![proptest_config(common::cases(24))]
 
     #[test]
     fn flat_gouraud_and_phong_agree_on_planes_for_any_light_and_material(
@@ -604,17 +798,32 @@ proptest! {
 #[test]
 fn output_is_bit_identical_for_any_thread_count() {
     let mut sphere = phong_raster::icosphere(3);
-    phong_raster::Transform { scale: 0.8, ..Default::default() }.apply(&mut sphere);
+    phong_raster::Transform {
+        scale: 0.8,
+        ..Default::default()
+    }
+    .apply(&mut sphere);
     let mut small = phong_raster::uv_sphere(8, 16);
-    phong_raster::Transform { scale: 0.4, translate: DVec3::new(0.7, 0.3, 0.6), ..Default::default() }.apply(&mut small);
+    phong_raster::Transform {
+        scale: 0.4,
+        translate: DVec3::new(0.7, 0.3, 0.6),
+        ..Default::default()
+    }
+    .apply(&mut small);
     small.normals = None;
     let scene = Scene {
         camera: common::camera(Vec3::new(0.2, 0.5, 3.0), Vec3::ZERO),
         background: Vec3::new(0.05, 0.05, 0.1),
         ambient: Vec3::splat(0.2),
         lights: vec![
-            Light::Point { position: Vec3::new(3.0, 3.0, 4.0), intensity: Vec3::splat(0.8) },
-            Light::Directional { to_light: Vec3::new(-1.0, 0.3, 0.5), intensity: Vec3::new(0.2, 0.25, 0.4) },
+            Light::Point {
+                position: Vec3::new(3.0, 3.0, 4.0),
+                intensity: Vec3::splat(0.8),
+            },
+            Light::Directional {
+                to_light: Vec3::new(-1.0, 0.3, 0.5),
+                intensity: Vec3::new(0.2, 0.25, 0.4),
+            },
         ],
         materials: vec![
             Material::named("jade").expect("built-in"),
@@ -624,22 +833,240 @@ fn output_is_bit_identical_for_any_thread_count() {
             sphere,
             Mesh {
                 runs: vec![
-                    phong_raster::MaterialRun { first: 0, count: 100, material: 1 },
-                    phong_raster::MaterialRun { first: 100, count: 124, material: 0 },
+                    phong_raster::MaterialRun {
+                        first: 0,
+                        count: 100,
+                        material: 1,
+                    },
+                    phong_raster::MaterialRun {
+                        first: 100,
+                        count: 124,
+                        material: 0,
+                    },
                 ],
                 ..small
             },
         ],
     };
-    for shading in [Shading::Flat, Shading::Gouraud, Shading::Phong, Shading::PhongSlerp] {
+    for shading in [
+        Shading::Flat,
+        Shading::Gouraud,
+        Shading::Phong,
+        Shading::PhongSlerp,
+    ] {
         let bits = |threads: Option<usize>| {
-            let opts = RenderOptions { width: 197, height: 131, shading, threads, ..RenderOptions::default() };
+            let opts = RenderOptions {
+                width: 197,
+                height: 131,
+                shading,
+                threads,
+                ..RenderOptions::default()
+            };
             let f = render(&scene, &opts).expect("renders");
-            f.color.iter().flat_map(|c| c.to_array().map(f32::to_bits)).collect::<Vec<u32>>()
+            f.color
+                .iter()
+                .flat_map(|c| c.to_array().map(f32::to_bits))
+                .collect::<Vec<u32>>()
         };
         let one = bits(Some(1));
         for threads in [Some(2), Some(3), Some(7), None] {
-            assert!(one == bits(threads), "{shading:?}: {threads:?} threads differ from 1 thread");
+            assert!(
+                one == bits(threads),
+                "{shading:?}: {threads:?} threads differ from 1 thread"
+            );
         }
     }
+}
+
+// ---------------------------------------------------------------------------
+// Depth test, culling, material runs, degenerate and non-finite input
+// ---------------------------------------------------------------------------
+
+/// Unlit materials of pure colours (`ka` only, ambient 1).
+fn colour_material(c: Vec3) -> Material {
+    Material {
+        ka: c,
+        ..coverage_material()
+    }
+}
+
+fn two_layer_scene(near_first: bool) -> Scene {
+    // Two overlapping squares facing the eye, one nearer (z = 0.2, red) and
+    // one farther (z = −0.2, green, and larger).
+    let square = |z: f32, half: f32, material: u32| Mesh {
+        positions: vec![
+            Vec3::new(-half, -half, z),
+            Vec3::new(half, -half, z),
+            Vec3::new(half, half, z),
+            Vec3::new(-half, half, z),
+        ],
+        normals: None,
+        triangles: vec![[0, 1, 2], [0, 2, 3]],
+        runs: vec![phong_raster::MaterialRun {
+            first: 0,
+            count: 2,
+            material,
+        }],
+    };
+    let near = square(0.2, 0.4, 0);
+    let far = square(-0.2, 0.7, 1);
+    Scene {
+        materials: vec![colour_material(Vec3::X), colour_material(Vec3::Y)],
+        meshes: if near_first {
+            vec![near, far]
+        } else {
+            vec![far, near]
+        },
+        ..coverage_scene(screen_camera(), Vec::new())
+    }
+}
+
+#[test]
+fn the_nearer_surface_wins_in_any_draw_order() {
+    let a = render(&two_layer_scene(true), &options(N, N, Shading::Flat)).expect("renders");
+    let b = render(&two_layer_scene(false), &options(N, N, Shading::Flat)).expect("renders");
+    assert_eq!(a.color, b.color, "draw order must not matter");
+    // The centre pixel sees the near red square; a pixel between the two
+    // outlines sees the far green one.
+    assert_eq!(
+        a.color[(16 * N + 16) as usize],
+        Vec3::X,
+        "centre: near square"
+    );
+    // Pixel 7 of row 16: NDC x = 7.5/16 − 1 ≈ −0.53, inside the far square (±0.58) only.
+    assert_eq!(
+        a.color[(16 * N + 7) as usize],
+        Vec3::Y,
+        "between the outlines: far square"
+    );
+    assert_eq!(a.color[0], Vec3::ZERO, "corner: background");
+}
+
+#[test]
+fn back_face_culling_removes_clockwise_triangles_only() {
+    let ccw = mesh(
+        vec![
+            at_pixel(4.0, 28.0),
+            at_pixel(28.0, 28.0),
+            at_pixel(16.0, 4.0),
+        ],
+        vec![[0, 1, 2]],
+    );
+    let cw = mesh(ccw.positions.clone(), vec![[0, 2, 1]]);
+    for (m, front) in [(ccw, true), (cw, false)] {
+        let scene = coverage_scene(screen_camera(), vec![m]);
+        let on = RenderOptions {
+            cull_backfaces: true,
+            ..options(N, N, Shading::Flat)
+        };
+        let off = options(N, N, Shading::Flat);
+        let with = covered(&render(&scene, &on).expect("renders"));
+        let without = covered(&render(&scene, &off).expect("renders"));
+        assert!(without.iter().any(|&c| c), "visible without culling");
+        assert_eq!(
+            with.iter().any(|&c| c),
+            front,
+            "front (counter-clockwise) faces survive culling"
+        );
+    }
+}
+
+#[test]
+fn material_runs_colour_their_triangles() {
+    let p = |x: f32, y: f32| at_pixel(x, y);
+    let m = Mesh {
+        positions: vec![p(0.0, 0.0), p(32.0, 0.0), p(32.0, 32.0), p(0.0, 32.0)],
+        normals: None,
+        // Upper-right triangle, then lower-left (image space).
+        triangles: vec![[0, 2, 1], [0, 3, 2]],
+        runs: vec![
+            phong_raster::MaterialRun {
+                first: 0,
+                count: 1,
+                material: 1,
+            },
+            phong_raster::MaterialRun {
+                first: 1,
+                count: 1,
+                material: 0,
+            },
+        ],
+    };
+    let scene = Scene {
+        materials: vec![colour_material(Vec3::X), colour_material(Vec3::Z)],
+        ..coverage_scene(screen_camera(), vec![m])
+    };
+    let f = render(&scene, &options(N, N, Shading::Phong)).expect("renders");
+    assert_eq!(
+        f.color[(2 * N + 28) as usize],
+        Vec3::Z,
+        "upper right: run 0 → material 1"
+    );
+    assert_eq!(
+        f.color[(28 * N + 2) as usize],
+        Vec3::X,
+        "lower left: run 1 → material 0"
+    );
+}
+
+#[test]
+fn degenerate_triangles_draw_nothing_and_never_panic() {
+    let a = at_pixel(3.0, 3.0);
+    let b = at_pixel(29.0, 20.0);
+    let cases = [
+        vec![a, a, a],                                         // a point
+        vec![a, b, a],                                         // repeated vertex
+        vec![a, b, (a + b) * 0.5],                             // collinear
+        vec![a, b, (a + b) * 0.5 + Vec3::new(1e-7, 0.0, 0.0)], // a sliver thinner than a fixed-point step
+    ];
+    for (k, positions) in cases.into_iter().enumerate() {
+        for shading in [
+            Shading::Flat,
+            Shading::Gouraud,
+            Shading::Phong,
+            Shading::PhongSlerp,
+        ] {
+            let scene = coverage_scene(
+                screen_camera(),
+                vec![mesh(positions.clone(), vec![[0, 1, 2]])],
+            );
+            let f = render(&scene, &options(N, N, shading))
+                .expect("a degenerate triangle is not an error");
+            assert!(
+                f.color.iter().all(|c| *c == Vec3::ZERO),
+                "case {k}, {shading:?}: drew something"
+            );
+        }
+    }
+}
+
+#[test]
+fn non_finite_input_is_an_error_or_skipped_never_a_panic_or_nan() {
+    let good = [
+        at_pixel(4.0, 28.0),
+        at_pixel(28.0, 28.0),
+        at_pixel(16.0, 4.0),
+    ];
+    for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+        let mut positions = good.to_vec();
+        positions[1].x = bad;
+        for shading in [Shading::Flat, Shading::Gouraud, Shading::Phong] {
+            let scene = coverage_scene(
+                screen_camera(),
+                vec![mesh(positions.clone(), vec![[0, 1, 2]])],
+            );
+            if let Ok(f) = render(&scene, &options(N, N, shading)) {
+                assert!(
+                    f.color.iter().all(|c| c.is_finite()),
+                    "{bad}, {shading:?}: NaN in the image"
+                );
+            }
+        }
+    }
+    // An index out of range is reported, not a panic.
+    let scene = coverage_scene(screen_camera(), vec![mesh(good.to_vec(), vec![[0, 1, 7]])]);
+    assert!(
+        render(&scene, &options(N, N, Shading::Flat)).is_err(),
+        "index 7 of 3 vertices"
+    );
 }

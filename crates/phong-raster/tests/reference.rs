@@ -66,9 +66,24 @@ fn light_at_eye_case(specular: SpecularModel) {
         illum: Illum::Specular,
     };
     let (ia, il) = (Vec3::new(0.5, 0.25, 1.0), Vec3::new(0.75, 1.0, 0.5));
-    let sc = scene(cam, ia, vec![Light::Point { position: cam.eye, intensity: il }]);
-    let sphere = AnalyticSphere { center, radius, material };
-    let options = ReferenceOptions { width: w, height: h, specular };
+    let sc = scene(
+        cam,
+        ia,
+        vec![Light::Point {
+            position: cam.eye,
+            intensity: il,
+        }],
+    );
+    let sphere = AnalyticSphere {
+        center,
+        radius,
+        material,
+    };
+    let options = ReferenceOptions {
+        width: w,
+        height: h,
+        specular,
+    };
     let img = raycast_sphere(&sc, &sphere, &options).expect("a valid camera");
     let to_center = center - cam.eye.as_dvec3();
     let dist = to_center.length();
@@ -100,10 +115,17 @@ fn light_at_eye_case(specular: SpecularModel) {
                 sc.background.as_dvec3()
             };
             let err = (img.color[i] - want).abs().max_element();
-            assert!(err <= EXACT_TOL, "pixel ({x}, {y}): {} vs {want}", img.color[i]);
+            assert!(
+                err <= EXACT_TOL,
+                "pixel ({x}, {y}): {} vs {want}",
+                img.color[i]
+            );
         }
     }
-    assert!(hits > 300 && checked > w * h - 10, "the sphere is in view ({hits} hits)");
+    assert!(
+        hits > 300 && checked > w * h - 10,
+        "the sphere is in view ({hits} hits)"
+    );
 }
 
 #[test]
@@ -132,12 +154,25 @@ fn rows_start_at_the_top_and_x_grows_to_the_right() {
         radius: 0.3,
         material: Material::default(),
     };
-    let img = raycast_sphere(&sc, &sphere, &ReferenceOptions { width: 40, height: 40, ..Default::default() })
-        .expect("a valid camera");
-    let covered: Vec<(usize, usize)> =
-        (0..40 * 40).filter(|&i| img.covered[i]).map(|i| (i % 40, i / 40)).collect();
+    let img = raycast_sphere(
+        &sc,
+        &sphere,
+        &ReferenceOptions {
+            width: 40,
+            height: 40,
+            ..Default::default()
+        },
+    )
+    .expect("a valid camera");
+    let covered: Vec<(usize, usize)> = (0..40 * 40)
+        .filter(|&i| img.covered[i])
+        .map(|i| (i % 40, i / 40))
+        .collect();
     assert!(!covered.is_empty(), "the sphere is in view");
-    assert!(covered.iter().all(|&(x, y)| x > 20 && y < 20), "+x right, +y up = the top rows");
+    assert!(
+        covered.iter().all(|&(x, y)| x > 20 && y < 20),
+        "+x right, +y up = the top rows"
+    );
 }
 
 #[test]
@@ -151,55 +186,134 @@ fn a_sphere_behind_the_near_plane_shows_its_back_side_or_nothing() {
         far: 3.0,
     };
     let sc = scene(cam, Vec3::ONE, Vec::new());
-    let opts = ReferenceOptions { width: 9, height: 9, ..Default::default() };
+    let opts = ReferenceOptions {
+        width: 9,
+        height: 9,
+        ..Default::default()
+    };
     // The eye is inside the sphere: every ray hits its far side, at depth
     // ≈ 2 in [near, far].
-    let around = AnalyticSphere { center: DVec3::new(0.0, 0.0, -0.5), radius: 2.0, material: Material::default() };
+    let around = AnalyticSphere {
+        center: DVec3::new(0.0, 0.0, -0.5),
+        radius: 2.0,
+        material: Material::default(),
+    };
     let img = raycast_sphere(&sc, &around, &opts).expect("a valid camera");
-    assert!(img.covered.iter().all(|&c| c), "the far side of an enclosing sphere covers the view");
+    assert!(
+        img.covered.iter().all(|&c| c),
+        "the far side of an enclosing sphere covers the view"
+    );
     // Entirely closer than the near plane: nothing.
-    let close = AnalyticSphere { center: DVec3::new(0.0, 0.0, -0.5), radius: 0.25, material: Material::default() };
+    let close = AnalyticSphere {
+        center: DVec3::new(0.0, 0.0, -0.5),
+        radius: 0.25,
+        material: Material::default(),
+    };
     let img = raycast_sphere(&sc, &close, &opts).expect("a valid camera");
     assert!(img.covered.iter().all(|&c| !c), "clipped by the near plane");
     // Entirely beyond the far plane: nothing.
-    let far = AnalyticSphere { center: DVec3::new(0.0, 0.0, -10.0), radius: 1.0, material: Material::default() };
+    let far = AnalyticSphere {
+        center: DVec3::new(0.0, 0.0, -10.0),
+        radius: 1.0,
+        material: Material::default(),
+    };
     let img = raycast_sphere(&sc, &far, &opts).expect("a valid camera");
     assert!(img.covered.iter().all(|&c| !c), "clipped by the far plane");
 }
 
 #[test]
 fn invalid_cameras_and_huge_images_give_none() {
-    let sphere = AnalyticSphere { center: DVec3::ZERO, radius: 1.0, material: Material::default() };
-    let opts = ReferenceOptions { width: 8, height: 8, ..Default::default() };
+    let sphere = AnalyticSphere {
+        center: DVec3::ZERO,
+        radius: 1.0,
+        material: Material::default(),
+    };
+    let opts = ReferenceOptions {
+        width: 8,
+        height: 8,
+        ..Default::default()
+    };
     let good = oblique_camera();
     let bad = [
-        Camera { target: good.eye, ..good },
-        Camera { up: Vec3::ZERO, ..good },
-        Camera { up: good.target - good.eye, ..good },
-        Camera { fovy_deg: 180.0, ..good },
+        Camera {
+            target: good.eye,
+            ..good
+        },
+        Camera {
+            up: Vec3::ZERO,
+            ..good
+        },
+        Camera {
+            up: good.target - good.eye,
+            ..good
+        },
+        Camera {
+            fovy_deg: 180.0,
+            ..good
+        },
         Camera { near: 0.0, ..good },
         Camera { far: 0.05, ..good },
-        Camera { eye: Vec3::NAN, ..good },
+        Camera {
+            eye: Vec3::NAN,
+            ..good
+        },
     ];
     for cam in bad {
-        assert!(raycast_sphere(&scene(cam, Vec3::ONE, Vec::new()), &sphere, &opts).is_none(), "{cam:?}");
+        assert!(
+            raycast_sphere(&scene(cam, Vec3::ONE, Vec::new()), &sphere, &opts).is_none(),
+            "{cam:?}"
+        );
     }
-    let huge = ReferenceOptions { width: 1 << 16, height: 1 << 16, ..Default::default() };
-    assert!(raycast_sphere(&scene(good, Vec3::ONE, Vec::new()), &sphere, &huge).is_none(), "2³² pixels");
-    let empty = ReferenceOptions { width: 0, height: 5, ..Default::default() };
-    let img = raycast_sphere(&scene(good, Vec3::ONE, Vec::new()), &sphere, &empty).expect("an empty image");
-    assert!(img.color.is_empty() && img.covered.is_empty(), "0 × 5 pixels");
-    let nothing = AnalyticSphere { radius: -1.0, ..sphere };
-    let img = raycast_sphere(&scene(good, Vec3::ONE, Vec::new()), &nothing, &opts).expect("a valid camera");
-    assert!(img.covered.iter().all(|&c| !c), "a negative radius covers nothing");
+    let huge = ReferenceOptions {
+        width: 1 << 16,
+        height: 1 << 16,
+        ..Default::default()
+    };
+    assert!(
+        raycast_sphere(&scene(good, Vec3::ONE, Vec::new()), &sphere, &huge).is_none(),
+        "2³² pixels"
+    );
+    let empty = ReferenceOptions {
+        width: 0,
+        height: 5,
+        ..Default::default()
+    };
+    let img = raycast_sphere(&scene(good, Vec3::ONE, Vec::new()), &sphere, &empty)
+        .expect("an empty image");
+    assert!(
+        img.color.is_empty() && img.covered.is_empty(),
+        "0 × 5 pixels"
+    );
+    let nothing = AnalyticSphere {
+        radius: -1.0,
+        ..sphere
+    };
+    let img = raycast_sphere(&scene(good, Vec3::ONE, Vec::new()), &nothing, &opts)
+        .expect("a valid camera");
+    assert!(
+        img.covered.iter().all(|&c| !c),
+        "a negative radius covers nothing"
+    );
 }
 
 #[test]
 fn compare_splits_interior_and_silhouette() {
     let sc = scene(oblique_camera(), Vec3::splat(0.5), Vec::new());
-    let sphere = AnalyticSphere { center: DVec3::new(0.3, 0.1, -0.2), radius: 0.7, material: Material::default() };
-    let img = raycast_sphere(&sc, &sphere, &ReferenceOptions { width: 32, height: 24, ..Default::default() })
-        .expect("a valid camera");
+    let sphere = AnalyticSphere {
+        center: DVec3::new(0.3, 0.1, -0.2),
+        radius: 0.7,
+        material: Material::default(),
+    };
+    let img = raycast_sphere(
+        &sc,
+        &sphere,
+        &ReferenceOptions {
+            width: 32,
+            height: 24,
+            ..Default::default()
+        },
+    )
+    .expect("a valid camera");
     let same: Vec<Vec3> = img.color.iter().map(|c| c.as_vec3()).collect();
     let d = img.compare(&same, 1).expect("same size");
     // f32 rounding of values in [0, 1]: ≤ 2⁻²⁵.
@@ -207,14 +321,26 @@ fn compare_splits_interior_and_silhouette() {
     let interior = img.interior(1);
     let n_in = interior.iter().filter(|&&b| b).count();
     assert_eq!(d.interior_pixels, n_in, "interior count");
-    assert!(n_in > 0 && n_in < img.covered.iter().filter(|&&b| b).count(), "erosion removes the rim");
+    assert!(
+        n_in > 0 && n_in < img.covered.iter().filter(|&&b| b).count(),
+        "erosion removes the rim"
+    );
     // Offsetting only the interior by 0.1 puts all the error there.
-    let shifted: Vec<Vec3> =
-        same.iter().zip(&interior).map(|(&c, &i)| if i { c + Vec3::splat(0.1) } else { c }).collect();
+    let shifted: Vec<Vec3> = same
+        .iter()
+        .zip(&interior)
+        .map(|(&c, &i)| if i { c + Vec3::splat(0.1) } else { c })
+        .collect();
     let d = img.compare(&shifted, 1).expect("same size");
-    assert!((d.rmse_interior - 0.1).abs() < 1e-6 && d.rmse_outside < 3e-8, "{d:?}");
+    assert!(
+        (d.rmse_interior - 0.1).abs() < 1e-6 && d.rmse_outside < 3e-8,
+        "{d:?}"
+    );
     let expected_all = 0.1 * (n_in as f64 / img.color.len() as f64).sqrt();
-    assert!((d.rmse - expected_all).abs() < 1e-6, "{d:?} vs {expected_all}");
+    assert!(
+        (d.rmse - expected_all).abs() < 1e-6,
+        "{d:?} vs {expected_all}"
+    );
     assert!(img.compare(&same[1..], 1).is_none(), "size mismatch");
 }
 
@@ -226,7 +352,6 @@ fn unit_vec() -> impl Strategy<Value = DVec3> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
 
     /// Any valid camera and sphere: colours are finite and in [0, 1], the
     /// background is exact where nothing is hit, and the centre ray hits a

@@ -29,17 +29,37 @@ fn rodrigues(axis: DVec3, deg: f64, v: DVec3) -> DVec3 {
 #[test]
 fn ry_90_maps_x_to_minus_z() {
     // The harness' self-test [5]: right-hand rule about +y.
-    assert_eq!(rot([0.0, 90.0, 0.0]).transform_point(DVec3::X), DVec3::NEG_Z, "Ry(90°)·x");
+    assert_eq!(
+        rot([0.0, 90.0, 0.0]).transform_point(DVec3::X),
+        DVec3::NEG_Z,
+        "Ry(90°)·x"
+    );
 }
 
 #[test]
 fn rotations_are_about_fixed_axes_x_then_y_then_z() {
     // [90, 90, 0]: Rx takes +y to +z, then Ry takes +z to +x.
-    assert_eq!(rot([90.0, 90.0, 0.0]).transform_point(DVec3::Y), DVec3::X, "[90, 90, 0]·y");
-    assert_eq!(rot([90.0, 0.0, 0.0]).transform_point(DVec3::Y), DVec3::Z, "Rx(90°)·y");
-    assert_eq!(rot([0.0, 0.0, 90.0]).transform_point(DVec3::X), DVec3::Y, "Rz(90°)·x");
+    assert_eq!(
+        rot([90.0, 90.0, 0.0]).transform_point(DVec3::Y),
+        DVec3::X,
+        "[90, 90, 0]·y"
+    );
+    assert_eq!(
+        rot([90.0, 0.0, 0.0]).transform_point(DVec3::Y),
+        DVec3::Z,
+        "Rx(90°)·y"
+    );
+    assert_eq!(
+        rot([0.0, 0.0, 90.0]).transform_point(DVec3::X),
+        DVec3::Y,
+        "Rz(90°)·x"
+    );
     // [0, 90, 90]: Ry takes +x to −z, Rz leaves z.
-    assert_eq!(rot([0.0, 90.0, 90.0]).transform_point(DVec3::X), DVec3::NEG_Z, "[0, 90, 90]·x");
+    assert_eq!(
+        rot([0.0, 90.0, 90.0]).transform_point(DVec3::X),
+        DVec3::NEG_Z,
+        "[0, 90, 90]·x"
+    );
 }
 
 #[test]
@@ -58,7 +78,11 @@ fn scale_then_rotate_then_translate() {
         translate: DVec3::new(10.0, 0.0, 0.0),
     };
     // 2·x → Rz(90°) → 2·y → + T.
-    assert_eq!(t.transform_point(DVec3::X), DVec3::new(10.0, 2.0, 0.0), "T + R(s·p)");
+    assert_eq!(
+        t.transform_point(DVec3::X),
+        DVec3::new(10.0, 2.0, 0.0),
+        "T + R(s·p)"
+    );
 }
 
 #[test]
@@ -75,7 +99,10 @@ fn negative_scale_keeps_outward_normals_and_front_faces() {
     }
     for t in &m.triangles {
         let [a, b, c] = t.map(|i| m.positions[i as usize]);
-        assert!((b - a).cross(c - a).dot(a + b + c) > 0.0, "triangle {t:?} must stay counter-clockwise from outside");
+        assert!(
+            (b - a).cross(c - a).dot(a + b + c) > 0.0,
+            "triangle {t:?} must stay counter-clockwise from outside"
+        );
     }
 }
 
@@ -89,8 +116,15 @@ fn zero_normals_stay_zero_and_nothing_is_nan() {
     };
     rot([30.0, 40.0, 50.0]).apply(&mut m);
     let normals = m.normals.expect("normals kept");
-    assert_eq!(normals[0], Vec3::ZERO, "a zero normal marks a vertex without a usable face");
-    assert!(m.positions.iter().chain(&normals).all(|v| v.is_finite()), "no NaN for finite input");
+    assert_eq!(
+        normals[0],
+        Vec3::ZERO,
+        "a zero normal marks a vertex without a usable face"
+    );
+    assert!(
+        m.positions.iter().chain(&normals).all(|v| v.is_finite()),
+        "no NaN for finite input"
+    );
 }
 
 fn angle() -> impl Strategy<Value = f64> {

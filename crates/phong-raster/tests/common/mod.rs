@@ -3,7 +3,10 @@
 //! golden-image machinery.
 //!
 //! Each test binary uses a different subset of these helpers.
-#![allow(dead_code, reason = "each integration test binary uses a subset of the helpers")]
+#![allow(
+    dead_code,
+    reason = "each integration test binary uses a subset of the helpers"
+)]
 #![allow(unreachable_pub, reason = "a module shared by several test binaries")]
 
 use std::path::{Path, PathBuf};
@@ -65,7 +68,11 @@ pub fn read_obj(name: &str) -> ObjData {
                 let idx: Vec<u32> = s[1..]
                     .iter()
                     .map(|t| {
-                        let i: i64 = t.split('/').next().and_then(|v| v.parse().ok()).expect("an index");
+                        let i: i64 = t
+                            .split('/')
+                            .next()
+                            .and_then(|v| v.parse().ok())
+                            .expect("an index");
                         (if i < 0 { n + i } else { i - 1 }) as u32
                     })
                     .collect();
@@ -129,8 +136,14 @@ impl Rgb8 {
         if let Some(dir) = path.parent() {
             std::fs::create_dir_all(dir).expect("create the output folder");
         }
-        image::save_buffer(path, &self.data, self.width, self.height, image::ExtendedColorType::Rgb8)
-            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        image::save_buffer(
+            path,
+            &self.data,
+            self.width,
+            self.height,
+            image::ExtendedColorType::Rgb8,
+        )
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     }
 }
 
@@ -157,12 +170,18 @@ impl Diff {
 
 /// Compares two equally sized images; `limit` is in 1/255 units.
 pub fn diff(a: &Rgb8, b: &Rgb8, limit: u8) -> Diff {
-    assert_eq!((a.width, a.height), (b.width, b.height), "image sizes differ");
+    assert_eq!(
+        (a.width, a.height),
+        (b.width, b.height),
+        "image sizes differ"
+    );
     let mut sum = 0u64;
     let (mut max_abs, mut over) = (0u8, 0usize);
     for (pa, pb) in a.data.chunks_exact(3).zip(b.data.chunks_exact(3)) {
         let d = (0..3).map(|k| pa[k].abs_diff(pb[k])).max().unwrap_or(0);
-        sum += (0..3).map(|k| u64::from(pa[k].abs_diff(pb[k]))).sum::<u64>();
+        sum += (0..3)
+            .map(|k| u64::from(pa[k].abs_diff(pb[k])))
+            .sum::<u64>();
         max_abs = max_abs.max(d);
         over += usize::from(d > limit);
     }
@@ -231,11 +250,25 @@ pub fn check_golden(name: &str, frame: &Frame, tolerance: u8, max_pixels: usize)
     }
     actual.save(&out_dir.join(format!("{name}.new.png")));
     if same_size {
-        write_strip(&out_dir.join(format!("{name}.strip.png")), &expected, &actual);
+        write_strip(
+            &out_dir.join(format!("{name}.strip.png")),
+            &expected,
+            &actual,
+        );
     }
     panic!(
         "{name}: {d:?} exceeds tolerance {tolerance}/255 on more than {max_pixels} pixels; \
          see {} (bless with UPDATE_GOLDEN=1 if the change is intended)",
         out_dir.display()
     );
+}
+
+/// Proptest configuration: `PROPTEST_CASES` when set (CI raises it), else
+/// `default` (kept small where one case renders many frames).
+pub fn cases(default: u32) -> proptest::test_runner::Config {
+    let n = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default);
+    proptest::test_runner::Config::with_cases(n)
 }

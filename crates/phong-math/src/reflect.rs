@@ -15,9 +15,9 @@ macro_rules! impl_reflect {
         /// `−L`.
         ///
         /// glam's `Vec3::reflect(d, n) = d − 2(d·n)n` reflects an *incident*
-        /// direction `d` (pointing *into* the surface): with `d = −L` it
-        /// returns `−R`. So `R = (-to_light).reflect(normal)`, or this
-        /// function.
+        /// direction `d` (pointing *into* the surface): `(-to_light).reflect(normal)`
+        /// is `R`, while `to_light.reflect(normal)` is `−R`. Passing `L`
+        /// where glam expects `d` is the classic sign error.
         ///
         /// # Error bound
         ///

@@ -1070,3 +1070,88 @@ fn non_finite_input_is_an_error_or_skipped_never_a_panic_or_nan() {
         "index 7 of 3 vertices"
     );
 }
+
+// ---------------------------------------------------------------------------
+// Options: supersampling and hostile settings
+// ---------------------------------------------------------------------------
+
+#[test]
+fn supersampling_averages_coverage() {
+    // Left half of the screen, edge on the pixel boundary x = 16: every
+    // sample of a pixel is on the same side, so no pixel is partial.
+    let p = |x: f32, y: f32| at_pixel(x, y);
+    let half = mesh(
+        vec![p(-8.0, -8.0), p(16.0, -8.0), p(16.0, 40.0), p(-8.0, 40.0)],
+        vec![[0, 2, 1], [0, 3, 2]],
+    );
+    // Lower-left triangle below the diagonal: area 32²/2 pixels.
+    let diag = mesh(
+        vec![p(0.0, 0.0), p(32.0, 32.0), p(0.0, 32.0)],
+        vec![[0, 2, 1]],
+    );
+    for ss in [1u32, 2, 3, 4] {
+        let opts = RenderOptions {
+            supersample: ss,
+            ..options(N, N, Shading::Flat)
+        };
+        let f =
+            render(&coverage_scene(screen_camera(), vec![half.clone()]), &opts).expect("renders");
+        for (i, c) in f.color.iter().enumerate() {
+            let want = if (i as u32 % N) < 16 {
+                Vec3::ONE
+            } else {
+                Vec3::ZERO
+            };
+            // Averaging s² equal samples may round the last bit (e.g. 9·(1/9)).
+            assert!(
+                (*c - want).abs().max_element() <= 1e-6,
+                "supersample {ss}: pixel {i}: {c}"
+            );
+        }
+        let f =
+            render(&coverage_scene(screen_camera(), vec![diag.clone()]), &opts).expect("renders");
+        let total: f32 = f.color.iter().map(|c| c.x).sum();
+        // Each of the 32 diagonal pixels is half covered. On an s × s grid of
+        // samples, (s − 1)s/2 lie strictly inside and the s on the diagonal go
+        // to the other side (the diagonal is a right edge): 1/(2s) short per
+        // pixel. For s = 1 that is the top-left rule dropping the diagonal.
+        let area = (N * N / 2) as f32;
+        assert!(
+            (total - area).abs() <= 32.0 / (2.0 * ss as f32) + 1e-3,
+            "supersample {ss}: coverage {total} vs {area}"
+        );
+        if ss > 1 {
+            assert!(
+                f.color.iter().any(|c| c.x > 0.1 && c.x < 0.9),
+                "supersample {ss}: partial pixels on the diagonal"
+            );
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(common::cases(48))]
+
+    /// Any options: a frame of the requested size or an error, never a panic.
+    #[test]
+    fn hostile_options_give_an_error_not_a_panic(
+        w in prop_oneof![Just(0u32), 1u32..40, Just(u32::MAX)],
+        h in prop_oneof![Just(0u32), 1u32..40, Just(100_000u32)],
+        ss in prop_oneof![Just(0u32), 1u32..5, Just(1000u32)],
+        threads in prop_oneof![Just(None), Just(Some(0usize)), (1usize..5).prop_map(Some)],
+        cull in any::<bool>(),
+    ) {
+        let scene = Scene {
+            materials: vec![Material::default()],
+            lights: vec![Light::Point { position: Vec3::new(1.0, 2.0, 3.0), intensity: Vec3::ONE }],
+            ..coverage_scene(screen_camera(), vec![phong_raster::icosphere(1)])
+        };
+        let opts = RenderOptions { width: w, height: h, supersample: ss, threads, cull_backfaces: cull,
+                                   ..RenderOptions::default() };
+        if let Ok(f) = render(&scene, &opts) {
+            prop_assert_eq!((f.width, f.height), (w, h));
+            prop_assert_eq!(f.color.len(), (w as usize) * (h as usize));
+            prop_assert!(f.color.iter().all(|c| c.is_finite() && c.min_element() >= 0.0 && c.max_element() <= 1.0));
+        }
+    }
+}

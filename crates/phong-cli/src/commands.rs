@@ -79,6 +79,7 @@ struct Loaded {
 
 /// The scene for a model: one object with its own materials, framed by [`frame_model`].
 fn model_scene(path: &Path, size: FrameSize) -> SceneFile {
+    // Loaded by the path as given (messages show it); saved scenes get the absolute path.
     let abs = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
     SceneFile {
         file: path.display().to_string(),
@@ -101,7 +102,7 @@ fn model_scene(path: &Path, size: FrameSize) -> SceneFile {
             key: "objects[0]".into(),
             mesh: MeshSpec::Obj {
                 written: abs.display().to_string(),
-                path: abs,
+                path: path.to_path_buf(),
             },
             material: None,
             transform: TransformSpec::default(),
@@ -189,6 +190,9 @@ fn load(input: &Input, frame: &FrameArgs, model_size: FrameSize) -> Result<Loade
             })
         }
         Input::Model(path) => {
+            if !path.is_file() {
+                bail!("{}: OBJ file not found", path.display());
+            }
             let mut file = model_scene(path, model_size);
             let mut world = build_world(&file, material, &mut cache).map_err(|e| {
                 // The scene is made up here: name the model, not a key.

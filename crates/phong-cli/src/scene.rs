@@ -298,14 +298,8 @@ impl SceneFile {
             key: None,
             message: format!("not UTF-8 text (byte {})", e.utf8_error().valid_up_to()),
         })?;
-        let base_dir = path
-            .parent()
-            .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-        let base_dir = if base_dir.as_os_str().is_empty() {
-            PathBuf::from(".")
-        } else {
-            base_dir
-        };
+        // A bare file name has the empty folder, which joins to plain relative paths.
+        let base_dir = path.parent().map_or_else(PathBuf::new, Path::to_path_buf);
         SceneFile::parse(&text, &file, &base_dir)
     }
 

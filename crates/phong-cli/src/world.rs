@@ -116,16 +116,11 @@ fn err(file: &SceneFile, key: &str, message: impl Into<String>) -> SceneError {
 pub(crate) fn builtin(name: &str) -> Result<Material, String> {
     Material::named(name).ok_or_else(|| {
         let near = closest_material_names(name, 3);
-        let hint = if near.is_empty() {
-            String::new()
-        } else {
-            format!(
-                "; did you mean {}?",
-                near.iter()
-                    .map(|n| quote(n))
-                    .collect::<Vec<_>>()
-                    .join(" or ")
-            )
+        let quoted: Vec<String> = near.iter().map(|n| quote(n)).collect();
+        let hint = match quoted.split_last() {
+            None => String::new(),
+            Some((last, [])) => format!("; did you mean {last}?"),
+            Some((last, rest)) => format!("; did you mean {} or {last}?", rest.join(", ")),
         };
         format!(
             "unknown built-in material {}{hint} (`phong materials` shows all of them)",
@@ -475,6 +470,14 @@ fn object_mesh(
             }
             let model = cache.load(path, file, &pkey)?;
             notes.extend(model.warnings.iter().map(ToString::to_string));
+            let missing = corners_without_normals(model);
+            if object.normals == NormalsName::File && missing > 0 {
+                notes.push(format!(
+                    "{}: {key}: normals \"file\": {missing} of {} corners have no usable vn; computed normals there",
+                    file.file,
+                    3 * model.triangles.len()
+                ));
+            }
             obj_mesh(model, object.normals, material)
         }
     };
@@ -532,6 +535,31 @@ fn obj_mesh(
     (mesh, materials)
 }
 
+/// Whether `n` indexes a usable normal of `model` (finite and not zero).
+fn usable_normal(model: &ObjModel, n: Option<u32>) -> Option<u32> {
+    n.filter(|&i| {
+        model
+            .normals
+            .get(i as usize)
+            .is_some_and(|v| v.is_finite() && *v != Vec3::ZERO)
+    })
+}
+
+/// Corners of `model` without a usable `vn`.
+fn corners_without_normals(model: &ObjModel) -> usize {
+    let corners = 3 * model.triangles.len();
+    let with: usize = model
+        .normal_indices
+        .iter()
+        .map(|c| {
+            c.iter()
+                .filter(|n| usable_normal(model, **n).is_some())
+                .count()
+        })
+        .sum();
+    corners - with.min(corners)
+}
+
 /// Vertices split on (`v`, `vn`) pairs; corners without a usable `vn` keep the computed
 /// normal of their `v`.
 fn split_file_normals(model: &ObjModel, runs: Vec<MaterialRun>) -> Mesh {
@@ -547,12 +575,7 @@ fn split_file_normals(model: &ObjModel, runs: Vec<MaterialRun>) -> Mesh {
         let mut out = [0u32; 3];
         for k in 0..3 {
             let v = tri[k];
-            let vn = corners[k].filter(|&n| {
-                model
-                    .normals
-                    .get(n as usize)
-                    .is_some_and(|n| n.is_finite() && *n != Vec3::ZERO)
-            });
+            let vn = usable_normal(model, corners[k]);
             out[k] = *index.entry((v, vn)).or_insert_with(|| {
                 positions.push(
                     model

@@ -24,9 +24,30 @@ fn data(rel: &str) -> PathBuf {
         .join(rel)
 }
 
-/// Share of pixels differing by more than the tolerance, rendering `scene` with `extra`
-/// arguments.
+/// The repository's own example scenes (`scenes/`) and the llvmpipe renders of them kept
+/// by the renderer's peer tests.
+fn repo_scene(name: &str) -> (PathBuf, PathBuf) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    (
+        root.join(format!("scenes/{name}.json")),
+        root.join(format!(
+            "crates/phong-raster/tests/data/peer/ours_{name}.png"
+        )),
+    )
+}
+
+/// Share of pixels differing by more than the tolerance, rendering `scene` (a harness
+/// example) with `extra` arguments.
 fn share_off(scene: &str, extra: &[&str]) -> f64 {
+    share_off_files(
+        scene,
+        &data(&format!("{scene}.json")),
+        &data(&format!("{scene}.png")),
+        extra,
+    )
+}
+
+fn share_off_files(scene: &str, json: &Path, reference: &Path, extra: &[&str]) -> f64 {
     let tag: String = extra
         .concat()
         .chars()
@@ -38,7 +59,7 @@ fn share_off(scene: &str, extra: &[&str]) -> f64 {
         .args(extra)
         .arg("-o")
         .arg(&out)
-        .arg(data(&format!("{scene}.json")))
+        .arg(json)
         .output()
         .expect("the binary runs");
     assert!(
@@ -47,8 +68,8 @@ fn share_off(scene: &str, extra: &[&str]) -> f64 {
         String::from_utf8_lossy(&r.stderr)
     );
     let ours = image::open(&out).expect("our PNG").to_rgb8();
-    let theirs = image::open(data(&format!("{scene}.png")))
-        .expect("reference PNG")
+    let theirs = image::open(reference)
+        .unwrap_or_else(|e| panic!("{}: {e}", reference.display()))
         .to_rgb8();
     assert_eq!(ours.dimensions(), theirs.dimensions(), "{scene}: size");
     let mut off = 0usize;
@@ -109,4 +130,16 @@ fn cornell_box_with_obj_materials_builtin_name_and_file_normals() {
 #[test]
 fn icosphere_gouraud_with_a_builtin_material() {
     compare("icosphere_gouraud");
+}
+
+#[test]
+fn repository_example_scenes() {
+    for name in ["directional_flat", "multi_objects", "uvsphere_shiny"] {
+        let (json, png) = repo_scene(name);
+        let share = share_off_files(name, &json, &png, &[]);
+        assert!(
+            share <= MAX_SHARE_OFF,
+            "scenes/{name}.json: {share:.5} of the pixels differ"
+        );
+    }
 }

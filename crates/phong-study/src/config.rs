@@ -97,6 +97,10 @@ pub struct StudyConfig {
     /// Convergence orders are fitted over meshes with at least this many triangles
     /// (the coarsest meshes are not yet in the asymptotic regime). Full: 300. Quick: 300.
     pub fit_min_triangles: u32,
+    /// A second fit uses only the meshes with at least this many triangles, where
+    /// even the n = 500 highlight spans several triangles (the asymptotic regime).
+    /// Full: 20,000. Quick: 5,000.
+    pub fine_fit_min_triangles: u32,
 }
 
 impl StudyConfig {
@@ -119,6 +123,7 @@ impl StudyConfig {
             repeats: 15,
             threads: Some(1),
             fit_min_triangles: 300,
+            fine_fit_min_triangles: 20_000,
         }
     }
 
@@ -138,6 +143,7 @@ impl StudyConfig {
             repeats: 3,
             threads: Some(1),
             fit_min_triangles: 300,
+            fine_fit_min_triangles: 5_000,
         }
     }
 

@@ -23,11 +23,14 @@ use crate::StudyError;
 /// frac_over_lsb  = |{p ∈ P : max_c |a_pc − t_pc| > 1/255}| / |P|
 /// peak_lsb       = 255 · max_c | max_{p∈P} a_pc − max_{p∈P} t_pc |
 /// srgb_max_lsb   = 255 · max_{p∈P, c} |srgb(a_pc) − srgb(t_pc)|
+/// interior_max_lsb = 255 · max_{p∈P∩I, c} |a_pc − t_pc|      (I: the interior mask)
 /// mean_delta_e   = Σ_{p∈P} ΔE*ab(a_p, t_p) / |P|       (CIE 1976, D65 white)
 /// ```
 ///
 /// `peak_lsb` is how much the brightest value (the highlight) is missed by, wherever
-/// it lies; `srgb_max_lsb` is the largest difference in display (sRGB-encoded) units.
+/// it lies; `interior_max_lsb` leaves out a band along the silhouette (the
+/// study uses the reference's coverage eroded 3 times, a 3-pixel band), where a
+/// pixel sees a different point of the mesh than of the sphere; `srgb_max_lsb` is the largest difference in display (sRGB-encoded) units.
 /// A ΔE*ab of about 2.3 is a just-noticeable difference (Sharma, *Digital Color
 /// Imaging Handbook*, 2003). With no pixel in `P`, every shading metric is 0.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -42,6 +45,9 @@ pub struct ErrorMetrics {
     pub frac_over_lsb: f64,
     /// Error of the brightest value, per channel, in 8-bit steps (largest channel).
     pub peak_lsb: f64,
+    /// Largest channel error over `P` away from the silhouette (inside the interior
+    /// mask), in 8-bit steps.
+    pub interior_max_lsb: f64,
     /// Largest channel error over `P` after sRGB encoding, in 8-bit steps.
     pub srgb_max_lsb: f64,
     /// Mean CIE 1976 colour difference ΔE*ab over `P`.
@@ -69,19 +75,23 @@ impl ErrorMetrics {
 /// Compares a candidate image with the reference; see [`ErrorMetrics`] for the formulas.
 ///
 /// Colours are clamped to [0, 1] before comparison, and a non-finite channel is
-/// taken as 0, so the result is always finite. Images are row-major and of equal size.
+/// taken as 0, so the result is always finite. Images are row-major and of equal
+/// size; `interior` marks the pixels that count for `interior_max_lsb` (for
+/// example `ReferenceImage::interior(3)` of `phong-raster`).
 ///
 /// # Errors
-/// [`StudyError::SizeMismatch`] if the four slices do not have the same length.
+/// [`StudyError::SizeMismatch`] if the five slices do not have the same length.
 pub fn compare(
     reference: &[DVec3],
     reference_covered: &[bool],
+    interior: &[bool],
     candidate: &[Vec3],
     candidate_covered: &[bool],
 ) -> Result<ErrorMetrics, StudyError> {
     let n = reference.len();
     for len in [
         reference_covered.len(),
+        interior.len(),
         candidate.len(),
         candidate_covered.len(),
     ] {
@@ -95,6 +105,7 @@ pub fn compare(
     let mut m = ErrorMetrics::default();
     let mut sum_sq = 0.0;
     let mut max_err: f64 = 0.0;
+    let mut max_interior: f64 = 0.0;
     let mut max_srgb: f64 = 0.0;
     let mut over = 0u64;
     let mut sum_de = 0.0;
@@ -120,6 +131,9 @@ pub fn compare(
         sum_sq += d.length_squared();
         let e = d.max_element();
         max_err = max_err.max(e);
+        if interior[i] {
+            max_interior = max_interior.max(e);
+        }
         if e > 1.0 / 255.0 {
             over += 1;
         }
@@ -133,6 +147,7 @@ pub fn compare(
         let p = m.pixels_compared as f64;
         m.rmse = (sum_sq / (3.0 * p)).sqrt();
         m.max_lsb = 255.0 * max_err;
+        m.interior_max_lsb = 255.0 * max_interior;
         m.frac_over_lsb = over as f64 / p;
         m.peak_lsb = 255.0 * (peak_a - peak_t).abs().max_element();
         m.srgb_max_lsb = 255.0 * max_srgb;
@@ -206,7 +221,7 @@ mod tests {
         let r = vec![grey(0.25), DVec3::new(0.1, 0.5, 0.9)];
         let a: Vec<Vec3> = r.iter().map(|c| c.as_vec3()).collect();
         let cov = [true, true];
-        let m = compare(&r, &cov, &a, &cov).unwrap();
+        let m = compare(&r, &cov, &cov, &a, &cov).unwrap();
         assert_eq!(m.pixels_compared, 2, "both pixels compared");
         // f64 → f32 rounding of 0.1 etc.: below 1e-8.
         assert!(m.rmse < 1e-8, "rmse {}", m.rmse);
@@ -220,7 +235,7 @@ mod tests {
         let delta = 2.0 / 255.0;
         let a: Vec<Vec3> = vec![Vec3::new((0.5 + delta) as f32, 0.5, 0.5); 100];
         let cov = vec![true; 100];
-        let m = compare(&r, &cov, &a, &cov).unwrap();
+        let m = compare(&r, &cov, &cov, &a, &cov).unwrap();
         // f32 rounding of 0.5 + 2/255 moves it by at most 2^-25; in LSB: 255·2^-25 < 1e-5.
         const F32_LSB: f64 = 1e-5;
         assert_relative_eq!(m.rmse, delta / 3f64.sqrt(), max_relative = 1e-6);
@@ -241,7 +256,7 @@ mod tests {
         // Pixel 1 is background (0) in the candidate, pixel 2 is covered by the candidate only.
         let a = vec![Vec3::splat(0.5), Vec3::ZERO, Vec3::splat(0.9), Vec3::ZERO];
         let ac = [true, false, true, false];
-        let m = compare(&r, &rc, &a, &ac).unwrap();
+        let m = compare(&r, &rc, &rc, &a, &ac).unwrap();
         assert_eq!(m.pixels_compared, 1, "one pixel covered by both");
         assert_eq!(m.reference_only, 1, "one pixel in the truth only");
         assert_eq!(m.candidate_only, 1, "one pixel in the candidate only");
@@ -255,10 +270,15 @@ mod tests {
         let r = vec![grey(0.3), grey(0.9), grey(0.3)];
         let a = vec![Vec3::splat(0.6), Vec3::splat(0.6), Vec3::splat(0.3)];
         let cov = [true; 3];
-        let m = compare(&r, &cov, &a, &cov).unwrap();
+        let m = compare(&r, &cov, &cov, &a, &cov).unwrap();
         // 0.3 and 0.6 are not exact in f32: a few 1e-6 LSB.
         const F32_LSB: f64 = 1e-4;
         assert_relative_eq!(m.peak_lsb, 0.3 * 255.0, epsilon = F32_LSB);
+        assert_relative_eq!(m.max_lsb, 0.3 * 255.0, epsilon = F32_LSB);
+        assert_relative_eq!(m.interior_max_lsb, 0.3 * 255.0, epsilon = F32_LSB);
+        // Leaving the two bad pixels out of the interior leaves only the exact one.
+        let m = compare(&r, &cov, &[false, false, true], &a, &cov).unwrap();
+        assert!(m.interior_max_lsb < F32_LSB, "{m:?}");
         assert_relative_eq!(m.max_lsb, 0.3 * 255.0, epsilon = F32_LSB);
         assert_relative_eq!(m.frac_over_lsb, 2.0 / 3.0, epsilon = EXACT);
         let expected_rmse = ((2.0 * 0.09 * 3.0) / 9.0f64).sqrt();
@@ -269,7 +289,7 @@ mod tests {
     fn size_mismatch_is_an_error() {
         let r = vec![grey(0.5); 4];
         let a = vec![Vec3::ZERO; 3];
-        let e = compare(&r, &[true; 4], &a, &[true; 3]);
+        let e = compare(&r, &[true; 4], &[true; 4], &a, &[true; 3]);
         assert!(matches!(e, Err(StudyError::SizeMismatch { .. })), "{e:?}");
     }
 
@@ -277,7 +297,7 @@ mod tests {
     fn empty_overlap_gives_zero_metrics() {
         let r = vec![grey(0.5); 2];
         let a = vec![Vec3::ZERO; 2];
-        let m = compare(&r, &[true; 2], &a, &[false; 2]).unwrap();
+        let m = compare(&r, &[true; 2], &[true; 2], &a, &[false; 2]).unwrap();
         assert_eq!(m.pixels_compared, 0, "nothing compared");
         assert_eq!(m.rmse, 0.0, "no NaN on empty overlap");
         assert_eq!(m.reference_only, 2, "both pixels lost");
@@ -324,8 +344,10 @@ mod tests {
             }
             let rc: Vec<bool> = pixels.iter().map(|p| p.2).collect();
             let ac: Vec<bool> = pixels.iter().map(|p| p.3).collect();
-            let m = compare(&r, &rc, &a, &ac).unwrap();
-            for v in [m.rmse, m.max_lsb, m.frac_over_lsb, m.peak_lsb, m.srgb_max_lsb, m.mean_delta_e] {
+            let interior: Vec<bool> = pixels.iter().map(|p| p.0.x < 0.5).collect();
+            let m = compare(&r, &rc, &interior, &a, &ac).unwrap();
+            prop_assert!(m.interior_max_lsb <= m.max_lsb, "{m:?}");
+            for v in [m.rmse, m.max_lsb, m.interior_max_lsb, m.frac_over_lsb, m.peak_lsb, m.srgb_max_lsb, m.mean_delta_e] {
                 prop_assert!(v.is_finite() && v >= 0.0, "{m:?}");
             }
             // RMSE never exceeds the largest error; the peak error never exceeds it either.

@@ -61,8 +61,12 @@ pub struct StudyReport {
     pub config: StudyConfig,
     /// One entry per candidate, in the order of [`StudyConfig::candidates`].
     pub measurements: Vec<Measurement>,
-    /// Orders of convergence, per technique, mesh family and exponent (exact power only).
+    /// Orders of convergence, per technique, mesh family and exponent (exact power
+    /// only), over the meshes with at least `StudyConfig::fit_min_triangles` triangles.
     pub fits: Vec<ConvergenceFit>,
+    /// The same over the meshes with at least `StudyConfig::fine_fit_min_triangles`
+    /// triangles: the asymptotic order, once the highlight spans several triangles.
+    pub fine_fits: Vec<ConvergenceFit>,
     /// Error of f32 lighting at the exact hit points and normals (no mesh at all),
     /// per exponent: the floor that f32 arithmetic alone puts under every technique.
     pub f32_floor: Vec<(f32, ErrorMetrics)>,
@@ -97,14 +101,14 @@ impl StudyReport {
     /// Every measurement as CSV (RFC 4180, comma-separated, one header line).
     ///
     /// Columns: `shading, power, mesh, family, triangles, shininess, width, height,
-    /// repeats, time_median_ms, time_min_ms, time_max_ms, rmse, max_lsb, frac_over_lsb,
+    /// repeats, time_median_ms, time_min_ms, time_max_ms, rmse, max_lsb, interior_max_lsb, frac_over_lsb,
     /// peak_lsb, srgb_max_lsb, mean_delta_e, pixels_compared, reference_only,
     /// candidate_only`. Floating-point values are printed with enough digits to
     /// be read back to their f64 value's first 6 significant digits.
     pub fn to_csv(&self) -> String {
         let mut s = String::from(
             "shading,power,mesh,family,triangles,shininess,width,height,repeats,\
-             time_median_ms,time_min_ms,time_max_ms,rmse,max_lsb,frac_over_lsb,peak_lsb,\
+             time_median_ms,time_min_ms,time_max_ms,rmse,max_lsb,interior_max_lsb,frac_over_lsb,peak_lsb,\
              srgb_max_lsb,mean_delta_e,pixels_compared,reference_only,candidate_only\n",
         );
         for m in &self.measurements {
@@ -112,7 +116,7 @@ impl StudyReport {
             let e = &m.error;
             let _ = writeln!(
                 s,
-                "{},{},{},{},{},{},{},{},{},{:.6},{:.6},{:.6},{:.6e},{:.6},{:.6},{:.6},{:.6},{:.6},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{:.6},{:.6},{:.6},{:.6e},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{},{},{}",
                 shading_name(c.shading),
                 power_name(c.power),
                 c.mesh.label(),
@@ -127,6 +131,7 @@ impl StudyReport {
                 ms(m.time.max),
                 e.rmse,
                 e.max_lsb,
+                e.interior_max_lsb,
                 e.frac_over_lsb,
                 e.peak_lsb,
                 e.srgb_max_lsb,
@@ -188,6 +193,33 @@ impl StudyReport {
             );
         }
 
+        if !self.fine_fits.is_empty() {
+            let _ = writeln!(
+                s,
+                "\nThe same over the meshes with at least {} triangles (asymptotic regime):\n",
+                cfg.fine_fit_min_triangles
+            );
+            let _ = writeln!(
+                s,
+                "| technique | mesh | n | order | slope | meshes | triangles |"
+            );
+            let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---|");
+            for f in &self.fine_fits {
+                let _ = writeln!(
+                    s,
+                    "| {} | {} | {} | {:.2} | {:.3} | {} | {}–{} |",
+                    shading_name(f.shading),
+                    f.family,
+                    f.shininess,
+                    f.order,
+                    f.slope,
+                    f.points,
+                    f.min_triangles,
+                    f.max_triangles
+                );
+            }
+        }
+
         let _ = writeln!(s, "\n## About 1,000 triangles\n");
         let _ = writeln!(
             s,
@@ -195,9 +227,12 @@ impl StudyReport {
         );
         let _ = writeln!(
             s,
-            "| n | mesh | triangles | technique | ms | × Gouraud | RMSE | max (LSB) | peak (LSB) | > 1 LSB | ΔE*ab |"
+            "| n | mesh | triangles | technique | ms | × Gouraud | RMSE | max (LSB) | max off silhouette (LSB) | peak (LSB) | > 1 LSB | ΔE*ab |"
         );
-        let _ = writeln!(s, "|---:|---|---:|---|---:|---:|---:|---:|---:|---:|---:|");
+        let _ = writeln!(
+            s,
+            "|---:|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+        );
         for &n in &cfg.shininess {
             for mesh in [
                 MeshSpec::Icosphere { level: 3 },
@@ -209,7 +244,7 @@ impl StudyReport {
                         let ratio = base.map_or(f64::NAN, |b| ratio(m.time.median, b.time.median));
                         let _ = writeln!(
                             s,
-                            "| {} | {} | {} | {} | {:.3} | {:.2} | {:.2e} | {:.1} | {:.1} | {:.1} % | {:.2} |",
+                            "| {} | {} | {} | {} | {:.3} | {:.2} | {:.2e} | {:.1} | {:.1} | {:.1} | {:.1} % | {:.2} |",
                             n,
                             mesh.label(),
                             m.triangles,
@@ -218,6 +253,7 @@ impl StudyReport {
                             ratio,
                             m.error.rmse,
                             m.error.max_lsb,
+                            m.error.interior_max_lsb,
                             m.error.peak_lsb,
                             100.0 * m.error.frac_over_lsb,
                             m.error.mean_delta_e,
@@ -289,25 +325,27 @@ impl StudyReport {
         let _ = writeln!(s, "\n## Every measurement\n");
         let _ = writeln!(
             s,
-            "| technique | power | n | mesh | triangles | ms | RMSE | max (LSB) | peak (LSB) | > 1 LSB | ΔE*ab | silhouette px |"
+            "| technique | power | n | mesh | triangles | ms (median) | ms (min) | RMSE | max (LSB) | max off silhouette (LSB) | peak (LSB) | > 1 LSB | ΔE*ab | silhouette px |"
         );
         let _ = writeln!(
             s,
-            "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+            "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
         );
         for m in &self.measurements {
             let c = &m.candidate;
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {} | {} | {:.3} | {:.2e} | {:.1} | {:.1} | {:.1} % | {:.2} | {} |",
+                "| {} | {} | {} | {} | {} | {:.3} | {:.3} | {:.2e} | {:.1} | {:.1} | {:.1} | {:.1} % | {:.2} | {} |",
                 shading_name(c.shading),
                 power_name(c.power),
                 c.shininess,
                 c.mesh.label(),
                 m.triangles,
                 ms(m.time.median),
+                ms(m.time.min),
                 m.error.rmse,
                 m.error.max_lsb,
+                m.error.interior_max_lsb,
                 m.error.peak_lsb,
                 100.0 * m.error.frac_over_lsb,
                 m.error.mean_delta_e,
@@ -322,6 +360,7 @@ impl StudyReport {
 pub(crate) fn fit_orders(
     config: &StudyConfig,
     measurements: &[Measurement],
+    min_triangles: u32,
 ) -> Vec<ConvergenceFit> {
     let mut fits = Vec::new();
     for &n in &config.shininess {
@@ -335,7 +374,7 @@ pub(crate) fn fit_orders(
                             && c.shininess == n
                             && c.power == SpecularPower::Powf
                             && c.mesh.family() == family
-                            && m.triangles >= config.fit_min_triangles as usize
+                            && m.triangles >= min_triangles as usize
                     })
                     .collect();
                 let xy: Vec<(f64, f64)> = pts
@@ -408,11 +447,13 @@ mod tests {
             ms.push(measurement(mesh, Shading::Flat, t, 0.3 * h));
             ms.push(measurement(mesh, Shading::Gouraud, t, 2.0 * h * h));
         }
-        let fits = fit_orders(&config, &ms);
+        let fits = fit_orders(&config, &ms, config.fit_min_triangles);
+        let fine_fits = fit_orders(&config, &ms, 5000);
         StudyReport {
             config,
             measurements: ms,
             fits,
+            fine_fits,
             f32_floor: vec![(10.0, ErrorMetrics::default())],
             elapsed: Duration::from_secs(1),
         }
@@ -443,7 +484,7 @@ mod tests {
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines.len(), r.measurements.len() + 1, "header + rows");
         let cols = lines[0].split(',').count();
-        assert_eq!(cols, 21, "column count");
+        assert_eq!(cols, 22, "column count");
         for l in &lines[1..] {
             assert_eq!(l.split(',').count(), cols, "row {l}");
         }

@@ -17,6 +17,10 @@ use crate::metrics::{ErrorMetrics, compare};
 use crate::report::{Measurement, StudyReport, fit_orders};
 use crate::timing::RoundRobin;
 
+/// Width in pixels of the band along the true silhouette that
+/// `ErrorMetrics::interior_max_lsb` leaves out: 3 erosions of the coverage.
+const SILHOUETTE_BAND: u32 = 3;
+
 /// The study's scene without its mesh: one unit sphere at the origin seen from
 /// `(0, 0, 4)`, a white point light up and to the right of the viewer and a
 /// dim directional fill from the lower left, local viewer, black background.
@@ -98,10 +102,10 @@ pub fn run(
     let candidates = config.candidates();
 
     // References, one per exponent, on all cores (they are not timed).
-    let mut references: Vec<(f32, ReferenceImage)> = Vec::new();
+    let mut references: Vec<(f32, ReferenceImage, Vec<bool>)> = Vec::new();
     let mut f32_floor = Vec::new();
     for c in &candidates {
-        if references.iter().any(|(n, _)| *n == c.shininess) {
+        if references.iter().any(|(n, _, _)| *n == c.shininess) {
             continue;
         }
         let n = c.shininess;
@@ -120,12 +124,19 @@ pub fn run(
             },
         )
         .ok_or(StudyError::Reference)?;
+        let interior = reference.interior(SILHOUETTE_BAND);
         let (floor, floor_cov) = f32_exact_geometry(&scene, config.width, config.height);
         f32_floor.push((
             n,
-            compare(&reference.color, &reference.covered, &floor, &floor_cov)?,
+            compare(
+                &reference.color,
+                &reference.covered,
+                &interior,
+                &floor,
+                &floor_cov,
+            )?,
         ));
-        references.push((n, reference));
+        references.push((n, reference, interior));
     }
     progress(&format!(
         "ray-cast {} reference image(s) of {}×{}",
@@ -183,15 +194,20 @@ pub fn run(
                         candidate: describe(c),
                         source,
                     })?;
-                let reference = &references
+                let (_, reference, interior) = references
                     .iter()
-                    .find(|(n, _)| *n == c.shininess)
-                    .ok_or(StudyError::Reference)?
-                    .1;
+                    .find(|(n, _, _)| *n == c.shininess)
+                    .ok_or(StudyError::Reference)?;
                 // Covered pixels are never black (see `study_scene`).
                 let covered: Vec<bool> =
                     frame.color.iter().map(|p| *p != scene.background).collect();
-                errors[i] = compare(&reference.color, &reference.covered, &frame.color, &covered)?;
+                errors[i] = compare(
+                    &reference.color,
+                    &reference.covered,
+                    interior,
+                    &frame.color,
+                    &covered,
+                )?;
                 triangles[i] = frame.stats.triangles;
             }
             Ok(())
@@ -229,12 +245,14 @@ pub fn run(
             error: errors[i],
         })
         .collect();
-    let fits = fit_orders(config, &measurements);
+    let fits = fit_orders(config, &measurements, config.fit_min_triangles);
+    let fine_fits = fit_orders(config, &measurements, config.fine_fit_min_triangles);
     progress(&format!("done in {:.1} s", start.elapsed().as_secs_f64()));
     Ok(StudyReport {
         config: config.clone(),
         measurements,
         fits,
+        fine_fits,
         f32_floor,
         elapsed: start.elapsed(),
     })

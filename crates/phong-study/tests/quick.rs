@@ -262,3 +262,45 @@ fn outputs_are_written() {
     }
     std::fs::remove_dir_all(&dir).expect("cleanup");
 }
+
+#[test]
+fn phong_worst_pixels_are_at_the_silhouette() {
+    // Near the silhouette a pixel's ray meets the mesh and the sphere at different
+    // surface points (the mesh lies inside the sphere by the sagitta ≈ h²/8, and a
+    // grazing ray turns that into a large tangential offset); away from it Phong
+    // shading's error is the O(h²) interpolation error, several times smaller.
+    for level in 3..=5 {
+        let m = report()
+            .find(ICO(level), Shading::Phong, 10.0, SpecularPower::Powf)
+            .unwrap();
+        assert!(
+            m.error.interior_max_lsb < 0.5 * m.error.max_lsb,
+            "ico{level}: {:?}",
+            m.error
+        );
+    }
+}
+
+#[test]
+fn fine_meshes_show_the_asymptotic_orders() {
+    let r = report();
+    for (sh, lo, hi) in [
+        (Shading::Flat, 0.7, 1.3),
+        (Shading::Gouraud, 1.6, 2.4),
+        (Shading::Phong, 1.6, 2.4),
+    ] {
+        let f = r
+            .fine_fits
+            .iter()
+            .find(|f| f.shading == sh && f.family == "ico" && f.shininess == 10.0)
+            .expect("fine fit exists");
+        assert!(f.order > lo && f.order < hi, "{sh:?}: {f:?}");
+    }
+    // At n = 500 Phong is already asymptotic on 5,000–20,000 triangles.
+    let p = r
+        .fine_fits
+        .iter()
+        .find(|f| f.shading == Shading::Phong && f.family == "ico" && f.shininess == 500.0)
+        .expect("fine fit exists");
+    assert!(p.order > 1.6 && p.order < 2.4, "{p:?}");
+}

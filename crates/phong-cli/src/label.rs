@@ -337,4 +337,30 @@ mod tests {
         let c = Canvas::from_rgba8(2, 1, &[1, 2, 3, 4, 5, 6, 7, 8]).expect("right length");
         assert_eq!(c.to_rgba8(), vec![1, 2, 3, 4, 5, 6, 7, 8], "round trip");
     }
+
+    proptest::proptest! {
+        #[test]
+        fn fit_text_fits(text in "\\PC{0,60}", chars in 3u32..80) {
+            let max = chars * TextSize::Small.advance();
+            let out = fit_text(&text, TextSize::Small, max);
+            proptest::prop_assert!(text_width(&out, TextSize::Small) <= max);
+        }
+
+        #[test]
+        fn compose_places_every_panel_inside(
+            sizes in proptest::collection::vec((1u32..40, 1u32..40), 1..8),
+            columns in 1usize..5,
+            title in "\\PC{0,30}",
+        ) {
+            let panels: Vec<Panel> = sizes
+                .iter()
+                .map(|&(w, h)| Panel { image: Canvas::new(w, h, [9, 9, 9, 255]), title: title.clone(), detail: title.clone() })
+                .collect();
+            let fig = compose(&panels, columns, Some(&title));
+            let cols = columns.min(panels.len()) as u32;
+            let cell_w = sizes.iter().map(|s| s.0).max().unwrap_or(0);
+            proptest::prop_assert!(fig.width >= GAP + cols * (cell_w + GAP));
+            proptest::prop_assert_eq!(fig.pixels.len(), (fig.width * fig.height) as usize);
+        }
+    }
 }

@@ -860,6 +860,7 @@ pub(crate) fn quote(s: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
 
     const MINIMAL: &str = r#"{"resolution": [64, 48],
         "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "up": [0, 1, 0], "fovy_deg": 45, "near": 0.1, "far": 100},
@@ -1165,5 +1166,111 @@ mod tests {
             err(&t).contains("key 'shading': expected one of \"flat\""),
             "enum values are exact"
         );
+    }
+
+    /// JSON values of every type, finite numbers only (JSON has no others).
+    fn any_json() -> impl Strategy<Value = serde_json::Value> {
+        use serde_json::{Value, json};
+        let leaf = prop_oneof![
+            Just(Value::Null),
+            any::<bool>().prop_map(Value::Bool),
+            (-5i64..100_000).prop_map(|i| json!(i)),
+            (-1e6f64..1e6).prop_map(|x| json!(x)),
+            "[a-z -]{0,12}".prop_map(Value::String),
+        ];
+        leaf.prop_recursive(2, 8, 4, |inner| {
+            prop_oneof![
+                proptest::collection::vec(inner.clone(), 0..4).prop_map(Value::Array),
+                proptest::collection::vec(("[a-z_]{1,8}", inner), 0..3)
+                    .prop_map(|kv| Value::Object(kv.into_iter().collect())),
+            ]
+        })
+    }
+
+    /// Every value of a scene with all the keys, as JSON pointers.
+    const POINTERS: &[&str] = &[
+        "/resolution",
+        "/resolution/0",
+        "/background",
+        "/background/2",
+        "/camera",
+        "/camera/eye",
+        "/camera/eye/1",
+        "/camera/up",
+        "/camera/fovy_deg",
+        "/camera/near",
+        "/camera/far",
+        "/ambient",
+        "/lights",
+        "/lights/0",
+        "/lights/0/type",
+        "/lights/0/position",
+        "/lights/1/direction_to_light",
+        "/lights/1/intensity/0",
+        "/shading",
+        "/specular",
+        "/objects",
+        "/objects/0",
+        "/objects/0/mesh",
+        "/objects/0/mesh/level",
+        "/objects/0/mesh/generator",
+        "/objects/0/material",
+        "/objects/0/transform",
+        "/objects/0/transform/scale",
+        "/objects/0/transform/rotate_deg/2",
+        "/objects/0/normals",
+        "/objects/1/mesh/rings",
+        "/objects/1/material/ks",
+        "/objects/1/material/shininess",
+    ];
+
+    fn full_scene() -> serde_json::Value {
+        serde_json::from_str(
+            r#"{"resolution": [64, 48], "background": [0, 0, 0],
+                "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "up": [0, 1, 0], "fovy_deg": 45, "near": 0.1, "far": 100},
+                "ambient": [0.2, 0.2, 0.2],
+                "lights": [{"type": "point", "position": [1, 2, 3], "intensity": [1, 1, 1]},
+                           {"type": "directional", "direction_to_light": [0, 1, 0], "intensity": [0.5, 0.5, 0.5]}],
+                "shading": "gouraud", "specular": "half-vector",
+                "objects": [{"mesh": {"generator": "icosphere", "level": 2}, "material": "jade",
+                             "transform": {"scale": 1, "rotate_deg": [0, 30, 0], "translate": [0, 0, 0]}, "normals": "file"},
+                            {"mesh": {"generator": "uv-sphere", "rings": 8, "segments": 16},
+                             "material": {"ka": [0, 0, 0], "kd": [1, 0, 0], "ks": [1, 1, 1], "shininess": 8}}]}"#,
+        )
+        .expect("valid JSON")
+    }
+
+    #[test]
+    fn the_full_scene_parses() {
+        let s = parse(&full_scene().to_string()).expect("every key, valid values");
+        assert_eq!(s.objects.len(), 2, "objects");
+        assert_eq!(s.lights.len(), 2, "lights");
+    }
+
+    proptest! {
+        #[test]
+        fn parse_never_panics_on_text(text in "\\PC{0,300}") {
+            let _ = parse(&text);
+        }
+
+        /// Whatever value any key gets, the parser accepts it or names a key of the same
+        /// top-level entry (a bad eye may be reported at `camera.target`).
+        #[test]
+        fn any_value_at_any_key_is_accepted_or_blamed_nearby(
+            at in 0..POINTERS.len(),
+            value in any_json(),
+        ) {
+            let mut doc = full_scene();
+            let pointer = POINTERS[at];
+            if let Some(slot) = doc.pointer_mut(pointer) {
+                *slot = value;
+            }
+            if let Err(e) = parse(&doc.to_string()) {
+                let top = pointer.split('/').nth(1).unwrap_or_default();
+                let key = e.key.clone().unwrap_or_default();
+                prop_assert!(key.starts_with(top), "{pointer}: blamed {e}");
+                prop_assert_eq!(e.file.as_str(), "s.json");
+            }
+        }
     }
 }

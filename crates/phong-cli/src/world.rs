@@ -601,3 +601,193 @@ fn split_file_normals(model: &ObjModel, runs: Vec<MaterialRun>) -> Mesh {
         runs,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use phong_mtl::parse_mtl;
+
+    fn scene(objects: &str) -> SceneFile {
+        let text = format!(
+            r#"{{"resolution": [32, 32],
+               "camera": {{"eye": [0, 0, 3], "target": [0, 0, 0], "up": [0, 1, 0], "fovy_deg": 45, "near": 0.1, "far": 10}},
+               "objects": {objects}}}"#
+        );
+        SceneFile::parse(&text, "t.json", Path::new("")).expect("test scene parses")
+    }
+
+    fn raw(text: &str) -> phong_mtl::MtlMaterial {
+        parse_mtl(text.as_bytes(), "t.mtl", Strictness::Lenient)
+            .expect("valid MTL")
+            .materials
+            .remove(0)
+    }
+
+    #[test]
+    fn mtl_defaults_are_the_harness_ones_not_the_grey() {
+        let (m, notes) = mtl_material(&raw("newmtl m\nKe 1 1 1\n"));
+        assert_eq!(
+            (m.ka, m.kd, m.ks),
+            (Vec3::ZERO, Vec3::ZERO, Vec3::ZERO),
+            "missing Ka Kd Ks are 0"
+        );
+        assert_eq!(m.ke, Vec3::ZERO, "Ke is ignored");
+        assert_eq!(m.shininess, 1.0, "missing Ns is 1");
+        assert_eq!(m.illum, Illum::Specular, "missing illum is full Phong");
+        assert!(notes.is_empty(), "nothing to say");
+        let (m, _) = mtl_material(&raw("newmtl m\nKa 0.5\nKd 0.1 0.2 0.3\nNs 40\nillum 1\n"));
+        assert_eq!(m.ka, Vec3::splat(0.5), "Ka r means r r r");
+        assert_eq!(m.kd, Vec3::new(0.1, 0.2, 0.3), "Kd");
+        assert_eq!(
+            (m.shininess, m.illum),
+            (40.0, Illum::Diffuse),
+            "Ns and illum 1"
+        );
+        assert_eq!(
+            mtl_material(&raw("newmtl m\nillum 0\n")).0.illum,
+            Illum::Color,
+            "illum 0"
+        );
+        assert_eq!(
+            mtl_material(&raw("newmtl m\nillum 5\n")).0.illum,
+            Illum::Specular,
+            "illum 5 → 2"
+        );
+        let (m, notes) = mtl_material(&raw("newmtl m\nKd xyz 0.5 0.5 0.5\n"));
+        assert_eq!(
+            m.kd,
+            Vec3::ZERO,
+            "an XYZ colour is not read, as in the harness"
+        );
+        assert_eq!(notes.len(), 1, "and that is said");
+    }
+
+    #[test]
+    fn each_object_keeps_its_own_material() {
+        let f = scene(
+            r#"[{"mesh": {"generator": "icosphere", "level": 0}, "material": "ruby"},
+                {"mesh": {"generator": "uv-sphere", "rings": 3, "segments": 4}, "material": "jade"},
+                {"mesh": {"generator": "icosphere", "level": 0}}]"#,
+        );
+        let w = build_world(&f, None, &mut ObjCache::default()).expect("builds");
+        let material_of = |mesh: usize| {
+            let run = w.scene.meshes[mesh].runs[0];
+            w.scene.materials[run.material as usize]
+        };
+        assert_eq!(
+            Some(material_of(0)),
+            Material::named("ruby"),
+            "first object"
+        );
+        assert_eq!(
+            Some(material_of(1)),
+            Material::named("jade"),
+            "second object, not material 0"
+        );
+        assert_eq!(
+            material_of(2),
+            Material::DEFAULT,
+            "generated mesh without material: default grey"
+        );
+        assert_eq!(
+            w.scene.meshes[1].triangles.len(),
+            2 * 4 * 2,
+            "uv-sphere 3×4: 2·S·(R−1) triangles"
+        );
+        assert!(
+            w.scene.meshes[0].normals.is_none(),
+            "computed normals are left to the renderer"
+        );
+    }
+
+    #[test]
+    fn file_normals_of_generators_are_exact_and_rotated() {
+        let f = scene(
+            r#"[{"mesh": {"generator": "icosphere", "level": 1}, "normals": "file",
+                 "transform": {"scale": 2, "rotate_deg": [0, 90, 0], "translate": [1, 0, 0]}}]"#,
+        );
+        let w = build_world(&f, None, &mut ObjCache::default()).expect("builds");
+        let m = &w.scene.meshes[0];
+        let normals = m.normals.as_ref().expect("file normals");
+        // Exact sphere normals: (p − T)/s after the transform, to f32 rounding.
+        const TOL: f32 = 1e-6;
+        for (p, n) in m.positions.iter().zip(normals) {
+            let expected = (*p - Vec3::X) / 2.0;
+            assert!((expected - *n).abs().max_element() < TOL, "{p} {n}");
+        }
+    }
+
+    #[test]
+    fn material_override_and_unknown_names() {
+        let f = scene(r#"[{"mesh": {"generator": "icosphere", "level": 0}, "material": "ruby"}]"#);
+        let w = build_world(&f, Some("Polished_Gold"), &mut ObjCache::default()).expect("builds");
+        assert_eq!(
+            Some(w.scene.materials[0]),
+            Material::named("polished gold"),
+            "--material wins"
+        );
+        let e = build_world(&f, Some("gld"), &mut ObjCache::default()).expect_err("unknown name");
+        assert!(e.to_string().contains("did you mean \"gold\""), "{e}");
+        let f = scene(r#"[{"mesh": {"generator": "icosphere", "level": 0}, "material": "rubyy"}]"#);
+        let e = build_world(&f, None, &mut ObjCache::default()).expect_err("unknown name");
+        assert_eq!(
+            e.to_string(),
+            "t.json: key 'objects[0].material': unknown built-in material \"rubyy\"; did you mean \"ruby\"? \
+             (`phong materials` shows all of them)",
+            "names the key"
+        );
+    }
+
+    /// Two triangles sharing an edge; the shared corner 0 has a different `vn` in each.
+    const SPLIT_OBJ: &str = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 1\nvn 0 1 1\n\
+                             f 1//1 2//1 3//1\nf 2 4 3\n";
+
+    #[test]
+    fn file_normals_split_on_v_vn_pairs_and_fall_back_to_computed() {
+        let mut cache = ObjCache::default();
+        cache.embed(PathBuf::from("q.obj"), SPLIT_OBJ);
+        let f = scene(r#"[{"mesh": {"path": "q.obj"}, "normals": "file"}]"#);
+        let w = build_world(&f, None, &mut cache).expect("builds");
+        let m = &w.scene.meshes[0];
+        // Corners: (1,vn1) (2,vn1) (3,vn1) | (2,-) (4,-) (3,-): 6 distinct (v, vn) pairs.
+        assert_eq!(m.positions.len(), 6, "split on (v, vn)");
+        let n = m.normals.as_ref().expect("normals");
+        assert!(n[..3].iter().all(|n| *n == Vec3::Z), "the file's vn");
+        assert!(
+            n[3..].iter().all(|n| *n == Vec3::Z),
+            "computed normals of a flat quad"
+        );
+        assert!(
+            w.warnings
+                .iter()
+                .any(|w| w.contains("3 of 6 corners have no usable vn")),
+            "{:?}",
+            w.warnings
+        );
+        let f = scene(r#"[{"mesh": {"path": "q.obj"}}]"#);
+        let w = build_world(&f, None, &mut cache).expect("builds");
+        assert_eq!(
+            w.scene.meshes[0].positions.len(),
+            4,
+            "computed: one vertex per v"
+        );
+        assert!(
+            w.warnings.is_empty(),
+            "no note without file normals: {:?}",
+            w.warnings
+        );
+    }
+
+    #[test]
+    fn bounding_sphere_of_the_built_world() {
+        let f = scene(
+            r#"[{"mesh": {"generator": "icosphere", "level": 2}, "transform": {"scale": 3, "translate": [1, 2, 3]}}]"#,
+        );
+        let w = build_world(&f, None, &mut ObjCache::default()).expect("builds");
+        let (c, r) = w.bounding_sphere().expect("vertices");
+        // The bounding box of an icosphere is symmetric: centre T, radius 3 (f32 positions).
+        const TOL: f64 = 1e-5;
+        assert!((c - DVec3::new(1.0, 2.0, 3.0)).length() < TOL, "{c}");
+        assert!((r - 3.0).abs() < TOL, "{r}");
+    }
+}

@@ -75,6 +75,7 @@ pub fn parse_mtl(
         materials: Vec::new(),
         state: State::BeforeFirst,
         seen: Vec::new(),
+        by_name: std::collections::HashMap::new(),
     };
     for line in lexer::lines(bytes) {
         p.line(&line);
@@ -284,6 +285,8 @@ struct Parser<'f> {
     state: State,
     /// Singleton statements seen in the current material, with their line.
     seen: Vec<(Kw, u32)>,
+    /// Line of the latest material of each name (duplicate check in O(1)).
+    by_name: std::collections::HashMap<String, u32>,
 }
 
 impl Parser<'_> {
@@ -463,8 +466,7 @@ impl Parser<'_> {
                 ),
             );
         }
-        if let Some(prev) = self.materials.iter().rev().find(|m| m.name == name) {
-            let prev_line = prev.line;
+        if let Some(&prev_line) = self.by_name.get(&name) {
             let ok = self.ctx.nonconforming(
                 n,
                 first.column,
@@ -477,6 +479,7 @@ impl Parser<'_> {
                 return;
             }
         }
+        self.by_name.insert(name.clone(), n);
         self.materials.push(MtlMaterial {
             name,
             file: self.ctx.file.to_owned(),

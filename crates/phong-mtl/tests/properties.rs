@@ -32,7 +32,15 @@ fn material() -> impl Strategy<Value = Gen> {
         0u32..=10,
         0.0f32..=1.0,
     )
-        .prop_map(|(name, ka, kd, ks, ns, illum, d)| Gen { name, ka, kd, ks, ns, illum, d })
+        .prop_map(|(name, ka, kd, ks, ns, illum, d)| Gen {
+            name,
+            ka,
+            kd,
+            ks,
+            ns,
+            illum,
+            d,
+        })
 }
 
 fn write(ms: &[Gen]) -> String {
@@ -56,9 +64,36 @@ fn write(ms: &[Gen]) -> String {
 /// Lines that look like MTL: known keywords with random arguments.
 fn mtl_soup() -> impl Strategy<Value = String> {
     let kw = prop::sample::select(vec![
-        "newmtl", "Ka", "Kd", "Ks", "Ke", "Tf", "Ns", "Ni", "d", "Tr", "illum", "sharpness",
-        "map_Kd", "bump", "refl", "map_aat", "KD", "#", "spectral", "xyz", "-halo", "-s", "-o",
-        "-mm", "-bm", "-type", "-clamp", "on", "sphere", "\\",
+        "newmtl",
+        "Ka",
+        "Kd",
+        "Ks",
+        "Ke",
+        "Tf",
+        "Ns",
+        "Ni",
+        "d",
+        "Tr",
+        "illum",
+        "sharpness",
+        "map_Kd",
+        "bump",
+        "refl",
+        "map_aat",
+        "KD",
+        "#",
+        "spectral",
+        "xyz",
+        "-halo",
+        "-s",
+        "-o",
+        "-mm",
+        "-bm",
+        "-type",
+        "-clamp",
+        "on",
+        "sphere",
+        "\\",
     ]);
     let arg = prop_oneof![
         kw.clone().prop_map(str::to_owned),

@@ -330,6 +330,17 @@ fn every_shared_file_loads_or_fails_clearly() {
         out.display()
     );
     assert!(compared > 40, "only {compared} files compared with tobj");
+    let doc = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/mtl-files.md");
+    let doc = std::fs::read_to_string(&doc).expect("docs/mtl-files.md exists");
+    let missing: Vec<_> = files
+        .iter()
+        .map(|p| p.strip_prefix(&root).unwrap_or(p).display().to_string())
+        .filter(|name| !doc.contains(&format!("| `{name}` |")))
+        .collect();
+    assert!(
+        missing.is_empty(),
+        "docs/mtl-files.md lacks rows for {missing:?}"
+    );
     assert!(
         mismatches.is_empty(),
         "differences from tobj:\n{}",

@@ -23,14 +23,15 @@ macro_rules! impl_angle {
         ///
         /// `f32`: within 1 ulp of the exact angle of the given vectors
         /// (tests: random pairs at angles from 10⁻⁶ to π − 10⁻⁶, compared
-        /// with `f64`). `f64`: within 4ε·θ + 2ε·|π − θ|… in practice ≤ 2 ulp
-        /// of θ (ε = 2⁻⁵²).
+        /// with `f64`). `f64`: relative error ≤ 4ε (ε = 2⁻⁵²) for angles from
+        /// 10⁻¹² to π − 10⁻¹² at any scale (tests against `atan2` of exactly
+        /// constructed pairs).
         #[inline]
         pub fn angle_between(a: $V, b: $V) -> $F {
             if !(a.is_finite() && b.is_finite()) {
                 return $F::NAN;
             }
-            match $crate::wide::angle_between(a.wide(), b.wide()) {
+            match $crate::wide::angle_between(a.wide(), b.wide(), <$V as Wide>::EXACT_PRODUCTS) {
                 Some(theta) => <$F as Real>::from_f64(theta),
                 None => 0.0,
             }

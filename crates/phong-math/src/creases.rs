@@ -7,20 +7,22 @@ use alloc::vec::Vec;
 use glam::DVec3;
 
 use crate::error::{IndexError, check_indices};
+use crate::real::Wide;
 use crate::wide;
 
 /// The `f64` kernel: new triangles and, for each vertex appended after the
 /// original `positions.len()`, the original vertex it copies.
-pub(crate) fn split_creases_wide<T: Copy>(
+pub(crate) fn split_creases_wide<T: Wide>(
     positions: &[T],
-    wide: impl Fn(T) -> DVec3,
     triangles: &[[u32; 3]],
     max_angle: f64,
 ) -> Result<(Vec<[u32; 3]>, Vec<u32>), IndexError> {
     check_indices(triangles, positions.len())?;
     let normals: Vec<Option<DVec3>> = triangles
         .iter()
-        .map(|tri| wide::triangle_normal(tri.map(|i| wide(positions[i as usize]))))
+        .map(|tri| {
+            wide::triangle_normal(tri.map(|i| positions[i as usize].wide()), T::EXACT_PRODUCTS)
+        })
         .collect();
 
     // Every edge of every usable face, keyed by its sorted endpoints, with
@@ -51,7 +53,7 @@ pub(crate) fn split_creases_wide<T: Copy>(
                 let (Some(n1), Some(n2)) = (normals[t1 as usize], normals[t2 as usize]) else {
                     continue;
                 };
-                let angle = wide::angle_between(n1, n2).unwrap_or(0.0);
+                let angle = wide::angle_between(n1, n2, false).unwrap_or(0.0);
                 // A NaN threshold compares as "not a crease": it splits nothing.
                 let crease = angle.partial_cmp(&max_angle) == Some(core::cmp::Ordering::Greater);
                 if !crease {
@@ -182,12 +184,8 @@ macro_rules! impl_creases {
             triangles: &[[u32; 3]],
             max_angle_rad: $F,
         ) -> Result<CreaseSplit, IndexError> {
-            let (triangles, copies) = $crate::creases::split_creases_wide(
-                positions,
-                <$V as Wide>::wide,
-                triangles,
-                max_angle_rad.to_f64(),
-            )?;
+            let (triangles, copies) =
+                $crate::creases::split_creases_wide(positions, triangles, max_angle_rad.to_f64())?;
             let n = positions.len();
             let mut out = Vec::with_capacity(n + copies.len());
             out.extend_from_slice(positions);

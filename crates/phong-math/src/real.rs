@@ -15,7 +15,9 @@ pub(crate) trait Real: Copy {
     fn cos(self) -> Self;
     /// Four-quadrant arctangent of `self / x`.
     fn atan2(self, x: Self) -> Self;
-    /// Fused multiply-add `self·a + b` with a single rounding.
+    /// Fused multiply-add `self·a + b` with a single rounding (only used,
+    /// and only compiled, when the target has a hardware FMA).
+    #[cfg(target_feature = "fma")]
     fn fma(self, a: Self, b: Self) -> Self;
     /// Absolute value (bit operation, exact).
     fn abs(self) -> Self;
@@ -34,6 +36,8 @@ pub(crate) trait Real: Copy {
 
 /// A glam vector that can be widened to `DVec3` and rounded back.
 pub(crate) trait Wide: Copy {
+    /// Products of two widened components are exact (true for `f32`).
+    const EXACT_PRODUCTS: bool;
     /// Widen to `DVec3` (exact).
     fn wide(self) -> glam::DVec3;
     /// Round each component of `w` to nearest.
@@ -41,6 +45,7 @@ pub(crate) trait Wide: Copy {
 }
 
 impl Wide for glam::Vec3 {
+    const EXACT_PRODUCTS: bool = true;
     #[inline(always)]
     fn wide(self) -> glam::DVec3 {
         self.as_dvec3()
@@ -52,6 +57,7 @@ impl Wide for glam::Vec3 {
 }
 
 impl Wide for glam::DVec3 {
+    const EXACT_PRODUCTS: bool = false;
     #[inline(always)]
     fn wide(self) -> glam::DVec3 {
         self
@@ -95,6 +101,7 @@ macro_rules! impl_real {
                 #[cfg(not(feature = "std"))]
                 return libm::$atan2(self, x);
             }
+            #[cfg(target_feature = "fma")]
             #[inline(always)]
             fn fma(self, a: Self, b: Self) -> Self {
                 #[cfg(feature = "std")]

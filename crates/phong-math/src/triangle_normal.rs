@@ -35,13 +35,17 @@ macro_rules! impl_triangle_normal {
         /// `f32`: each component within 1 ulp (of the component) of the exact
         /// normal of the given `f32` triangle, up to aspect ratios of 10⁸
         /// (tests: slivers 1:10⁶, scales 10⁻³⁰ … 10³⁰, compared with the
-        /// `f64` result). `f64`: within 2ε + 3ε·(longest edge / height)
-        /// component-wise, ε = 2⁻⁵²; exact for exactly computed edges up to
-        /// that bound.
+        /// `f64` result). `f64`: within 2ε per component (ε = 2⁻⁵²) whenever
+        /// the edge differences are exact (tests: integer planes at scales
+        /// 2^±900, a 1:10¹² sliver far from the origin); otherwise the
+        /// rounding of the edges adds about ε·(longest edge / height).
         #[inline]
         pub fn triangle_normal(v0: $V, v1: $V, v2: $V) -> Option<$V> {
-            $crate::wide::triangle_normal([v0.wide(), v1.wide(), v2.wide()])
-                .map(<$V as Wide>::narrow)
+            $crate::wide::triangle_normal(
+                [v0.wide(), v1.wide(), v2.wide()],
+                <$V as Wide>::EXACT_PRODUCTS,
+            )
+            .map(<$V as Wide>::narrow)
         }
     };
 }

@@ -6,7 +6,7 @@ use alloc::vec::Vec;
 use glam::DVec3;
 
 use crate::error::{IndexError, check_indices};
-use crate::real::Real;
+use crate::real::{Real, Wide};
 use crate::wide::{self, Edges};
 
 /// How the faces around a vertex are weighted when their normals are summed.
@@ -58,18 +58,17 @@ struct Acc {
 }
 
 /// The `f64` kernel of `vertex_normals` for positions of any precision.
-pub(crate) fn vertex_normals_wide<T: Copy>(
+pub(crate) fn vertex_normals_wide<T: Wide>(
     positions: &[T],
-    wide: impl Fn(T) -> DVec3,
     triangles: &[[u32; 3]],
     weighting: NormalWeighting,
 ) -> Result<Vec<DVec3>, IndexError> {
     check_indices(triangles, positions.len())?;
-    let scale = MeshScale::new(triangles, |i| wide(positions[i as usize]));
+    let scale = MeshScale::new(triangles, |i| positions[i as usize].wide());
     let mut acc = vec![Acc::default(); positions.len()];
     for tri in triangles {
-        let v = tri.map(|i| wide(positions[i as usize]));
-        let Some(face) = FaceWeights::new(v, &scale, weighting) else {
+        let v = tri.map(|i| positions[i as usize].wide());
+        let Some(face) = FaceWeights::new(v, &scale, weighting, T::EXACT_PRODUCTS) else {
             continue; // degenerate or non-finite: skipped
         };
         for (corner, &i) in tri.iter().enumerate() {
@@ -145,9 +144,14 @@ pub(crate) struct FaceWeights {
 }
 
 impl FaceWeights {
-    fn new(v: [DVec3; 3], scale: &MeshScale, weighting: NormalWeighting) -> Option<Self> {
+    fn new(
+        v: [DVec3; 3],
+        scale: &MeshScale,
+        weighting: NormalWeighting,
+        exact: bool,
+    ) -> Option<Self> {
         let edges = Edges::new(v, 1.0)?;
-        let normal = wide::normalize(edges.cross_direction())?;
+        let normal = wide::normalize(edges.cross_direction(exact))?;
         let weight = match weighting {
             NormalWeighting::Uniform => [1.0; 3],
             _ => {
@@ -167,7 +171,7 @@ impl FaceWeights {
                     e: mesh_units.map(|e| e * f64::exp2i(-k)),
                     origin: edges.origin,
                 };
-                let c = wide::length(local.cross_unscaled());
+                let c = wide::length(local.cross_unscaled(exact));
                 match weighting {
                     NormalWeighting::Area => [Real::ldexp(c, 2 * k); 3],
                     NormalWeighting::Angle => core::array::from_fn(|i| {
@@ -230,12 +234,8 @@ macro_rules! impl_vertex_normals {
             triangles: &[[u32; 3]],
             weighting: NormalWeighting,
         ) -> Result<Vec<$V>, IndexError> {
-            let normals = $crate::vertex_normals::vertex_normals_wide(
-                positions,
-                <$V as Wide>::wide,
-                triangles,
-                weighting,
-            )?;
+            let normals =
+                $crate::vertex_normals::vertex_normals_wide(positions, triangles, weighting)?;
             Ok(normals.into_iter().map(<$V as Wide>::narrow).collect())
         }
     };

@@ -8,7 +8,7 @@
 //! make every intermediate exact or nearly so: an `f32` × `f32` product is
 //! exact in `f64`, and squared `f32` magnitudes (10⁻⁹⁰ … 10⁷⁷) never leave the
 //! `f64` range. For `f64` input the same kernels add power-of-two rescaling
-//! (exact) and an FMA difference of products.
+//! (exact) and a compensated difference of products.
 
 use glam::DVec3;
 
@@ -19,38 +19,58 @@ use crate::real::Real;
 const SAFE_MIN: f64 = 3.5e-136; // 2^-450 rounded up
 const SAFE_MAX: f64 = 2.9e135; // 2^450 rounded down
 
-/// `a·b − c·d` with an error of at most 1.5 ulp of the result (Kahan's
-/// algorithm with two FMAs), made exactly antisymmetric:
-/// `dop(a, b, c, d) == −dop(c, d, a, b)` bit for bit, so that a triangle and
-/// its reverse get exactly opposite normals.
-#[inline]
-pub(crate) fn dop(a: f64, b: f64, c: f64, d: f64) -> f64 {
-    #[inline(always)]
-    fn kahan(a: f64, b: f64, c: f64, d: f64) -> f64 {
-        let w = c * d;
-        let e = Real::fma(-c, d, w); // w − c·d, exact
-        let f = Real::fma(a, b, -w); // a·b − w, one rounding
-        f + e
+/// `a·b` as an unevaluated sum `hi + lo`, exactly (Dekker's product; with
+/// a single FMA when the target has one at compile time). Exact while
+/// `|a|, |b| < 2⁹⁹⁶` and the low part does not underflow.
+#[inline(always)]
+fn two_product(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    #[cfg(target_feature = "fma")]
+    {
+        (p, Real::fma(a, b, -p))
     }
-    // When the rounded products are equal, Kahan's result is the correctly
-    // rounded a·b − c·d, which is antisymmetric; otherwise the branch taken
-    // for (c, d, a, b) is the mirror image of this one.
-    if a * b >= c * d {
-        kahan(a, b, c, d)
-    } else {
-        -kahan(c, d, a, b)
+    #[cfg(not(target_feature = "fma"))]
+    {
+        // Veltkamp's split into two 26-bit halves (2²⁷ + 1).
+        #[inline(always)]
+        fn split(x: f64) -> (f64, f64) {
+            let c = 134_217_729.0 * x;
+            let hi = c - (c - x);
+            (hi, x - hi)
+        }
+        let ((ah, al), (bh, bl)) = (split(a), split(b));
+        (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
     }
 }
 
-/// `u × v` with every component within 1.5 ulp of its exact value, exactly
-/// antisymmetric (`cross(u, v) == −cross(v, u)`).
-#[inline]
-pub(crate) fn cross(u: DVec3, v: DVec3) -> DVec3 {
-    DVec3::new(
-        dop(u.y, v.z, u.z, v.y),
-        dop(u.z, v.x, u.x, v.z),
-        dop(u.x, v.y, u.y, v.x),
-    )
+/// `a·b − c·d` within 2 ulp of the exact value, from exact products
+/// (Ogita, Rump & Oishi's compensated dot product, two terms). The leading
+/// difference is exact by Sterbenz's lemma exactly when there is
+/// cancellation, and every operation is antisymmetric, so
+/// `dop(a, b, c, d) == −dop(c, d, a, b)` bit for bit: a triangle and its
+/// reverse get exactly opposite normals.
+#[inline(always)]
+pub(crate) fn dop(a: f64, b: f64, c: f64, d: f64) -> f64 {
+    let (p, pe) = two_product(a, b);
+    let (w, we) = two_product(c, d);
+    (p - w) + (pe - we)
+}
+
+/// `u × v`. With `exact_products` (inputs widened from `f32`, whose products
+/// are exact in `f64`) the plain formula, which is then within ½ ulp per
+/// component; otherwise [`dop`] per component (within 2 ulp). Both are
+/// exactly antisymmetric: `cross(u, v) == −cross(v, u)`.
+#[inline(always)]
+pub(crate) fn cross(u: DVec3, v: DVec3, exact_products: bool) -> DVec3 {
+    if exact_products {
+        u.cross(v)
+    } else {
+        DVec3::new(
+            dop(u.y, v.z, u.z, v.y),
+            dop(u.z, v.x, u.x, v.z),
+            dop(u.x, v.y, u.y, v.x),
+        )
+    }
 }
 
 /// Largest absolute component.
@@ -162,17 +182,17 @@ impl Edges {
     /// at the origin, each edge first brought into the safe range (so the
     /// magnitude is scaled, the direction exact to 1.5 ulp per component).
     #[inline]
-    pub(crate) fn cross_direction(&self) -> DVec3 {
+    pub(crate) fn cross_direction(&self, exact_products: bool) -> DVec3 {
         let (a, b) = self.origin_edges();
-        cross(into_safe_range(a), into_safe_range(b))
+        cross(into_safe_range(a), into_safe_range(b), exact_products)
     }
 
     /// The cross product at the origin without per-edge rescaling (its
     /// length is twice the area in the units of `e`).
     #[inline]
-    pub(crate) fn cross_unscaled(&self) -> DVec3 {
+    pub(crate) fn cross_unscaled(&self, exact_products: bool) -> DVec3 {
         let (a, b) = self.origin_edges();
-        cross(a, b)
+        cross(a, b, exact_products)
     }
 }
 
@@ -183,14 +203,14 @@ fn lex_less(a: DVec3, b: DVec3) -> bool {
 
 /// Unit normal of the counter-clockwise triangle `v`, or `None`.
 #[inline]
-pub(crate) fn triangle_normal(v: [DVec3; 3]) -> Option<DVec3> {
-    Edges::new(v, 1.0).and_then(|e| normalize(e.cross_direction()))
+pub(crate) fn triangle_normal(v: [DVec3; 3], exact_products: bool) -> Option<DVec3> {
+    Edges::new(v, 1.0).and_then(|e| normalize(e.cross_direction(exact_products)))
 }
 
 /// Angle between two vectors of any finite length, `atan2(|a×b|, a·b)` with
 /// the accurate cross product; `None` if either is zero or not finite.
 #[inline]
-pub(crate) fn angle_between(a: DVec3, b: DVec3) -> Option<f64> {
+pub(crate) fn angle_between(a: DVec3, b: DVec3, exact_products: bool) -> Option<f64> {
     if !(a.is_finite() && b.is_finite()) {
         return None;
     }
@@ -198,7 +218,7 @@ pub(crate) fn angle_between(a: DVec3, b: DVec3) -> Option<f64> {
     if a == DVec3::ZERO || b == DVec3::ZERO {
         return None;
     }
-    let s = length(cross(a, b));
+    let s = length(cross(a, b, exact_products));
     let c = a.dot(b);
     Some(Real::atan2(s, c))
 }

@@ -1,0 +1,492 @@
+//! Cost of robustness: each `phong-math` function, `f32` and `f64`, against
+//! glam's nearest equivalent and against the textbook formula.
+//!
+//! Every benchmark runs over a batch of [`N`] inputs built from a fixed seed,
+//! so the reported time divided by `N` is the cost of one call (criterion
+//! prints it as throughput). Run briefly with
+//! `cargo bench -p phong-math -- --warm-up-time 1 --measurement-time 2`.
+
+#![expect(
+    missing_docs,
+    reason = "criterion_group! generates an undocumented function"
+)]
+
+use std::hint::black_box;
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use phong_math::NormalWeighting;
+use phong_math::glam::{DVec3, Vec3};
+
+/// Inputs per batch.
+const N: usize = 1024;
+
+/// A small deterministic generator (`SplitMix64`), so runs are comparable.
+struct Rng(u64);
+
+impl Rng {
+    fn next_f64(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn unit(&mut self) -> DVec3 {
+        let z = 2.0 * self.next_f64() - 1.0;
+        let phi = std::f64::consts::TAU * self.next_f64();
+        let r = (1.0 - z * z).sqrt();
+        DVec3::new(r * phi.cos(), r * phi.sin(), z)
+    }
+    fn point(&mut self) -> DVec3 {
+        DVec3::new(self.next_f64(), self.next_f64(), self.next_f64()) * 2.0 - DVec3::ONE
+    }
+}
+
+struct Inputs {
+    vectors: Vec<DVec3>,
+    units: Vec<(DVec3, DVec3)>,
+    near_units: Vec<(DVec3, DVec3)>,
+    triangles: Vec<[DVec3; 3]>,
+    ts: Vec<f64>,
+    weights: Vec<[f64; 3]>,
+}
+
+fn inputs() -> Inputs {
+    let mut r = Rng(0x5eed);
+    let vectors = (0..N)
+        .map(|_| r.point() * 10f64.powf(r.next_f64() * 6.0 - 3.0))
+        .collect();
+    let units = (0..N).map(|_| (r.unit(), r.unit())).collect();
+    // Vertex normals of one triangle: within ~0.3 rad of each other.
+    let near_units = (0..N)
+        .map(|_| {
+            let a = r.unit();
+            (
+                (a + r.point() * 0.2).normalize(),
+                (a + r.point() * 0.2).normalize(),
+            )
+        })
+        .collect();
+    let triangles = (0..N).map(|_| [r.point(), r.point(), r.point()]).collect();
+    let ts = (0..N).map(|_| r.next_f64()).collect();
+    let weights = (0..N)
+        .map(|_| {
+            let (u, v) = (r.next_f64(), r.next_f64());
+            let (u, v) = if u + v > 1.0 {
+                (1.0 - u, 1.0 - v)
+            } else {
+                (u, v)
+            };
+            [1.0 - u - v, u, v]
+        })
+        .collect();
+    Inputs {
+        vectors,
+        units,
+        near_units,
+        triangles,
+        ts,
+        weights,
+    }
+}
+
+fn f32s(v: &[DVec3]) -> Vec<Vec3> {
+    v.iter().map(|v| v.as_vec3()).collect()
+}
+
+fn normalize(c: &mut Criterion, i: &Inputs) {
+    let mut g = c.benchmark_group("normalize");
+    g.throughput(Throughput::Elements(N as u64));
+    let (v64, v32) = (&i.vectors, f32s(&i.vectors));
+    g.bench_function("phong f32", |b| {
+        b.iter(|| {
+            v32.iter()
+                .map(|&v| phong_math::normalize(black_box(v)))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("glam f32 normalize", |b| {
+        b.iter(|| {
+            v32.iter()
+                .map(|&v| black_box(v).normalize())
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("glam f32 try_normalize", |b| {
+        b.iter(|| {
+            v32.iter()
+                .map(|&v| black_box(v).try_normalize())
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("phong f64", |b| {
+        b.iter(|| {
+            v64.iter()
+                .map(|&v| phong_math::f64::normalize(black_box(v)))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("glam f64 normalize", |b| {
+        b.iter(|| {
+            v64.iter()
+                .map(|&v| black_box(v).normalize())
+                .collect::<Vec<_>>()
+        })
+    });
+    g.finish();
+}
+
+fn triangle_normal(c: &mut Criterion, i: &Inputs) {
+    let mut g = c.benchmark_group("triangle_normal");
+    g.throughput(Throughput::Elements(N as u64));
+    let t64 = &i.triangles;
+    let t32: Vec<[Vec3; 3]> = t64.iter().map(|t| t.map(|v| v.as_vec3())).collect();
+    g.bench_function("phong f32", |b| {
+        b.iter(|| {
+            t32.iter()
+                .map(|t| phong_math::triangle_normal(t[0], t[1], black_box(t[2])))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("naive f32", |b| {
+        b.iter(|| {
+            t32.iter()
+                .map(|t| (t[1] - t[0]).cross(black_box(t[2]) - t[0]).normalize())
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("phong f64", |b| {
+        b.iter(|| {
+            t64.iter()
+                .map(|t| phong_math::f64::triangle_normal(t[0], t[1], black_box(t[2])))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("naive f64", |b| {
+        b.iter(|| {
+            t64.iter()
+                .map(|t| (t[1] - t[0]).cross(black_box(t[2]) - t[0]).normalize())
+                .collect::<Vec<_>>()
+        })
+    });
+    g.finish();
+}
+
+fn reflect(c: &mut Criterion, i: &Inputs) {
+    let mut g = c.benchmark_group("reflect");
+    g.throughput(Throughput::Elements(N as u64));
+    let u64s = &i.units;
+    let u32s: Vec<(Vec3, Vec3)> = u64s
+        .iter()
+        .map(|(a, b)| (a.as_vec3(), b.as_vec3()))
+        .collect();
+    g.bench_function("phong f32", |b| {
+        b.iter(|| {
+            u32s.iter()
+                .map(|&(l, n)| phong_math::reflect(black_box(l), n))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("glam f32 (-L).reflect(N)", |b| {
+        b.iter(|| {
+            u32s.iter()
+                .map(|&(l, n)| (-black_box(l)).reflect(n))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("phong f64", |b| {
+        b.iter(|| {
+            u64s.iter()
+                .map(|&(l, n)| phong_math::f64::reflect(black_box(l), n))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("glam f64 (-L).reflect(N)", |b| {
+        b.iter(|| {
+            u64s.iter()
+                .map(|&(l, n)| (-black_box(l)).reflect(n))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.finish();
+}
+
+fn angle_between(c: &mut Criterion, i: &Inputs) {
+    let mut g = c.benchmark_group("angle_between");
+    g.throughput(Throughput::Elements(N as u64));
+    let u64s = &i.units;
+    let u32s: Vec<(Vec3, Vec3)> = u64s
+        .iter()
+        .map(|(a, b)| (a.as_vec3(), b.as_vec3()))
+        .collect();
+    g.bench_function("phong f32", |b| {
+        b.iter(|| {
+            u32s.iter()
+                .map(|&(x, y)| phong_math::angle_between(black_box(x), y))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("glam f32 (acos)", |b| {
+        b.iter(|| {
+            u32s.iter()
+                .map(|&(x, y)| black_box(x).angle_between(y))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("naive f32 atan2", |b| {
+        b.iter(|| {
+            u32s.iter()
+                .map(|&(x, y)| black_box(x).cross(y).length().atan2(x.dot(y)))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("phong f64", |b| {
+        b.iter(|| {
+            u64s.iter()
+                .map(|&(x, y)| phong_math::f64::angle_between(black_box(x), y))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("glam f64 (acos)", |b| {
+        b.iter(|| {
+            u64s.iter()
+                .map(|&(x, y)| black_box(x).angle_between(y))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.finish();
+}
+
+/// The lecture's formula, straight: θ = acos(n0·n1), divide by sin θ.
+fn lecture_slerp(a: Vec3, b: Vec3, t: f32) -> Vec3 {
+    let theta = a.dot(b).clamp(-1.0, 1.0).acos();
+    (a * (theta * (1.0 - t)).sin() + b * (theta * t).sin()) / theta.sin()
+}
+
+fn interpolate(c: &mut Criterion, i: &Inputs) {
+    let mut g = c.benchmark_group("slerp");
+    g.throughput(Throughput::Elements(N as u64));
+    let p64: Vec<(DVec3, DVec3, f64)> = i
+        .near_units
+        .iter()
+        .zip(&i.ts)
+        .map(|(&(a, b), &t)| (a, b, t))
+        .collect();
+    let p32: Vec<(Vec3, Vec3, f32)> = p64
+        .iter()
+        .map(|&(a, b, t)| (a.as_vec3(), b.as_vec3(), t as f32))
+        .collect();
+    g.bench_function("phong f32", |b| {
+        b.iter(|| {
+            p32.iter()
+                .map(|&(x, y, t)| phong_math::slerp(black_box(x), y, t))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("glam f32", |b| {
+        b.iter(|| {
+            p32.iter()
+                .map(|&(x, y, t)| black_box(x).slerp(y, t))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("lecture f32", |b| {
+        b.iter(|| {
+            p32.iter()
+                .map(|&(x, y, t)| lecture_slerp(black_box(x), y, t))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("phong f64", |b| {
+        b.iter(|| {
+            p64.iter()
+                .map(|&(x, y, t)| phong_math::f64::slerp(black_box(x), y, t))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("glam f64", |b| {
+        b.iter(|| {
+            p64.iter()
+                .map(|&(x, y, t)| black_box(x).slerp(y, t))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.finish();
+
+    let mut g = c.benchmark_group("nlerp");
+    g.throughput(Throughput::Elements(N as u64));
+    g.bench_function("phong f32", |b| {
+        b.iter(|| {
+            p32.iter()
+                .map(|&(x, y, t)| phong_math::nlerp(black_box(x), y, t))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("naive f32 lerp+normalize", |b| {
+        b.iter(|| {
+            p32.iter()
+                .map(|&(x, y, t)| black_box(x).lerp(y, t).normalize())
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("phong f64", |b| {
+        b.iter(|| {
+            p64.iter()
+                .map(|&(x, y, t)| phong_math::f64::nlerp(black_box(x), y, t))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.finish();
+
+    let mut g = c.benchmark_group("barycentric");
+    g.throughput(Throughput::Elements(N as u64));
+    let tri64: Vec<([DVec3; 3], [f64; 3])> = i
+        .near_units
+        .iter()
+        .zip(i.near_units.iter().rev())
+        .zip(&i.weights)
+        .map(|((&(a, b), &(c, _)), &w)| ([a, b, c], w))
+        .collect();
+    let tri32: Vec<([Vec3; 3], [f32; 3])> = tri64
+        .iter()
+        .map(|(n, w)| (n.map(|v| v.as_vec3()), w.map(|x| x as f32)))
+        .collect();
+    g.bench_function("phong f32 nlerp", |b| {
+        b.iter(|| {
+            tri32
+                .iter()
+                .map(|&(n, w)| phong_math::barycentric_nlerp(black_box(n), w))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("naive f32 nlerp", |b| {
+        b.iter(|| {
+            tri32
+                .iter()
+                .map(|&(n, w)| (black_box(n)[0] * w[0] + n[1] * w[1] + n[2] * w[2]).normalize())
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("phong f32 slerp", |b| {
+        b.iter(|| {
+            tri32
+                .iter()
+                .map(|&(n, w)| phong_math::barycentric_slerp(black_box(n), w))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("glam f32 two chained slerps", |b| {
+        b.iter(|| {
+            tri32
+                .iter()
+                .map(|&(n, w)| {
+                    let n = black_box(n);
+                    n[0].slerp(n[1], w[1] / (w[0] + w[1])).slerp(n[2], w[2])
+                })
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("phong f64 nlerp", |b| {
+        b.iter(|| {
+            tri64
+                .iter()
+                .map(|&(n, w)| phong_math::f64::barycentric_nlerp(black_box(n), w))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.bench_function("phong f64 slerp", |b| {
+        b.iter(|| {
+            tri64
+                .iter()
+                .map(|&(n, w)| phong_math::f64::barycentric_slerp(black_box(n), w))
+                .collect::<Vec<_>>()
+        })
+    });
+    g.finish();
+}
+
+/// A UV sphere: `rings × segments` quads, two triangles each.
+fn sphere(rings: u32, segments: u32) -> (Vec<DVec3>, Vec<[u32; 3]>) {
+    let mut p = Vec::new();
+    for r in 0..=rings {
+        let theta = std::f64::consts::PI * f64::from(r) / f64::from(rings);
+        for s in 0..segments {
+            let phi = std::f64::consts::TAU * f64::from(s) / f64::from(segments);
+            p.push(DVec3::new(
+                theta.sin() * phi.cos(),
+                theta.sin() * phi.sin(),
+                theta.cos(),
+            ));
+        }
+    }
+    let mut t = Vec::new();
+    for r in 0..rings {
+        for s in 0..segments {
+            let a = r * segments + s;
+            let b = r * segments + (s + 1) % segments;
+            t.push([a, a + segments, b]);
+            t.push([b, a + segments, b + segments]);
+        }
+    }
+    (p, t)
+}
+
+fn mesh(c: &mut Criterion) {
+    let (p64, t) = sphere(64, 128);
+    let p32 = f32s(&p64);
+    let mut g = c.benchmark_group("vertex_normals");
+    g.throughput(Throughput::Elements(t.len() as u64));
+    for w in [
+        NormalWeighting::Uniform,
+        NormalWeighting::Area,
+        NormalWeighting::Angle,
+        NormalWeighting::Max,
+    ] {
+        g.bench_with_input(
+            BenchmarkId::new("phong f32", format!("{w:?}")),
+            &w,
+            |b, &w| b.iter(|| phong_math::vertex_normals(black_box(&p32), &t, w)),
+        );
+        g.bench_with_input(
+            BenchmarkId::new("phong f64", format!("{w:?}")),
+            &w,
+            |b, &w| b.iter(|| phong_math::f64::vertex_normals(black_box(&p64), &t, w)),
+        );
+    }
+    g.bench_function(BenchmarkId::new("naive f32", "Uniform"), |b| {
+        b.iter(|| {
+            let mut acc = vec![Vec3::ZERO; p32.len()];
+            for tri in &t {
+                let [a, b, c] = tri.map(|i| black_box(&p32)[i as usize]);
+                let n = (b - a).cross(c - a).normalize_or_zero();
+                for &i in tri {
+                    acc[i as usize] += n;
+                }
+            }
+            acc.into_iter()
+                .map(Vec3::normalize_or_zero)
+                .collect::<Vec<_>>()
+        })
+    });
+    g.finish();
+
+    let mut g = c.benchmark_group("split_creases");
+    g.throughput(Throughput::Elements(t.len() as u64));
+    g.bench_function("phong f32", |b| {
+        b.iter(|| phong_math::split_creases(black_box(&p32), &t, 0.5))
+    });
+    g.finish();
+}
+
+fn all(c: &mut Criterion) {
+    let i = inputs();
+    normalize(c, &i);
+    triangle_normal(c, &i);
+    reflect(c, &i);
+    angle_between(c, &i);
+    interpolate(c, &i);
+    mesh(c);
+}
+
+criterion_group!(benches, all);
+criterion_main!(benches);

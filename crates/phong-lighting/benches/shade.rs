@@ -1,0 +1,311 @@
+//! Cost of one shading call: per specular model and light count, per specular
+//! power option, f32 against f64, and what skipping unneeded terms saves.
+//!
+//! Each iteration shades a fixed batch of 1024 surface points (normals and
+//! viewers spread over the sphere from a fixed seed, a third of them facing
+//! away from the light), so the reported throughput is calls per second and
+//! branches see realistic patterns.
+
+#![expect(
+    missing_docs,
+    reason = "criterion_group! generates an undocumented function"
+)]
+
+use std::hint::black_box;
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use glam::{DVec3, Vec3};
+use phong_lighting::{
+    Illum, Light, Material, ShadeOptions, SpecularModel, SpecularPower, SurfacePoint, shade,
+    specular_power,
+};
+
+const BATCH: usize = 1024;
+
+/// A small deterministic generator (xorshift64*), so every run shades the same points.
+struct Rng(u64);
+
+impl Rng {
+    fn next_f64(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn unit(&mut self) -> DVec3 {
+        let z = 2.0 * self.next_f64() - 1.0;
+        let phi = std::f64::consts::TAU * self.next_f64();
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        DVec3::new(r * phi.cos(), r * phi.sin(), z)
+    }
+}
+
+/// Surface points whose normals lean towards +z (about two thirds lit by a light above).
+fn points() -> Vec<SurfacePoint> {
+    let mut rng = Rng(0x5eed_1975);
+    (0..BATCH)
+        .map(|_| {
+            let normal = (rng.unit() + DVec3::new(0.0, 0.0, 0.6)).normalize();
+            let to_viewer = (rng.unit() + DVec3::new(0.0, 0.0, 1.5)).normalize();
+            let position = rng.unit() * 0.5;
+            SurfacePoint {
+                position: position.as_vec3(),
+                normal: normal.as_vec3(),
+                to_viewer: to_viewer.as_vec3(),
+            }
+        })
+        .collect()
+}
+
+fn points64(points: &[SurfacePoint]) -> Vec<phong_lighting::f64::SurfacePoint> {
+    points
+        .iter()
+        .map(|p| phong_lighting::f64::SurfacePoint {
+            position: p.position.as_dvec3(),
+            normal: p.normal.as_dvec3(),
+            to_viewer: p.to_viewer.as_dvec3(),
+        })
+        .collect()
+}
+
+/// `count` lights: alternately point and directional, spread over the upper half.
+fn lights(count: usize) -> Vec<Light> {
+    let mut rng = Rng(0x0b11_2677);
+    (0..count)
+        .map(|i| {
+            let dir = (rng.unit() + DVec3::new(0.0, 0.0, 1.2))
+                .normalize()
+                .as_vec3();
+            let intensity = Vec3::splat(0.8 / count as f32);
+            if i % 2 == 0 {
+                Light::Point {
+                    position: dir * 5.0,
+                    intensity,
+                }
+            } else {
+                Light::Directional {
+                    to_light: dir,
+                    intensity,
+                }
+            }
+        })
+        .collect()
+}
+
+fn lights64(lights: &[Light]) -> Vec<phong_lighting::f64::Light> {
+    lights
+        .iter()
+        .map(|l| match *l {
+            Light::Point {
+                position,
+                intensity,
+            } => phong_lighting::f64::Light::Point {
+                position: position.as_dvec3(),
+                intensity: intensity.as_dvec3(),
+            },
+            Light::Directional {
+                to_light,
+                intensity,
+            } => phong_lighting::f64::Light::Directional {
+                to_light: to_light.as_dvec3(),
+                intensity: intensity.as_dvec3(),
+            },
+        })
+        .collect()
+}
+
+fn material64(m: &Material) -> phong_lighting::f64::Material {
+    phong_lighting::f64::Material {
+        ka: m.ka.as_dvec3(),
+        kd: m.kd.as_dvec3(),
+        ks: m.ks.as_dvec3(),
+        ke: m.ke.as_dvec3(),
+        shininess: f64::from(m.shininess),
+        illum: m.illum,
+    }
+}
+
+const AMBIENT: Vec3 = Vec3::splat(0.2);
+
+fn shade_batch(m: &Material, lights: &[Light], points: &[SurfacePoint], o: &ShadeOptions) -> Vec3 {
+    let mut sum = Vec3::ZERO;
+    for p in points {
+        sum += shade(black_box(m), AMBIENT, black_box(lights), p, black_box(o));
+    }
+    sum
+}
+
+fn shade_batch64(
+    m: &phong_lighting::f64::Material,
+    lights: &[phong_lighting::f64::Light],
+    points: &[phong_lighting::f64::SurfacePoint],
+    o: &ShadeOptions,
+) -> DVec3 {
+    let mut sum = DVec3::ZERO;
+    for p in points {
+        sum += phong_lighting::f64::shade(
+            black_box(m),
+            AMBIENT.as_dvec3(),
+            black_box(lights),
+            p,
+            black_box(o),
+        );
+    }
+    sum
+}
+
+fn jade() -> Material {
+    Material::named("jade").expect("built-in")
+}
+
+/// Question 1: how does the cost grow with the number of lights, per model and precision?
+fn models_and_lights(c: &mut Criterion) {
+    let mut group = c.benchmark_group("shade_model_lights");
+    group.throughput(Throughput::Elements(BATCH as u64));
+    let pts = points();
+    let pts64 = points64(&pts);
+    let m = jade();
+    let m64 = material64(&m);
+    for count in [1, 2, 8] {
+        let ls = lights(count);
+        let ls64 = lights64(&ls);
+        for (name, specular) in [
+            ("reflection", SpecularModel::Reflection),
+            ("half_vector", SpecularModel::HalfVector),
+        ] {
+            let o = ShadeOptions {
+                specular,
+                power: SpecularPower::Powf,
+            };
+            group.bench_with_input(
+                BenchmarkId::new(format!("f32_{name}"), count),
+                &count,
+                |b, _| {
+                    b.iter(|| shade_batch(&m, &ls, &pts, &o));
+                },
+            );
+            group.bench_with_input(
+                BenchmarkId::new(format!("f64_{name}"), count),
+                &count,
+                |b, _| {
+                    b.iter(|| shade_batch64(&m64, &ls64, &pts64, &o));
+                },
+            );
+        }
+    }
+    group.finish();
+}
+
+const POWERS: [(&str, SpecularPower); 4] = [
+    ("powf", SpecularPower::Powf),
+    ("integer", SpecularPower::Integer),
+    ("fast", SpecularPower::Fast),
+    ("schlick", SpecularPower::Schlick),
+];
+
+/// Question 2: what does each specular power option cost, inside `shade` and alone?
+fn power_options(c: &mut Criterion) {
+    let mut group = c.benchmark_group("shade_power");
+    group.throughput(Throughput::Elements(BATCH as u64));
+    let pts = points();
+    let pts64 = points64(&pts);
+    let ls = lights(2);
+    let ls64 = lights64(&ls);
+    // n = 32 (plastic, an integer) so that `Integer` takes its squaring path.
+    let m = Material::named("red plastic").expect("built-in");
+    let m64 = material64(&m);
+    for (name, power) in POWERS {
+        let o = ShadeOptions {
+            specular: SpecularModel::Reflection,
+            power,
+        };
+        group.bench_function(BenchmarkId::new("f32", name), |b| {
+            b.iter(|| shade_batch(&m, &ls, &pts, &o))
+        });
+        group.bench_function(BenchmarkId::new("f64", name), |b| {
+            b.iter(|| shade_batch64(&m64, &ls64, &pts64, &o))
+        });
+    }
+    group.finish();
+
+    let mut group = c.benchmark_group("specular_power");
+    group.throughput(Throughput::Elements(BATCH as u64));
+    let mut rng = Rng(7);
+    let xs: Vec<f32> = (0..BATCH).map(|_| rng.next_f64() as f32).collect();
+    for n in [32.0f32, 76.8] {
+        for (name, power) in POWERS {
+            group.bench_function(BenchmarkId::new(format!("n{n}"), name), |b| {
+                b.iter(|| {
+                    xs.iter()
+                        .map(|&x| specular_power(x, black_box(n), black_box(power)))
+                        .sum::<f32>()
+                })
+            });
+        }
+    }
+    group.finish();
+}
+
+/// Question 3: does skipping the terms a material does not need pay?
+///
+/// Each pair shades the same picture: `illum 2` with `ks = 0` (specular skipped)
+/// against `ks = 1e-7` (specular computed, invisible: below one 8-bit step), and
+/// `illum 0` (no lights) against the same colour through the diffuse loop.
+fn skip_unneeded_terms(c: &mut Criterion) {
+    let mut group = c.benchmark_group("shade_skip");
+    group.throughput(Throughput::Elements(BATCH as u64));
+    let pts = points();
+    let o = ShadeOptions::default();
+    let base = Material {
+        shininess: 76.8,
+        ..jade()
+    };
+    for count in [1, 8] {
+        let ls = lights(count);
+        let cases = [
+            (
+                "specular_computed",
+                Material {
+                    ks: Vec3::splat(1e-7),
+                    ..base
+                },
+            ),
+            (
+                "ks0_skipped",
+                Material {
+                    ks: Vec3::ZERO,
+                    ..base
+                },
+            ),
+            (
+                "illum1_diffuse",
+                Material {
+                    illum: Illum::Diffuse,
+                    ..base
+                },
+            ),
+            (
+                "illum0_color",
+                Material {
+                    illum: Illum::Color,
+                    ..base
+                },
+            ),
+        ];
+        for (name, m) in cases {
+            group.bench_with_input(BenchmarkId::new(name, count), &count, |b, _| {
+                b.iter(|| shade_batch(&m, &ls, &pts, &o));
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    models_and_lights,
+    power_options,
+    skip_unneeded_terms
+);
+criterion_main!(benches);

@@ -18,10 +18,16 @@ fuzz_target!(|data: &[u8]| {
         for m in &lib.materials {
             let (mat, _) = m.to_material();
             assert!(
-                mat.ka.is_finite() && mat.kd.is_finite() && mat.ks.is_finite() && mat.ke.is_finite(),
+                mat.ka.is_finite()
+                    && mat.kd.is_finite()
+                    && mat.ks.is_finite()
+                    && mat.ke.is_finite(),
                 "finite colours"
             );
-            assert!(mat.shininess.is_finite() && mat.shininess >= 0.0, "finite exponent");
+            assert!(
+                mat.shininess.is_finite() && mat.shininess >= 0.0,
+                "finite exponent"
+            );
         }
     }
 });

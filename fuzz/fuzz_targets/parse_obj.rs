@@ -18,11 +18,18 @@ fuzz_target!(|data: &[u8]| {
                 m.triangles.iter().flatten().all(|&i| (i as usize) < n),
                 "indices in range"
             );
-            assert!(m.positions.iter().all(|p| p.is_finite()), "finite positions");
+            assert!(
+                m.positions.iter().all(|p| p.is_finite()),
+                "finite positions"
+            );
             assert_eq!(m.normal_indices.len(), m.triangles.len(), "per triangle");
             assert_eq!(m.smoothing_groups.len(), m.triangles.len(), "per triangle");
             let covered: u64 = m.runs.iter().map(|r| u64::from(r.count)).sum();
-            assert_eq!(covered, m.triangles.len() as u64, "runs cover the triangles");
+            assert_eq!(
+                covered,
+                m.triangles.len() as u64,
+                "runs cover the triangles"
+            );
         }
     }
 });

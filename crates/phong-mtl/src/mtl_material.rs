@@ -196,7 +196,7 @@ pub struct MtlMaterial {
     /// `d`: dissolve.
     pub d: Option<Dissolve>,
     /// `Tr`: transparency as written. Exporters disagree on its meaning
-    /// (`1 − d` for most, `d` for MeshLab), so it is kept and not interpreted.
+    /// (`1 − d` for most, `d` for `MeshLab`), so it is kept and not interpreted.
     pub tr: Option<f32>,
     /// `illum`: illumination model, 0–10.
     pub illum: Option<u32>,

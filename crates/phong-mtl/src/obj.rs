@@ -613,7 +613,7 @@ impl<'f> PrePass<'f> {
 
     fn vec3(&mut self, n: u32, kw: &Token<'_>, args: &[Token<'_>]) -> Option<Vec3> {
         let mut v = [0.0f32; 3];
-        for i in 0..3 {
+        for (i, slot) in v.iter_mut().enumerate() {
             let Some(t) = args.get(i) else {
                 self.ctx.malformed(
                     n,
@@ -624,7 +624,7 @@ impl<'f> PrePass<'f> {
                 return None;
             };
             match number(t) {
-                Ok(x) => v[i] = x,
+                Ok(x) => *slot = x,
                 Err(msg) => {
                     self.ctx.malformed(n, t.column, kw.text, msg);
                     return None;
@@ -953,6 +953,10 @@ fn check_with_tobj(
         let _ = write!(text, " {}", corners[c[2]].v + 1);
     }
     text.push('\n');
+    #[allow(
+        clippy::needless_update,
+        reason = "tobj's cargo features, which other crates may enable, add fields"
+    )]
     let options = tobj::LoadOptions {
         single_index: false,
         triangulate: true,

@@ -42,12 +42,16 @@ fn tobj_mtl(bytes: &[u8]) -> TobjMtl {
 }
 
 fn tobj_obj(path: &Path) -> String {
+    #[allow(
+        clippy::needless_update,
+        reason = "tobj's cargo features, which other crates may enable, add fields"
+    )]
     let opts = tobj::LoadOptions {
         single_index: false,
         triangulate: true,
         ignore_points: true,
         ignore_lines: true,
-        ..Default::default()
+        ..tobj::LoadOptions::default()
     };
     match catch_unwind(|| tobj::load_obj(path, &opts)) {
         Ok(Ok((models, mats))) => {

@@ -34,16 +34,21 @@ pub(crate) const GUARD_PIXELS: f32 = 32_768.0;
 pub(crate) struct Fixed(pub(crate) i64);
 
 impl Fixed {
-    /// Snaps `pixels` to the nearest 1/256 (ties away from zero).
+    /// Snaps `pixels` to the nearest 1/256, ties towards +∞:
+    /// `X = ⌊256·x + ½⌋`.
     ///
-    /// The caller guarantees |pixels| ≤ [`GUARD_PIXELS`] (and finite); values
-    /// outside are saturated rather than wrapped.
+    /// Exact: `256·x` and `+ ½` are exact in f64 for any f32 `x` in range, and
+    /// the floor is formed from a truncating cast (no `round`/`floor` library
+    /// call, which x86-64 without SSE4.1 would need). The caller guarantees
+    /// |pixels| ≤ [`GUARD_PIXELS`]; values outside, and NaN, are saturated
+    /// rather than wrapped.
+    #[inline]
     pub(crate) fn from_pixels(pixels: f32) -> Self {
-        let scaled = (pixels * ONE as f32).round();
-        let lim = GUARD_PIXELS * ONE as f32;
-        #[expect(clippy::cast_possible_truncation, reason = "clamped to ±2²³ first")]
-        let v = scaled.clamp(-lim, lim) as i64;
-        Fixed(v)
+        let lim = f64::from(GUARD_PIXELS) * ONE as f64;
+        let t = (f64::from(pixels) * ONE as f64 + 0.5).clamp(-lim, lim);
+        #[expect(clippy::cast_possible_truncation, reason = "|t| ≤ 2²³ after the clamp")]
+        let i = t as i64;
+        Fixed(i - i64::from((i as f64) > t))
     }
 
     /// The centre of pixel `i` (column or row): `256·i + 128`.
@@ -87,6 +92,14 @@ mod tests {
         assert_eq!(Fixed::from_pixels(-1.25), Fixed(-320));
         assert_eq!(Fixed::from_pixels(1e30), Fixed(1 << 23), "saturates");
         assert_eq!(Fixed::from_pixels(-1e30), Fixed(-(1 << 23)), "saturates");
+        assert_eq!(Fixed::from_pixels(f32::NAN), Fixed(0), "NaN does not wrap");
+        for i in -3000..3000 {
+            #[expect(clippy::cast_precision_loss, reason = "small integers")]
+            let x = i as f32 * 0.37;
+            #[expect(clippy::cast_possible_truncation, reason = "small values")]
+            let want = (f64::from(x) * 256.0 + 0.5).floor() as i64;
+            assert_eq!(Fixed::from_pixels(x), Fixed(want), "{x}");
+        }
     }
 
     #[test]

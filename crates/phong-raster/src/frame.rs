@@ -127,6 +127,24 @@ mod tests {
     }
 
     #[test]
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_sign_loss,
+        reason = "test sweep in [0, 255]"
+    )]
+    fn rgba8_equals_f32_round_everywhere() {
+        // A sweep of [0, 1], and every value next to a tie k + ½.
+        let mut values: Vec<f32> = (0..=50_000u16).map(|i| f32::from(i) / 50_000.0).collect();
+        for k in 0..255u8 {
+            let tie = (f32::from(k) + 0.5) / 255.0;
+            values.extend([tie, tie.next_up(), tie.next_down()]);
+        }
+        for v in values {
+            assert_eq!(quantize(v), (v * 255.0).round() as u8, "{v}");
+        }
+    }
+
+    #[test]
     fn srgb8_matches_the_standard_at_known_points() {
         // sRGB(0.5) = 0.7354 → 188; sRGB(0.0031308) = 0.04045 → 10; sRGB(0.2) = 0.4844 → 124.
         assert_eq!(

@@ -43,7 +43,8 @@ const NONE: u32 = u32::MAX;
 const TILE_PIXELS: usize = (TILE * TILE) as usize;
 
 /// Renders tile row `ty` into `band` (rows `ty·TILE ..`, full width
-/// `width`), returning the number of pixels shaded.
+/// `width`, already filled with the background), returning the number of
+/// pixels shaded.
 pub(crate) fn render_band(
     chunks: &[Chunk],
     shader: &PixelShader<'_>,
@@ -65,6 +66,11 @@ pub(crate) fn render_band(
     )]
     let y0 = (ty * tile) as i32;
     for tx in 0..tiles_x {
+        let bin = ty * tiles_x + tx;
+        if chunks.iter().all(|c| c.bins[bin].is_empty()) {
+            // The band was filled with the background when it was allocated.
+            continue;
+        }
         let cols = tile.min(w - tx * tile);
         #[expect(
             clippy::cast_possible_truncation,
@@ -74,7 +80,6 @@ pub(crate) fn render_band(
         let (x0, nx, ny) = ((tx * tile) as i32, cols as i32, rows as i32);
         depth.fill(1.0);
         ids.fill(NONE);
-        let bin = ty * tiles_x + tx;
         for (ci, chunk) in chunks.iter().enumerate() {
             let base = u32::try_from(ci).unwrap_or(0) << 16;
             for &l in &chunk.bins[bin] {
@@ -86,19 +91,18 @@ pub(crate) fn render_band(
             let row = &mut band[y * w + tx * tile..y * w + tx * tile + cols];
             for (x, out) in row.iter_mut().enumerate() {
                 let id = ids[y * tile + x];
-                *out = if id == NONE {
-                    shader.background
-                } else {
+                if id != NONE {
                     shaded += 1;
-                    let t = &chunks[(id >> 16) as usize].tris[(id & 0xffff) as usize];
+                    let chunk = &chunks[(id >> 16) as usize];
+                    let t = &chunk.tris[(id & 0xffff) as usize];
                     #[expect(
                         clippy::cast_possible_truncation,
                         clippy::cast_possible_wrap,
                         reason = "< TILE"
                     )]
                     let (px, py) = (x0 + x as i32, y0 + y as i32);
-                    shader.shade(t, px, py)
-                };
+                    *out = shader.shade(chunk, t, px, py);
+                }
             }
         }
     }

@@ -26,8 +26,8 @@ use crate::frame::{Frame, RenderStats};
 use crate::options::{RenderOptions, Shading};
 use crate::raster::render_band;
 use crate::scene::{Mesh, Scene};
-use crate::setup::{CHUNK_TRIS, Chunk, Payload, TILE, Viewport, setup_chunk};
-use crate::shader::{Lighting, MeshAttributes, PixelShader, clamp01};
+use crate::setup::{CHUNK_TRIS, Chunk, Payload, PhongAttrs, Source, TILE, Viewport, setup_chunk};
+use crate::shader::{Lighting, PixelShader, clamp01};
 
 /// Most setup chunks per frame (a pixel's triangle id stores the chunk in 16 bits).
 const MAX_CHUNKS: usize = 1 << 16;
@@ -160,31 +160,27 @@ fn render_sized(
                 &vp,
                 e - s,
                 |i| tris[i].map(|k| prep.clip[k as usize]),
-                |i| payload(mi, mesh, prep, s + i, shading, &lighting),
+                |i| payload(mesh, prep, s + i, shading, &lighting),
             )
         })
         .collect();
     let setup = start.elapsed();
 
     let raster_start = Instant::now();
+    let background = clamp01(scene.background);
     let shader = PixelShader {
         shading,
         lighting,
-        meshes: scene
-            .meshes
-            .iter()
-            .zip(&prepared)
-            .map(|(m, p)| MeshAttributes {
-                positions: &m.positions,
-                normals: &p.normals,
-                triangles: &m.triangles,
-            })
-            .collect(),
-        background: clamp01(scene.background),
+        background,
     };
     let w = iw as usize;
     let band_len = w * TILE.unsigned_abs() as usize;
-    let mut color = vec![Vec3::ZERO; w * ih as usize];
+    // Filled in parallel with the background: tiles then write covered pixels only.
+    let mut color: Vec<Vec3> = (0..w * ih as usize)
+        .into_par_iter()
+        .with_min_len(1 << 16)
+        .map(|_| background)
+        .collect();
     let pixels_shaded = color
         .par_chunks_mut(band_len)
         .enumerate()
@@ -213,13 +209,12 @@ fn render_sized(
 /// The shading payload of triangle `t` of mesh `mi` (called once per
 /// triangle that reaches the rasterizer).
 fn payload(
-    mi: usize,
     mesh: &Mesh,
     prep: &Prepared<'_>,
     t: usize,
     shading: Shading,
     lighting: &Lighting<'_>,
-) -> Payload {
+) -> Source {
     let idx = mesh.triangles[t].map(|i| i as usize);
     let material = prep.materials.get(t);
     match shading {
@@ -227,7 +222,7 @@ fn payload(
             let [p0, p1, p2] = idx.map(|i| mesh.positions[i]);
             let centroid = (p0 + p1 + p2) / 3.0;
             let normal = phong_math::triangle_normal(p0, p1, p2).unwrap_or(Vec3::ZERO);
-            Payload::Flat(lighting.lit(material, centroid, normal))
+            Source::Ready(Payload::Flat(lighting.lit(material, centroid, normal)))
         }
         Shading::Gouraud => {
             let colors = prep
@@ -235,13 +230,23 @@ fn payload(
                 .iter()
                 .find(|(m, _)| *m == material)
                 .map_or(&[][..], |(_, c)| &c[..]);
-            Payload::Gouraud(idx.map(|i| colors.get(i).copied().unwrap_or(Vec3::ZERO)))
+            Source::Ready(Payload::Gouraud(
+                idx.map(|i| colors.get(i).copied().unwrap_or(Vec3::ZERO)),
+            ))
         }
-        Shading::Phong | Shading::PhongSlerp => Payload::Phong {
-            mesh: u32::try_from(mi).unwrap_or(u32::MAX),
-            tri: u32::try_from(t).unwrap_or(u32::MAX),
-            material,
-        },
+        Shading::Phong | Shading::PhongSlerp => {
+            let [p0, p1, p2] = idx.map(|i| mesh.positions[i]);
+            let n = idx.map(|i| prep.normals[i]);
+            Source::Phong(
+                PhongAttrs {
+                    p0,
+                    e1: p1 - p0,
+                    e2: p2 - p0,
+                    n,
+                },
+                material,
+            )
+        }
     }
 }
 

@@ -77,16 +77,37 @@ pub(crate) enum Payload {
     Flat(Vec3),
     /// The clamped colours of the source triangle's three corners.
     Gouraud([Vec3; 3]),
-    /// Source triangle `tri` of mesh `mesh`; normals and positions are looked
-    /// up per pixel.
+    /// Per-pixel lighting with the source triangle's attributes
+    /// `Chunk::phong[attr]` and material `material`.
     Phong {
-        /// Mesh index.
-        mesh: u32,
-        /// Triangle index in the mesh.
-        tri: u32,
+        /// Index into [`Chunk::phong`].
+        attr: u32,
         /// Material index.
         material: u32,
     },
+}
+
+/// The source-triangle attributes a Phong pixel interpolates, gathered once
+/// per triangle so the per-pixel stage does no index lookups.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct PhongAttrs {
+    /// Corner 0 position (world).
+    pub(crate) p0: Vec3,
+    /// `p₁ − p₀`.
+    pub(crate) e1: Vec3,
+    /// `p₂ − p₀`.
+    pub(crate) e2: Vec3,
+    /// Corner normals.
+    pub(crate) n: [Vec3; 3],
+}
+
+/// What the caller of [`setup_chunk`] supplies for a source triangle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Source {
+    /// A finished payload (flat or Gouraud).
+    Ready(Payload),
+    /// Phong attributes and the material index.
+    Phong(PhongAttrs, u32),
 }
 
 /// A triangle ready for the rasterizer.
@@ -113,9 +134,9 @@ impl SetupTri {
     #[inline]
     pub(crate) fn barycentrics(&self, x: i32, y: i32) -> [f32; 3] {
         let (dx, dy) = self.offset(x, y);
-        let q = self.q.at(dx, dy);
-        let b1 = self.qb1.at(dx, dy) / q;
-        let b2 = self.qb2.at(dx, dy) / q;
+        let w = 1.0 / self.q.at(dx, dy);
+        let b1 = self.qb1.at(dx, dy) * w;
+        let b2 = self.qb2.at(dx, dy) * w;
         [1.0 - b1 - b2, b1, b2]
     }
 
@@ -134,6 +155,8 @@ pub(crate) struct Chunk {
     pub(crate) tris: Vec<SetupTri>,
     /// For each tile (row-major), the local indices of the triangles touching it.
     pub(crate) bins: Vec<Vec<u16>>,
+    /// Attributes of the Phong payloads.
+    pub(crate) phong: Vec<PhongAttrs>,
 }
 
 /// Framebuffer-wide setup parameters.
@@ -175,11 +198,12 @@ pub(crate) fn setup_chunk(
     vp: &Viewport,
     count: usize,
     corners: impl Fn(usize) -> [Vec4; 3],
-    mut payload: impl FnMut(usize) -> Payload,
+    mut payload: impl FnMut(usize) -> Source,
 ) -> Chunk {
     let mut chunk = Chunk {
         tris: Vec::with_capacity(count),
         bins: vec![Vec::new(); vp.tiles_x * vp.tiles_y],
+        phong: Vec::new(),
     };
     let mut poly = [ClipVertex {
         pos: Vec4::ZERO,
@@ -234,7 +258,7 @@ fn emit(
     chunk: &mut Chunk,
     v: [ClipVertex; 3],
     pay: &mut Option<Payload>,
-    payload: &mut dyn FnMut() -> Payload,
+    payload: &mut dyn FnMut() -> Source,
 ) {
     #[expect(clippy::cast_precision_loss, reason = "dimensions ≤ 16384 are exact")]
     let (w, h) = (vp.width as f32, vp.height as f32);
@@ -329,7 +353,23 @@ fn emit(
     let qf = order.map(|k| f64::from(q[k]));
     let b1 = order.map(|k| f64::from(q[k]) * f64::from(v[k].bary.y));
     let b2 = order.map(|k| f64::from(q[k]) * f64::from(v[k].bary.z));
-    let payload = *pay.get_or_insert_with(payload);
+    let payload = match *pay {
+        Some(p) => p,
+        None => {
+            let p = match payload() {
+                Source::Ready(p) => p,
+                Source::Phong(attrs, material) => {
+                    chunk.phong.push(attrs);
+                    Payload::Phong {
+                        attr: u32::try_from(chunk.phong.len() - 1).unwrap_or(0),
+                        material,
+                    }
+                }
+            };
+            *pay = Some(p);
+            p
+        }
+    };
     let tri = SetupTri {
         edges,
         bbox,
@@ -362,7 +402,7 @@ mod tests {
     }
 
     fn one(vp: &Viewport, p: [Vec4; 3]) -> Chunk {
-        setup_chunk(vp, 1, |_| p, |_| Payload::Flat(Vec3::ONE))
+        setup_chunk(vp, 1, |_| p, |_| Source::Ready(Payload::Flat(Vec3::ONE)))
     }
 
     /// f32 plane coefficients from f64: a few ULP of values O(1).

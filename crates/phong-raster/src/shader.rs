@@ -20,7 +20,7 @@ use glam::Vec3;
 use phong_lighting::{Light, Material, ShadeOptions, SurfacePoint, shade};
 
 use crate::options::Shading;
-use crate::setup::{Payload, SetupTri};
+use crate::setup::{Chunk, Payload, SetupTri};
 
 /// Everything the lighting equation needs besides the surface point.
 #[derive(Clone, Copy, Debug)]
@@ -41,7 +41,7 @@ impl Lighting<'_> {
     /// `clamp(shade(material, p, n, normalize(eye − p)))`, NaN mapped to 0.
     #[inline]
     pub(crate) fn lit(&self, material: u32, position: Vec3, normal: Vec3) -> Vec3 {
-        let to_viewer = phong_math::normalize(self.eye - position).unwrap_or(Vec3::ZERO);
+        let to_viewer = unit(self.eye - position);
         let m = &self.materials[material as usize];
         let point = SurfacePoint {
             position,
@@ -62,15 +62,17 @@ pub(crate) fn clamp01(c: Vec3) -> Vec3 {
     )
 }
 
-/// The per-mesh arrays a Phong pixel looks up.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct MeshAttributes<'a> {
-    /// World positions.
-    pub(crate) positions: &'a [Vec3],
-    /// Unit (or zero) vertex normals.
-    pub(crate) normals: &'a [Vec3],
-    /// Triangles.
-    pub(crate) triangles: &'a [[u32; 3]],
+/// `v/‖v‖` by one square root and one reciprocal where `‖v‖²` is far from
+/// underflow and overflow (error ≤ 2 ULP per component), otherwise the robust
+/// `phong_math::normalize`; zero for a zero or non-finite `v`.
+#[inline]
+pub(crate) fn unit(v: Vec3) -> Vec3 {
+    let l2 = v.dot(v);
+    if (1e-30..=1e30).contains(&l2) {
+        v * (1.0 / l2.sqrt())
+    } else {
+        phong_math::normalize(v).unwrap_or(Vec3::ZERO)
+    }
 }
 
 /// The per-pixel stage.
@@ -80,37 +82,28 @@ pub(crate) struct PixelShader<'a> {
     pub(crate) shading: Shading,
     /// Lighting context.
     pub(crate) lighting: Lighting<'a>,
-    /// Per-mesh attributes (only used by Phong and Phong-SLERP).
-    pub(crate) meshes: Vec<MeshAttributes<'a>>,
     /// Colour of uncovered pixels (clamped).
     pub(crate) background: Vec3,
 }
 
 impl PixelShader<'_> {
-    /// The colour of pixel (`x`, `y`) covered by `t`.
+    /// The colour of pixel (`x`, `y`) covered by `t` of `chunk`.
     #[inline]
-    pub(crate) fn shade(&self, t: &SetupTri, x: i32, y: i32) -> Vec3 {
+    pub(crate) fn shade(&self, chunk: &Chunk, t: &SetupTri, x: i32, y: i32) -> Vec3 {
         match t.payload {
             Payload::Flat(c) => c,
             Payload::Gouraud(c) => {
                 let b = t.barycentrics(x, y);
                 clamp01(c[0] * b[0] + c[1] * b[1] + c[2] * b[2])
             }
-            Payload::Phong {
-                mesh,
-                tri,
-                material,
-            } => {
+            Payload::Phong { attr, material } => {
                 let b = t.barycentrics(x, y);
-                let m = &self.meshes[mesh as usize];
-                let [i0, i1, i2] = m.triangles[tri as usize].map(|i| i as usize);
-                let p = m.positions[i0] * b[0] + m.positions[i1] * b[1] + m.positions[i2] * b[2];
-                let ns = [m.normals[i0], m.normals[i1], m.normals[i2]];
+                let a = &chunk.phong[attr as usize];
+                let p = a.p0 + a.e1 * b[1] + a.e2 * b[2];
                 let n = if self.shading == Shading::PhongSlerp {
-                    phong_math::barycentric_slerp(ns, b)
+                    phong_math::barycentric_slerp(a.n, b)
                 } else {
-                    phong_math::normalize(ns[0] * b[0] + ns[1] * b[1] + ns[2] * b[2])
-                        .unwrap_or(Vec3::ZERO)
+                    unit(a.n[0] * b[0] + a.n[1] * b[1] + a.n[2] * b[2])
                 };
                 self.lighting.lit(material, p, n)
             }
@@ -126,5 +119,28 @@ mod tests {
     fn clamp_maps_nan_to_zero() {
         let c = clamp01(Vec3::new(f32::NAN, 2.0, -1.0));
         assert_eq!(c, Vec3::new(0.0, 1.0, 0.0), "NaN → 0, 2 → 1, −1 → 0");
+    }
+
+    /// 1/√ then a multiply: at most a few ULP from the exactly rounded unit vector.
+    const UNIT_TOL: f32 = 4.0 * f32::EPSILON;
+
+    #[test]
+    fn unit_is_accurate_and_total() {
+        for v in [
+            Vec3::new(3.0, 4.0, 0.0),
+            Vec3::new(1e-20, 0.0, 1e-20),
+            Vec3::new(1e20, -1e20, 3e19),
+            Vec3::splat(0.1),
+        ] {
+            let exact = v.as_dvec3().normalize();
+            let u = unit(v).as_dvec3();
+            assert!(
+                (u - exact).abs().max_element() < f64::from(UNIT_TOL),
+                "{v}: {u} vs {exact}"
+            );
+        }
+        assert_eq!(unit(Vec3::ZERO), Vec3::ZERO, "zero");
+        assert_eq!(unit(Vec3::new(f32::NAN, 0.0, 0.0)), Vec3::ZERO, "NaN");
+        assert_eq!(unit(Vec3::new(f32::INFINITY, 0.0, 0.0)), Vec3::ZERO, "∞");
     }
 }

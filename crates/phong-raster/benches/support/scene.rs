@@ -14,7 +14,13 @@ fn bunny() -> Mesh {
             }
             Some("f") => {
                 let c: Vec<u32> = it
-                    .map(|s| s.split('/').next().and_then(|i| i.parse::<u32>().ok()).expect("index") - 1)
+                    .map(|s| {
+                        s.split('/')
+                            .next()
+                            .and_then(|i| i.parse::<u32>().ok())
+                            .expect("index")
+                            - 1
+                    })
                     .collect();
                 for k in 1..c.len() - 1 {
                     triangles.push([c[0], c[k], c[k + 1]]);
@@ -33,8 +39,12 @@ fn bunny() -> Mesh {
 
 /// `mesh` with its vertex normals computed (uniform weighting).
 fn with_normals(mut mesh: Mesh) -> Mesh {
-    let n = phong_math::vertex_normals(&mesh.positions, &mesh.triangles, phong_math::NormalWeighting::Uniform)
-        .expect("valid indices");
+    let n = phong_math::vertex_normals(
+        &mesh.positions,
+        &mesh.triangles,
+        phong_math::NormalWeighting::Uniform,
+    )
+    .expect("valid indices");
     mesh.normals = Some(n);
     mesh
 }
@@ -72,4 +82,3 @@ fn scene(mesh: Mesh) -> Scene {
         meshes: vec![with_normals(mesh)],
     }
 }
-

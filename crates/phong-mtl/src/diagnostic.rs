@@ -93,11 +93,14 @@ impl fmt::Display for Diagnostic {
 /// | a statement before the first `newmtl` | error | ignored, warning |
 /// | two materials with one name | error | both kept, the later one is used by `usemtl`, warning |
 /// | `s foo` or a face with fewer than 3 vertices in an OBJ | error | ignored, warning |
+/// | OBJ `vt`/`vn` indices in a file with no `vt`/`vn` at all | error | dropped, warning |
+/// | an `.mtl` file with errors, named by an OBJ's `mtllib` | error | its errors become warnings |
 ///
 /// Text that cannot be read at all (`Kd 0,3`, a missing value, NaN or
 /// infinity, an empty `newmtl`) is an error in both modes, and unknown
-/// statements, non-standard keyword case (`KD`), lossy UTF-8 names and
-/// features a local model cannot render are warnings in both.
+/// statements, non-standard keyword case (`KD`), names with blanks, lossy
+/// UTF-8 names and features a local model cannot render are warnings in
+/// both.
 ///
 /// `Lenient` is the default because `load_*` is mostly used on files written
 /// by exporters, which do write values outside the spec's ranges (for

@@ -22,9 +22,10 @@ const XYZ_TO_LINEAR_SRGB: Mat3 = Mat3::from_cols(
 /// ⎣B⎦   ⎣ 0.0556434 −0.2040259  1.0572252⎦ ⎣Z⎦
 /// ```
 ///
-/// Error: each channel is within 4 ULP of the f64 product of the same
-/// matrix for inputs in [0, 1] (tested), plus the matrix's own 7-digit
-/// rounding.
+/// Error bound (tested against the f64 product for inputs in [0, 1]): per
+/// channel `|rgb_f32 − rgb_f64| ≤ 4·ε·Σⱼ|mᵢⱼ·xⱼ|` with ε = `f32::EPSILON`
+/// (rounding of three products and two sums, and of the f32 matrix). The
+/// matrix itself is given to 7 significant digits, as published.
 pub fn xyz_to_linear_srgb(xyz: Vec3) -> Vec3 {
     (XYZ_TO_LINEAR_SRGB * xyz).max(Vec3::ZERO)
 }

@@ -23,7 +23,8 @@ use crate::StudyError;
 /// frac_over_lsb  = |{p ∈ P : max_c |a_pc − t_pc| > 1/255}| / |P|
 /// peak_lsb       = 255 · max_c | max_{p∈P} a_pc − max_{p∈P} t_pc |
 /// srgb_max_lsb   = 255 · max_{p∈P, c} |srgb(a_pc) − srgb(t_pc)|
-/// interior_max_lsb = 255 · max_{p∈P∩I, c} |a_pc − t_pc|      (I: the interior mask)
+/// interior_rmse  = rmse over P∩I                           (I: the interior mask)
+/// interior_max_lsb = 255 · max_{p∈P∩I, c} |a_pc − t_pc|
 /// mean_delta_e   = Σ_{p∈P} ΔE*ab(a_p, t_p) / |P|       (CIE 1976, D65 white)
 /// ```
 ///
@@ -48,6 +49,8 @@ pub struct ErrorMetrics {
     /// Largest channel error over `P` away from the silhouette (inside the interior
     /// mask), in 8-bit steps.
     pub interior_max_lsb: f64,
+    /// RMSE over `P` away from the silhouette (inside the interior mask), linear units.
+    pub interior_rmse: f64,
     /// Largest channel error over `P` after sRGB encoding, in 8-bit steps.
     pub srgb_max_lsb: f64,
     /// Mean CIE 1976 colour difference ΔE*ab over `P`.
@@ -106,6 +109,8 @@ pub fn compare(
     let mut sum_sq = 0.0;
     let mut max_err: f64 = 0.0;
     let mut max_interior: f64 = 0.0;
+    let mut sum_sq_interior = 0.0;
+    let mut n_interior = 0u64;
     let mut max_srgb: f64 = 0.0;
     let mut over = 0u64;
     let mut sum_de = 0.0;
@@ -133,6 +138,8 @@ pub fn compare(
         max_err = max_err.max(e);
         if interior[i] {
             max_interior = max_interior.max(e);
+            sum_sq_interior += d.length_squared();
+            n_interior += 1;
         }
         if e > 1.0 / 255.0 {
             over += 1;
@@ -148,6 +155,9 @@ pub fn compare(
         m.rmse = (sum_sq / (3.0 * p)).sqrt();
         m.max_lsb = 255.0 * max_err;
         m.interior_max_lsb = 255.0 * max_interior;
+        if n_interior > 0 {
+            m.interior_rmse = (sum_sq_interior / (3.0 * n_interior as f64)).sqrt();
+        }
         m.frac_over_lsb = over as f64 / p;
         m.peak_lsb = 255.0 * (peak_a - peak_t).abs().max_element();
         m.srgb_max_lsb = 255.0 * max_srgb;
@@ -279,6 +289,7 @@ mod tests {
         // Leaving the two bad pixels out of the interior leaves only the exact one.
         let m = compare(&r, &cov, &[false, false, true], &a, &cov).unwrap();
         assert!(m.interior_max_lsb < F32_LSB, "{m:?}");
+        assert!(m.interior_rmse < 1e-7, "{m:?}");
         assert_relative_eq!(m.max_lsb, 0.3 * 255.0, epsilon = F32_LSB);
         assert_relative_eq!(m.frac_over_lsb, 2.0 / 3.0, epsilon = EXACT);
         let expected_rmse = ((2.0 * 0.09 * 3.0) / 9.0f64).sqrt();
@@ -347,7 +358,8 @@ mod tests {
             let interior: Vec<bool> = pixels.iter().map(|p| p.0.x < 0.5).collect();
             let m = compare(&r, &rc, &interior, &a, &ac).unwrap();
             prop_assert!(m.interior_max_lsb <= m.max_lsb, "{m:?}");
-            for v in [m.rmse, m.max_lsb, m.interior_max_lsb, m.frac_over_lsb, m.peak_lsb, m.srgb_max_lsb, m.mean_delta_e] {
+            prop_assert!(m.interior_rmse * 255.0 <= m.interior_max_lsb + 1e-9, "{m:?}");
+            for v in [m.rmse, m.interior_rmse, m.max_lsb, m.interior_max_lsb, m.frac_over_lsb, m.peak_lsb, m.srgb_max_lsb, m.mean_delta_e] {
                 prop_assert!(v.is_finite() && v >= 0.0, "{m:?}");
             }
             // RMSE never exceeds the largest error; the peak error never exceeds it either.

@@ -49,6 +49,25 @@ fn short_number(v: f64) -> String {
     }
 }
 
+/// The values 1, 2, 5 × 10ᵏ inside `range`, for the ticks of a log axis.
+fn one_two_five(range: &std::ops::Range<f64>) -> Vec<f64> {
+    let mut out = Vec::new();
+    if !(range.start > 0.0 && range.end > range.start && range.end.is_finite()) {
+        return out;
+    }
+    let mut decade = 10f64.powf(range.start.log10().floor());
+    while decade <= range.end {
+        for m in [1.0, 2.0, 5.0] {
+            let v = m * decade;
+            if v >= range.start && v <= range.end {
+                out.push(v);
+            }
+        }
+        decade *= 10.0;
+    }
+    out
+}
+
 /// A log-scale range around positive values, widened by a factor on each side.
 fn log_range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
     let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
@@ -122,12 +141,14 @@ fn draw_error_vs_time<DB: DrawingBackend>(
         .margin(16)
         .x_label_area_size(48)
         .y_label_area_size(72)
-        .build_cartesian_2d(xr.log_scale(), yr.log_scale())?;
+        .build_cartesian_2d(
+            xr.clone().log_scale().with_key_points(one_two_five(&xr)),
+            yr.log_scale(),
+        )?;
     chart
         .configure_mesh()
         .x_desc("median time per frame (ms)")
         .y_desc("RMSE (linear intensity)")
-        .x_labels(10)
         .x_label_formatter(&|v| short_number(*v))
         .y_label_formatter(&|v| format!("{v:.0e}"))
         .max_light_lines(1)
@@ -264,7 +285,17 @@ fn draw_error_vs_triangles<DB: DrawingBackend>(
             let order = report
                 .fit(shading, family, n)
                 .map_or_else(|| "–".to_owned(), |f| format!("{:.2}", f.order));
-            let label = format!("{} {family}: order {order}", shading_name(shading));
+            let fine = report
+                .fine_fits
+                .iter()
+                .find(|f| f.shading == shading && f.family == family && f.shininess == n)
+                .map_or_else(|| "–".to_owned(), |f| format!("{:.2}", f.order));
+            let label = format!(
+                "{} {family}: order {order} (≥ {} tri.), {fine} (≥ {})",
+                shading_name(shading),
+                report.config.fit_min_triangles,
+                report.config.fine_fit_min_triangles
+            );
             // Phong-SLERP often coincides with Phong: draw it thinner, on top.
             let width = if shading == Shading::PhongSlerp { 1 } else { 3 };
             let style = c.stroke_width(width);

@@ -46,6 +46,9 @@ pub struct ConvergenceFit {
     pub slope: f64,
     /// Order in the edge length, `−2·slope`.
     pub order: f64,
+    /// The order fitted the same way to `ErrorMetrics::interior_rmse` (the RMSE away
+    /// from the silhouette); NaN if it could not be fitted.
+    pub interior_order: f64,
     /// Number of meshes in the fit.
     pub points: usize,
     /// Triangle count of the coarsest mesh in the fit.
@@ -101,14 +104,14 @@ impl StudyReport {
     /// Every measurement as CSV (RFC 4180, comma-separated, one header line).
     ///
     /// Columns: `shading, power, mesh, family, triangles, shininess, width, height,
-    /// repeats, time_median_ms, time_min_ms, time_max_ms, rmse, max_lsb, interior_max_lsb, frac_over_lsb,
+    /// repeats, time_median_ms, time_min_ms, time_max_ms, rmse, interior_rmse, max_lsb, interior_max_lsb, frac_over_lsb,
     /// peak_lsb, srgb_max_lsb, mean_delta_e, pixels_compared, reference_only,
     /// candidate_only`. Floating-point values are printed with enough digits to
     /// be read back to their f64 value's first 6 significant digits.
     pub fn to_csv(&self) -> String {
         let mut s = String::from(
             "shading,power,mesh,family,triangles,shininess,width,height,repeats,\
-             time_median_ms,time_min_ms,time_max_ms,rmse,max_lsb,interior_max_lsb,frac_over_lsb,peak_lsb,\
+             time_median_ms,time_min_ms,time_max_ms,rmse,interior_rmse,max_lsb,interior_max_lsb,frac_over_lsb,peak_lsb,\
              srgb_max_lsb,mean_delta_e,pixels_compared,reference_only,candidate_only\n",
         );
         for m in &self.measurements {
@@ -116,7 +119,7 @@ impl StudyReport {
             let e = &m.error;
             let _ = writeln!(
                 s,
-                "{},{},{},{},{},{},{},{},{},{:.6},{:.6},{:.6},{:.6e},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{:.6},{:.6},{:.6},{:.6e},{:.6e},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{},{},{}",
                 shading_name(c.shading),
                 power_name(c.power),
                 c.mesh.label(),
@@ -130,6 +133,7 @@ impl StudyReport {
                 ms(m.time.min),
                 ms(m.time.max),
                 e.rmse,
+                e.interior_rmse,
                 e.max_lsb,
                 e.interior_max_lsb,
                 e.frac_over_lsb,
@@ -175,18 +179,19 @@ impl StudyReport {
         );
         let _ = writeln!(
             s,
-            "| technique | mesh | n | order | slope | meshes | triangles |"
+            "| technique | mesh | n | order | slope | order off silhouette | meshes | triangles |"
         );
-        let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---|");
+        let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---|");
         for f in &self.fits {
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {:.2} | {:.3} | {} | {}–{} |",
+                "| {} | {} | {} | {:.2} | {:.3} | {:.2} | {} | {}–{} |",
                 shading_name(f.shading),
                 f.family,
                 f.shininess,
                 f.order,
                 f.slope,
+                f.interior_order,
                 f.points,
                 f.min_triangles,
                 f.max_triangles
@@ -201,18 +206,19 @@ impl StudyReport {
             );
             let _ = writeln!(
                 s,
-                "| technique | mesh | n | order | slope | meshes | triangles |"
+                "| technique | mesh | n | order | slope | order off silhouette | meshes | triangles |"
             );
-            let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---|");
+            let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---|");
             for f in &self.fine_fits {
                 let _ = writeln!(
                     s,
-                    "| {} | {} | {} | {:.2} | {:.3} | {} | {}–{} |",
+                    "| {} | {} | {} | {:.2} | {:.3} | {:.2} | {} | {}–{} |",
                     shading_name(f.shading),
                     f.family,
                     f.shininess,
                     f.order,
                     f.slope,
+                    f.interior_order,
                     f.points,
                     f.min_triangles,
                     f.max_triangles
@@ -381,6 +387,12 @@ pub(crate) fn fit_orders(
                     .iter()
                     .map(|m| (m.triangles as f64, m.error.rmse))
                     .collect();
+                let xy_interior: Vec<(f64, f64)> = pts
+                    .iter()
+                    .map(|m| (m.triangles as f64, m.error.interior_rmse))
+                    .collect();
+                let interior_order =
+                    log_log_fit(&xy_interior).map_or(f64::NAN, |(slope, _)| -2.0 * slope);
                 if let Some((slope, _)) = log_log_fit(&xy) {
                     fits.push(ConvergenceFit {
                         shading,
@@ -388,6 +400,7 @@ pub(crate) fn fit_orders(
                         shininess: n,
                         slope,
                         order: -2.0 * slope,
+                        interior_order,
                         points: xy.len(),
                         min_triangles: pts.iter().map(|m| m.triangles).min().unwrap_or(0),
                         max_triangles: pts.iter().map(|m| m.triangles).max().unwrap_or(0),
@@ -484,7 +497,7 @@ mod tests {
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines.len(), r.measurements.len() + 1, "header + rows");
         let cols = lines[0].split(',').count();
-        assert_eq!(cols, 22, "column count");
+        assert_eq!(cols, 23, "column count");
         for l in &lines[1..] {
             assert_eq!(l.split(',').count(), cols, "row {l}");
         }

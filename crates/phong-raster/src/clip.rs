@@ -40,7 +40,7 @@ pub(crate) struct ClipVertex {
 /// Most vertices a triangle clipped by 6 planes can have.
 pub(crate) const MAX_POLY: usize = 9;
 
-/// Guard-band extents (gₓ, g_y) in NDC units for a framebuffer.
+/// Guard-band extents `(gₓ, g_y)` in NDC units for a framebuffer.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct GuardBand {
     gx: f32,

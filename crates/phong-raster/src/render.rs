@@ -168,11 +168,7 @@ fn render_sized(
 
     let raster_start = Instant::now();
     let background = clamp01(scene.background);
-    let shader = PixelShader {
-        shading,
-        lighting,
-        background,
-    };
+    let shader = PixelShader { shading, lighting };
     let w = iw as usize;
     let band_len = w * TILE.unsigned_abs() as usize;
     // Filled in parallel with the background: tiles then write covered pixels only.

@@ -52,14 +52,11 @@ impl Lighting<'_> {
     }
 }
 
-/// Clamp to [0, 1] per channel; `f32::max` maps NaN to 0.
+/// Clamp to [0, 1] per channel, NaN mapped to 0.
 #[inline]
 pub(crate) fn clamp01(c: Vec3) -> Vec3 {
-    Vec3::new(
-        c.x.max(0.0).min(1.0),
-        c.y.max(0.0).min(1.0),
-        c.z.max(0.0).min(1.0),
-    )
+    let c = Vec3::select(c.cmpeq(c), c, Vec3::ZERO);
+    c.clamp(Vec3::ZERO, Vec3::ONE)
 }
 
 /// `v/‖v‖` by one square root and one reciprocal where `‖v‖²` is far from
@@ -82,8 +79,6 @@ pub(crate) struct PixelShader<'a> {
     pub(crate) shading: Shading,
     /// Lighting context.
     pub(crate) lighting: Lighting<'a>,
-    /// Colour of uncovered pixels (clamped).
-    pub(crate) background: Vec3,
 }
 
 impl PixelShader<'_> {

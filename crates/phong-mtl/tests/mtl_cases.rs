@@ -429,3 +429,21 @@ fn missing_statements_take_the_defaults() {
     assert_eq!((m.kd, m.shininess), (Vec3::X, 10.0), "given");
     assert_eq!(w.len(), 1, "the map is not applied: {w:?}");
 }
+
+#[test]
+fn load_mtl_reports_io_errors_and_names_the_path() {
+    let missing =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/no_such_file.mtl");
+    let err = phong_mtl::load_mtl(&missing, Strictness::Lenient).expect_err("missing");
+    assert!(matches!(err.errors[0], MtlError::Io { .. }), "{err}");
+    assert!(
+        err.to_string().contains("no_such_file.mtl: cannot read"),
+        "{err}"
+    );
+    let ok = phong_mtl::load_mtl(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/pippo.mtl"),
+        Strictness::Strict,
+    )
+    .expect("readable");
+    assert_eq!(ok.materials.len(), 2, "both materials");
+}

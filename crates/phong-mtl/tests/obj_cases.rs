@@ -298,3 +298,44 @@ fn real_files() {
     let covered: u32 = cornell.runs.iter().map(|r| r.count).sum();
     assert_eq!(covered, 36, "runs cover all triangles");
 }
+
+#[test]
+fn runs_merge_consecutive_faces_of_one_material() {
+    let obj = b"mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\nusemtl a\nf 1 2 3\n\
+usemtl nope\nf 1 2 3\nusemtl b\nf 1 2 3\nf 1 2 3\n";
+    let mtl = b"newmtl a\nKd 1 0 0\nnewmtl b\nKd 0 1 0\n";
+    let m = parse_obj(
+        obj,
+        "runs.obj",
+        &ObjOptions::default(),
+        |_| Ok(mtl.to_vec()),
+    )
+    .expect("loads");
+    assert_eq!(
+        m.runs,
+        [
+            MaterialRun {
+                first: 0,
+                count: 2,
+                material: Some(0)
+            },
+            MaterialRun {
+                first: 2,
+                count: 1,
+                material: None
+            },
+            MaterialRun {
+                first: 3,
+                count: 2,
+                material: Some(1)
+            },
+        ],
+        "runs"
+    );
+    assert_eq!(
+        m.warnings.len(),
+        1,
+        "one unknown material: {:?}",
+        m.warnings
+    );
+}

@@ -190,7 +190,12 @@ pub fn uv_sphere(rings: u32, segments: u32) -> Mesh {
     }
     for i in 1..stacks - 1 {
         for j in 0..slices {
-            let (a, b, c, d) = (ring(i, j), ring(i + 1, j), ring(i + 1, j + 1), ring(i, j + 1));
+            let (a, b, c, d) = (
+                ring(i, j),
+                ring(i + 1, j),
+                ring(i + 1, j + 1),
+                ring(i, j + 1),
+            );
             faces.push([a, b, c]);
             faces.push([a, c, d]);
         }
@@ -240,7 +245,11 @@ mod tests {
     fn icosphere_counts_follow_the_formula() {
         for level in 0..=4 {
             let m = icosphere(level);
-            assert_eq!(m.positions.len(), 10 * 4usize.pow(level) + 2, "level {level}");
+            assert_eq!(
+                m.positions.len(),
+                10 * 4usize.pow(level) + 2,
+                "level {level}"
+            );
             assert_eq!(m.triangles.len(), 20 * 4usize.pow(level), "level {level}");
         }
     }

@@ -312,11 +312,12 @@ impl RayCamera {
             && camera.fovy_deg.is_finite()
             && camera.near.is_finite()
             && camera.far.is_finite();
-        if !finite
-            || !(camera.fovy_deg > 0.0 && camera.fovy_deg < 180.0)
-            || camera.near <= 0.0
-            || camera.far <= camera.near
-        {
+        let valid = finite
+            && camera.fovy_deg > 0.0
+            && camera.fovy_deg < 180.0
+            && camera.near > 0.0
+            && camera.far > camera.near;
+        if !valid {
             return None;
         }
         let eye = camera.eye.as_dvec3();

@@ -47,9 +47,11 @@ impl Default for Transform {
 impl Transform {
     /// The rotation matrix `R = Rz·Ry·Rx` of [`Transform::rotate_deg`].
     ///
-    /// Each entry is within 2 ULP (f64) of the exact rotation for the given
-    /// angles: the angles are reduced exactly to [−45°, 45°] plus a quadrant,
-    /// so 90° multiples give exact 0 and ±1.
+    /// The angles are reduced exactly to [−45°, 45°] plus a quadrant before
+    /// `sin` and `cos`, so 90° multiples give exact 0 and ±1, and every entry
+    /// is within a few ULP (f64) of the exact rotation: `R·p` agrees with
+    /// three Rodrigues rotations to 1e-12·(1 + ‖p‖) and `RᵀR = I`,
+    /// `det R = 1` to 1e-12 (checked by the tests for angles in ±720°).
     #[must_use]
     pub fn rotation(&self) -> DMat3 {
         let (sx, cx) = sin_cos_deg(self.rotate_deg.x);

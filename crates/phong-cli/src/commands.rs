@@ -288,9 +288,15 @@ fn encode_png(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>> {
         .flat_map(|p| [p[0], p[1], p[2]])
         .collect();
     let mut out = Vec::new();
-    image::codecs::png::PngEncoder::new(&mut out)
-        .write_image(&rgb, width, height, image::ExtendedColorType::Rgb8)
-        .context("encoding the PNG")?;
+    // Fast deflate: about 3× quicker than the default level for rendered images, and
+    // the files stay small (large flat backgrounds).
+    image::codecs::png::PngEncoder::new_with_quality(
+        &mut out,
+        image::codecs::png::CompressionType::Fast,
+        image::codecs::png::FilterType::Adaptive,
+    )
+    .write_image(&rgb, width, height, image::ExtendedColorType::Rgb8)
+    .context("encoding the PNG")?;
     Ok(out)
 }
 

@@ -99,14 +99,14 @@ pub enum LightSpec {
 /// The `shading` key, and the CLI's `--shading`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum ShadingName {
-    /// `flat`: lighting once per face, at the centroid, with the face normal.
+    /// Lighting once per face, at its centroid, with the face normal.
     Flat,
-    /// `gouraud`: lighting per vertex, colours interpolated.
+    /// Lighting per vertex, colours interpolated (Gouraud 1971).
     Gouraud,
-    /// `phong`: normals interpolated linearly and renormalised, lighting per pixel.
+    /// Normals interpolated linearly and renormalised, lighting per pixel (Phong 1973).
     #[default]
     Phong,
-    /// `phong-slerp`: as `phong`, with spherical interpolation of the normals.
+    /// As phong, with spherical (SLERP) interpolation of the normals.
     PhongSlerp,
 }
 
@@ -128,10 +128,10 @@ impl ShadingName {
 /// The `specular` key, and the CLI's `--specular`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum SpecularName {
-    /// `reflection`: the textbook `(R·V)^n`.
+    /// The textbook (R·V)^n, R = 2(L·N)N − L.
     #[default]
     Reflection,
-    /// `half-vector`: Blinn's `(N·H)^n`.
+    /// Blinn's (N·H)^n, H = normalize(L + V).
     HalfVector,
 }
 

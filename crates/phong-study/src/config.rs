@@ -105,7 +105,8 @@ pub struct StudyConfig {
 
 impl StudyConfig {
     /// The configuration for the published numbers (512×512, 4 exponents, up to
-    /// 327,680 triangles, 15 timed repeats); about ten minutes on a 2-core machine.
+    /// 327,680 triangles, 400 candidates, 15 timed repeats); about five minutes
+    /// in a release build on a 2-core machine.
     pub fn full() -> Self {
         Self {
             width: 512,
@@ -292,6 +293,38 @@ mod tests {
                 * (config.powers.len() - 1);
             assert_eq!(c.len(), convergence + power, "candidate count");
             assert!(config.validate().is_ok(), "preset must validate");
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn candidate_count_follows_the_design(
+            levels in proptest::collection::btree_set(0u32..6, 0..4),
+            rings in proptest::collection::btree_set(2u32..40, 0..4),
+            shininess in proptest::collection::btree_set(1u32..600, 1..3),
+            n_shadings in 0usize..=4,
+        ) {
+            let mut c = StudyConfig::quick();
+            c.icosphere_levels = levels.into_iter().collect();
+            c.uv_rings = rings.into_iter().collect();
+            c.shininess = shininess.into_iter().map(|n| n as f32).collect();
+            c.shadings = all_shadings()[..n_shadings].to_vec();
+            // The power sweep's mesh is ico3; its Powf entries are already in the
+            // convergence sweep only if ico3 is listed and the technique is swept.
+            let meshes = c.icosphere_levels.len() + c.uv_rings.len();
+            let convergence = c.shadings.len() * meshes * c.shininess.len();
+            let overlap = if c.icosphere_levels.contains(&3) {
+                c.power_shadings.iter().filter(|s| c.shadings.contains(s)).count()
+            } else {
+                0
+            };
+            let power = c.power_shadings.len() * c.shininess.len() * c.powers.len()
+                - overlap * c.shininess.len();
+            let cands = c.candidates();
+            proptest::prop_assert_eq!(cands.len(), convergence + power);
+            for (i, a) in cands.iter().enumerate() {
+                proptest::prop_assert!(!cands[i + 1..].contains(a), "duplicate {:?}", a);
+            }
         }
     }
 

@@ -117,6 +117,21 @@ mod tests {
 
     proptest! {
         #[test]
+        fn fit_recovers_any_power_law(b in -3.0f64..3.0, a in -3.0f64..3.0, x0 in 1.0f64..100.0) {
+            // Five points spread over two decades: the fit is exact up to rounding
+            // of the logarithms (1e-9 leaves room for |b| up to 3).
+            let pts: Vec<(f64, f64)> = (0..5)
+                .map(|i| {
+                    let x = x0 * 3f64.powi(i);
+                    (x, 10f64.powf(a) * x.powf(b))
+                })
+                .collect();
+            let (slope, intercept) = log_log_fit(&pts).unwrap();
+            prop_assert!((slope - b).abs() < 1e-9, "{slope} vs {b}");
+            prop_assert!((intercept - a).abs() < 1e-8, "{intercept} vs {a}");
+        }
+
+        #[test]
         fn front_is_not_dominated(pts in proptest::collection::vec((0.0f64..10.0, 0.0f64..10.0), 0..40)) {
             let front = pareto_front(&pts);
             for &i in &front {

@@ -325,3 +325,48 @@ fn draw_error_vs_triangles<DB: DrawingBackend>(
         .draw()?;
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::report::tests::synthetic_report;
+
+    #[test]
+    fn plots_of_a_synthetic_report_are_svg_with_legends() {
+        let r = synthetic_report();
+        let time = error_vs_time_svg(&r, 10.0).unwrap();
+        let tris = error_vs_triangles_svg(&r, 10.0).unwrap();
+        for svg in [&time, &tris] {
+            assert!(
+                svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
+                "SVG document"
+            );
+            assert!(svg.contains("gouraud"), "legend names the techniques");
+            assert!(!svg.contains("NaN"), "no NaN coordinate");
+        }
+        assert!(time.contains("Pareto front (all)"), "front in the legend");
+        // The fitted orders of the synthetic power laws (1 and 2) are in the legend.
+        assert!(tris.contains("flat ico: order 1.00"), "flat order");
+        assert!(tris.contains("gouraud ico: order 2.00"), "gouraud order");
+    }
+
+    #[test]
+    fn an_exponent_without_data_still_draws() {
+        let r = synthetic_report();
+        assert!(error_vs_time_svg(&r, 123.0).is_ok(), "empty time plot");
+        assert!(
+            error_vs_triangles_svg(&r, 123.0).is_ok(),
+            "empty triangle plot"
+        );
+    }
+
+    #[test]
+    fn ticks_are_one_two_five() {
+        assert_eq!(
+            one_two_five(&(0.8..30.0)),
+            vec![1.0, 2.0, 5.0, 10.0, 20.0],
+            "ticks"
+        );
+        assert!(one_two_five(&(0.0..1.0)).is_empty(), "non-positive range");
+    }
+}

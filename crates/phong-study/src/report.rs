@@ -428,7 +428,7 @@ fn ratio(a: Duration, b: Duration) -> f64 {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     fn measurement(mesh: MeshSpec, shading: Shading, triangles: usize, rmse: f64) -> Measurement {
@@ -449,7 +449,7 @@ mod tests {
         }
     }
 
-    fn synthetic_report() -> StudyReport {
+    pub(crate) fn synthetic_report() -> StudyReport {
         let mut config = StudyConfig::quick();
         config.shininess = vec![10.0];
         let mut ms = Vec::new();

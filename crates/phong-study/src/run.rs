@@ -332,3 +332,84 @@ fn f32_exact_geometry(scene: &Scene, width: u32, height: u32) -> (Vec<Vec3>, Vec
     }
     (color, covered)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The scene's documented range of values: covered pixels are never black
+    /// (so coverage can be read from the colour) and never clamped.
+    #[test]
+    fn study_scene_stays_between_background_and_one() {
+        for n in [1.0, 10.0, 500.0] {
+            let scene = study_scene(n);
+            let image = raycast_sphere(
+                &scene,
+                &AnalyticSphere {
+                    center: DVec3::ZERO,
+                    radius: 1.0,
+                    material: study_material(n),
+                },
+                &ReferenceOptions {
+                    width: 96,
+                    height: 96,
+                    specular: SpecularModel::Reflection,
+                },
+            )
+            .expect("valid camera");
+            let covered: Vec<DVec3> = image
+                .color
+                .iter()
+                .zip(&image.covered)
+                .filter_map(|(c, &k)| k.then_some(*c))
+                .collect();
+            assert!(
+                covered.len() > 2000,
+                "the sphere fills a good part of the image"
+            );
+            let lo = covered
+                .iter()
+                .map(|c| c.min_element())
+                .fold(f64::INFINITY, f64::min);
+            let hi = covered.iter().map(|c| c.max_element()).fold(0.0, f64::max);
+            // ka·Ia in the blue channel: 0.25·0.15 = 0.0375, exactly the floor.
+            assert!(lo >= 0.0375 - 1e-9, "n={n}: darkest {lo}");
+            assert!(hi < 0.9, "n={n}: brightest {hi} (must stay unclamped)");
+        }
+    }
+
+    #[test]
+    fn f32_exact_geometry_matches_the_reference_coverage() {
+        let scene = study_scene(10.0);
+        let (color, covered) = f32_exact_geometry(&scene, 64, 48);
+        let image = raycast_sphere(
+            &scene,
+            &AnalyticSphere {
+                center: DVec3::ZERO,
+                radius: 1.0,
+                material: study_material(10.0),
+            },
+            &ReferenceOptions {
+                width: 64,
+                height: 48,
+                specular: SpecularModel::Reflection,
+            },
+        )
+        .expect("valid camera");
+        assert_eq!(covered, image.covered, "same rays, same hits");
+        let interior = image.interior(0);
+        let m = compare(&image.color, &image.covered, &interior, &color, &covered).unwrap();
+        // f32 lighting of values below 1: a few ULP (1e-7), far below 1/255.
+        assert!(m.max_lsb < 1e-3, "{m:?}");
+    }
+
+    #[test]
+    fn invalid_configuration_is_an_error_not_a_panic() {
+        let mut c = StudyConfig::quick();
+        c.width = 0;
+        assert!(
+            matches!(run(&c, &mut |_| {}), Err(StudyError::InvalidConfig(_))),
+            "zero width"
+        );
+    }
+}

@@ -117,6 +117,22 @@ mod tests {
         );
     }
 
+    proptest::proptest! {
+        #[test]
+        fn median_lies_between_min_and_max(v in proptest::collection::vec(0u64..1_000_000, 1..30)) {
+            let d: Vec<Duration> = v.iter().map(|&n| Duration::from_nanos(n)).collect();
+            let s = TimingStats::from_samples(&d);
+            proptest::prop_assert!(s.min <= s.median && s.median <= s.max, "{s:?}");
+            proptest::prop_assert_eq!(s.repeats as usize, d.len());
+            proptest::prop_assert_eq!(s.min, *d.iter().min().unwrap());
+            proptest::prop_assert_eq!(s.max, *d.iter().max().unwrap());
+            // At least half of the samples are ≤ the median and half ≥ it.
+            let below = d.iter().filter(|&&x| x <= s.median).count();
+            let above = d.iter().filter(|&&x| x >= s.median).count();
+            proptest::prop_assert!(2 * below >= d.len() && 2 * above >= d.len(), "{s:?}");
+        }
+    }
+
     #[test]
     fn median_ignores_one_disturbed_round() {
         let s = TimingStats::from_samples(&[ms(10), ms(11), ms(500), ms(10), ms(12)]);

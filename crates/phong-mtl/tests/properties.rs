@@ -3,7 +3,9 @@
 //! XYZ conversion matches an f64 reference.
 
 use glam::{DVec3, Vec3};
-use phong_mtl::{ColorSpec, ObjOptions, Strictness, parse_mtl, parse_obj, xyz_to_linear_srgb};
+use phong_mtl::{
+    ColorSpec, ObjError, ObjOptions, Strictness, parse_mtl, parse_obj, xyz_to_linear_srgb,
+};
 use proptest::prelude::*;
 
 /// A well-formed material: name, Ka, Kd, Ks, Ns, illum, d.
@@ -129,6 +131,36 @@ fn obj_soup() -> impl Strategy<Value = String> {
     })
 }
 
+/// Valid OBJ files: random vertices and faces with in-range indices
+/// (absolute or relative), so that every case reaches tobj.
+fn valid_obj() -> impl Strategy<Value = String> {
+    (3usize..12)
+        .prop_flat_map(|nv| {
+            let v = prop::collection::vec([-1e3f32..1e3, -1e3f32..1e3, -1e3f32..1e3], nv);
+            let f =
+                prop::collection::vec(prop::collection::vec((0..nv, any::<bool>()), 3..7), 1..10);
+            (v, f)
+        })
+        .prop_map(|(v, f)| {
+            let mut s = String::new();
+            for p in &v {
+                s += &format!("v {} {} {}\n", p[0], p[1], p[2]);
+            }
+            for face in f {
+                s.push('f');
+                for (i, rel) in face {
+                    if rel {
+                        s += &format!(" -{}", v.len() - i);
+                    } else {
+                        s += &format!(" {}", i + 1);
+                    }
+                }
+                s.push('\n');
+            }
+            s
+        })
+}
+
 fn tiny_mtl(_: &str) -> std::io::Result<Vec<u8>> {
     Ok(b"newmtl a\nKd 1 0 0\nnewmtl b\nKd 0\n".to_vec())
 }
@@ -183,7 +215,10 @@ proptest! {
     fn obj_like_text_never_panics(text in obj_soup()) {
         for strictness in [Strictness::Strict, Strictness::Lenient] {
             let opts = ObjOptions { strictness, ..ObjOptions::default() };
-            if let Ok(m) = parse_obj(text.as_bytes(), "soup.obj", &opts, tiny_mtl) {
+            let result = parse_obj(text.as_bytes(), "soup.obj", &opts, tiny_mtl);
+            // tobj must agree with the validation pre-pass on every file it is given.
+            prop_assert!(!matches!(result, Err(ObjError::Geometry { .. })), "{:?}", result.err());
+            if let Ok(m) = result {
                 let n = m.positions.len() as u32;
                 prop_assert!(m.triangles.iter().flatten().all(|&i| i < n), "indices in range");
                 prop_assert!(m.positions.iter().all(|p| p.is_finite()), "finite positions");
@@ -192,6 +227,30 @@ proptest! {
                 prop_assert_eq!(covered as usize, m.triangles.len(), "runs cover the triangles");
             }
         }
+    }
+
+    #[test]
+    fn valid_obj_loads_and_agrees_with_tobj(text in valid_obj()) {
+        let m = parse_obj(text.as_bytes(), "valid.obj", &ObjOptions::default(), tiny_mtl)
+            .map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let faces: Vec<Vec<u32>> = text
+            .lines()
+            .filter(|l| l.starts_with('f'))
+            .map(|l| {
+                l.split_whitespace()
+                    .skip(1)
+                    .map(|t| {
+                        let i: i64 = t.parse().unwrap_or(1);
+                        if i < 0 { (m.positions.len() as i64 + i) as u32 } else { (i - 1) as u32 }
+                    })
+                    .collect()
+            })
+            .collect();
+        let fan: Vec<[u32; 3]> = faces
+            .iter()
+            .flat_map(|f| (1..f.len() - 1).map(move |i| [f[0], f[i], f[i + 1]]))
+            .collect();
+        prop_assert_eq!(&m.triangles, &fan, "fan triangulation from the first vertex");
     }
 
     #[test]

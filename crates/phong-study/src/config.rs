@@ -198,7 +198,7 @@ impl StudyConfig {
 
     /// Checks the parameters: a non-empty image of at most 4096×4096 pixels, at least
     /// one candidate, finite non-negative exponents, icosphere levels ≤ 8, 2 ≤ rings ≤ 1024,
-    /// at least one repeat.
+    /// at least one repeat, `threads` not `Some(0)`.
     ///
     /// # Errors
     /// [`crate::StudyError::InvalidConfig`] naming the first parameter out of range.
@@ -224,6 +224,9 @@ impl StudyConfig {
         }
         if self.repeats == 0 {
             return bad("repeats must be >= 1");
+        }
+        if self.threads == Some(0) {
+            return bad("threads must be None (all cores) or Some(n >= 1)");
         }
         if self.candidates().is_empty() {
             return bad("the configuration has no candidate");
@@ -339,6 +342,9 @@ mod tests {
         let mut c = StudyConfig::quick();
         c.repeats = 0;
         assert!(c.validate().is_err(), "zero repeats");
+        let mut c = StudyConfig::quick();
+        c.threads = Some(0);
+        assert!(c.validate().is_err(), "zero threads");
         let mut c = StudyConfig::quick();
         c.uv_rings.push(1);
         assert!(c.validate().is_err(), "one ring");

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Renders project-format scenes with our CLI and with Mesa's llvmpipe (the
+# Renders project-format scenes with our CLI (`phong render`, package
+# phong-cli, built with --release) and with Mesa's llvmpipe (the
 # reference harness in ../shared/peers, relative to the repository root) and
 # checks that the two 8-bit images agree:
 #   mean |d| <= 0.5/255 over all pixels and channels, and
@@ -48,14 +49,22 @@ if [ -z "$PY" ]; then
 fi
 
 # --- 2. our CLI: fail clearly when it is missing ---------------------------
+# Built once, then run directly: `cargo run` would re-check (and, in a
+# working tree that is being edited, rebuild) before every scene.
 mkdir -p "$OUT"
-if ! cargo build --quiet --release -p phong-cli 2>"$OUT/build.log"; then
+if ! cargo build --release -p phong-cli --message-format=json-render-diagnostics \
+     >"$OUT/build.json" 2>"$OUT/build.log"; then
   echo "compare-llvmpipe: error: our CLI does not build (cargo build --release -p phong-cli):" >&2
   tail -n 20 "$OUT/build.log" >&2 || true
   exit 2
 fi
-if ! cargo run --quiet --release -p phong-cli -- render --help >/dev/null 2>&1; then
-  echo "compare-llvmpipe: error: 'phong render' is not available (cargo run --release -p phong-cli -- render --help failed)" >&2
+PHONG="$(grep -o '"executable":"[^"]*phong"' "$OUT/build.json" | tail -n 1 | sed 's/"executable":"//; s/"$//' || true)"
+if [ -z "$PHONG" ] || [ ! -x "$PHONG" ]; then
+  echo "compare-llvmpipe: error: package phong-cli built no 'phong' executable" >&2
+  exit 2
+fi
+if ! "$PHONG" render --help >/dev/null 2>&1; then
+  echo "compare-llvmpipe: error: '$PHONG render' is not available" >&2
   exit 2
 fi
 
@@ -108,7 +117,7 @@ for scene in "${scenes[@]}"; do
   dir="$OUT/$name"
   mkdir -p "$dir"
   rm -f "$dir/ours.png" "$dir/llvmpipe.png" "$dir/diff.png"
-  if ! cargo run --quiet --release -p phong-cli -- render "$scene" -o "$dir/ours.png" >"$dir/ours.log" 2>&1; then
+  if ! "$PHONG" render "$scene" -o "$dir/ours.png" >"$dir/ours.log" 2>&1; then
     echo "compare-llvmpipe: error: our CLI failed on $scene:" >&2
     tail -n 20 "$dir/ours.log" >&2
     exit 2

@@ -55,6 +55,12 @@ pub enum Command {
         phong shininess -o shininess.png               # n = 1, 5, 10, 50, 100, 500\n  \
         phong shininess --exponents 5,10,500 --material chrome")]
     Shininess(ShininessArgs),
+    /// The speed-against-error study: every shading technique and tessellation against an
+    /// exact ray-cast sphere; writes CSV, Markdown tables and SVG plots.
+    #[command(after_help = "Examples:\n  \
+        phong study --out study --quick               # seconds in a release build\n  \
+        phong study --out study                       # the published configuration, minutes")]
+    Study(StudyArgs),
     /// Show what a scene or OBJ file contains: vertices, triangles, materials, warnings.
     #[command(after_help = "Examples:\n  \
         phong info model.obj\n  \
@@ -178,6 +184,21 @@ pub struct ShininessArgs {
     /// The exponents n, comma-separated.
     #[arg(long, value_delimiter = ',', default_values_t = [1.0, 5.0, 10.0, 50.0, 100.0, 500.0], value_parser = parse_exponent)]
     pub exponents: Vec<f32>,
+}
+
+/// `phong study`.
+#[derive(Debug, Clone, Args)]
+pub struct StudyArgs {
+    /// Folder for `study.csv`, `study.md` and the plots (created if needed).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// The small configuration CI runs (256×256, fewer meshes and exponents, 3 repeats)
+    /// instead of the full one (512×512, 15 repeats).
+    #[arg(long)]
+    pub quick: bool,
+    /// No progress display.
+    #[arg(long, short)]
+    pub quiet: bool,
 }
 
 /// `phong info`.

@@ -11,6 +11,7 @@ use phong_raster::{Frame, RenderOptions, Shading};
 
 use crate::cli::{
     Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, RenderArgs, ShininessArgs,
+    StudyArgs,
 };
 use crate::label::{Canvas, Panel, compose};
 use crate::output::{check_writable, write_atomic};
@@ -43,6 +44,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Compare(a) => compare(&a),
         Command::Materials(a) => materials(&a),
         Command::Shininess(a) => shininess(&a),
+        Command::Study(a) => study(&a),
         Command::Info(a) => info(&a),
     }
 }
@@ -688,6 +690,34 @@ fn shininess(a: &ShininessArgs) -> Result<()> {
         &a.output,
         a.frame.quiet,
     )
+}
+
+/// `phong study`: `phong_study::run` with the full or quick configuration, then its writers.
+fn study(a: &StudyArgs) -> Result<()> {
+    if a.out.exists() && !a.out.is_dir() {
+        bail!("{}: not a folder", a.out.display());
+    }
+    let config = if a.quick {
+        phong_study::StudyConfig::quick()
+    } else {
+        phong_study::StudyConfig::full()
+    };
+    let spinner = Progress::spinner("study", interactive(a.quiet));
+    let report = phong_study::run(&config, &mut |line| spinner.set_message(line))
+        .map_err(|e| anyhow!("study: {e}"))?;
+    spinner.finish();
+    phong_study::write_outputs(&report, &a.out).map_err(|e| anyhow!("{}: {e}", a.out.display()))?;
+    let names = phong_study::output_names(&report);
+    say(
+        a.quiet,
+        &format!(
+            "wrote {} files to {}: {}",
+            names.len(),
+            a.out.display(),
+            names.join(", ")
+        ),
+    );
+    Ok(())
 }
 
 fn fmt_v(v: glam::Vec3) -> String {

@@ -45,6 +45,7 @@ mod world;
 
 pub use cli::{
     Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, RenderArgs, ShininessArgs,
+    StudyArgs,
 };
 pub use commands::{COMPARE_SCENE, DEFAULT_BUNNY, DEFAULT_SCENE, run};
 pub use label::{

@@ -53,6 +53,11 @@ impl Progress {
         Progress { bar }
     }
 
+    /// Replaces the message shown beside the bar or spinner.
+    pub(crate) fn set_message(&self, what: &str) {
+        self.bar.set_message(what.to_owned());
+    }
+
     /// One step done.
     pub(crate) fn inc(&self) {
         self.bar.inc(1);

@@ -300,6 +300,16 @@ fn unwritable_outputs() {
 }
 
 #[test]
+fn study_refuses_a_file_as_its_folder() {
+    let f = data("ok/sphere.json");
+    fails(
+        &["study", "--quick", "--out", f.to_str().expect("utf-8")],
+        1,
+        &["sphere.json", "not a folder"],
+    );
+}
+
+#[test]
 fn usage_errors_exit_with_2() {
     for args in [
         &["render", "--shading", "smooth"][..],
@@ -315,7 +325,14 @@ fn usage_errors_exit_with_2() {
 
 #[test]
 fn help_has_an_example_for_every_command_and_version_works() {
-    for cmd in ["render", "compare", "materials", "shininess", "info"] {
+    for cmd in [
+        "render",
+        "compare",
+        "materials",
+        "shininess",
+        "info",
+        "study",
+    ] {
         let out = phong(&[cmd, "--help"]);
         assert!(out.status.success(), "{cmd} --help");
         assert!(

@@ -44,7 +44,8 @@
 //!
 //! [`load_obj`] / [`parse_obj`] return an [`ObjModel`]: positions per OBJ `v`,
 //! fan-triangulated faces, file normals per corner (or computed ones,
-//! [`Normals`]), smoothing groups per triangle, and runs of materials
+//! smooth or following the smoothing groups: [`Normals`]), smoothing groups
+//! per triangle, and runs of materials
 //! resolved through `mtllib`/`usemtl`. The geometry is loaded by tobj, after
 //! a pre-pass that validates the file (so bad input is an error naming file,
 //! line and column, never a panic) and records what tobj drops (`s`,

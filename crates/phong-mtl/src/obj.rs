@@ -48,10 +48,17 @@ pub enum Normals {
     #[default]
     FromFile,
     /// Per-vertex normals from [`phong_math::vertex_normals`] with this
-    /// weighting; the file's `vn` are ignored. Smoothing groups are not
-    /// applied: use [`ObjModel::smoothing_groups`] or
-    /// [`phong_math::split_creases`] for hard edges.
+    /// weighting, one per position; the file's `vn` and smoothing groups are
+    /// ignored (every edge is smooth).
     Computed(NormalWeighting),
+    /// Normals computed per smoothing group, as the OBJ spec means `s`:
+    /// corners of one position share a normal only within one group
+    /// (averaged with this weighting over that group's triangles), and
+    /// triangles of group 0 (`s off`, or no `s`) are flat (their face
+    /// normal at every corner). Edges between groups are hard. The file's
+    /// `vn` are ignored; `positions` stay one per OBJ `v`, and `normals` has
+    /// one entry per (position, group) pair plus three per flat triangle.
+    SmoothingGroups(NormalWeighting),
 }
 
 /// Options of [`load_obj`] and [`parse_obj`].
@@ -95,7 +102,9 @@ pub struct ObjModel {
     pub normal_indices: Vec<[Option<u32>; 3]>,
     /// Per triangle, the OBJ smoothing group (`s n`; 0 for `s off`, `s 0`
     /// or no `s` statement). Faces of group 0 are meant to be flat; an edge
-    /// between two groups is a hard edge.
+    /// between two groups is a hard edge. [`Normals::SmoothingGroups`]
+    /// computes normals that follow them; files without `s` can use a crease
+    /// angle instead ([`phong_math::split_creases`]).
     pub smoothing_groups: Vec<u32>,
     /// Material runs covering all triangles in order.
     pub runs: Vec<MaterialRun>,
@@ -358,6 +367,14 @@ where
             let idx = tris.iter().map(|t| t.map(Some)).collect();
             (n, idx)
         }
+        Normals::SmoothingGroups(weighting) => {
+            smoothing_group_normals(&positions, &tris, &smoothing_groups, weighting).map_err(
+                |e| ObjError::Geometry {
+                    file: file.to_owned(),
+                    message: e.to_string(),
+                },
+            )?
+        }
     };
     Ok(ObjModel {
         positions,
@@ -369,6 +386,45 @@ where
         materials: table,
         warnings,
     })
+}
+
+/// Normals per (position, smoothing group); flat for group 0.
+///
+/// Every corner is mapped to a key: `(position, group)` for group ≠ 0, and a
+/// fresh key per corner for group 0. `vertex_normals` on the positions of
+/// the keys then averages exactly within each group.
+#[expect(
+    clippy::type_complexity,
+    reason = "the two fields of ObjModel it fills"
+)]
+fn smoothing_group_normals(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+    groups: &[u32],
+    weighting: NormalWeighting,
+) -> Result<(Vec<Vec3>, Vec<[Option<u32>; 3]>), phong_math::IndexError> {
+    let mut keys: HashMap<(u32, u32), u32> = HashMap::new();
+    let mut key_positions: Vec<Vec3> = Vec::new();
+    let mut key_triangles: Vec<[u32; 3]> = Vec::with_capacity(triangles.len());
+    for (t, g) in triangles.iter().zip(groups) {
+        let mut k = [0u32; 3];
+        for (slot, &v) in k.iter_mut().zip(t) {
+            let next = u32::try_from(key_positions.len()).unwrap_or(u32::MAX);
+            let p = positions.get(v as usize).copied().unwrap_or(Vec3::ZERO);
+            *slot = if *g == 0 {
+                key_positions.push(p);
+                next
+            } else {
+                *keys.entry((v, *g)).or_insert_with(|| {
+                    key_positions.push(p);
+                    next
+                })
+            };
+        }
+        key_triangles.push(k);
+    }
+    let normals = phong_math::vertex_normals(&key_positions, &key_triangles, weighting)?;
+    Ok((normals, key_triangles.iter().map(|t| t.map(Some)).collect()))
 }
 
 /// The names on an `mtllib` line with the bytes (or error) of each: the

@@ -31,6 +31,10 @@ fn error(name: &str) -> String {
     }
 }
 
+/// Unit normals from a cross product and a normalisation of small
+/// integer vectors: a few f32 roundings of 6e-8 each.
+const NORMAL_TOL: f32 = 1e-6;
+
 fn no_mtl(_: &str) -> std::io::Result<Vec<u8>> {
     Err(std::io::ErrorKind::NotFound.into())
 }
@@ -338,4 +342,44 @@ usemtl nope\nf 1 2 3\nusemtl b\nf 1 2 3\nf 1 2 3\n";
         "one unknown material: {:?}",
         m.warnings
     );
+}
+
+#[test]
+fn smoothing_groups_make_hard_edges() {
+    // Two triangles meeting at 90° along the edge v1–v2; face normals
+    // (v2−v1)×(v4−v1) = −z and (v3−v1)×(v2−v1) = +y.
+    let fold = |s1: &str, s2: &str| {
+        format!("v 0 0 0\nv 1 0 0\nv 0 0 1\nv 0 -1 0\ns {s1}\nf 1 2 4\ns {s2}\nf 1 3 2\n")
+    };
+    let opts = ObjOptions {
+        normals: Normals::SmoothingGroups(NormalWeighting::Uniform),
+        ..ObjOptions::default()
+    };
+    let normal = |m: &ObjModel, t: usize, c: usize| {
+        m.normals[m.normal_indices[t][c].expect("computed") as usize]
+    };
+    let same = parse_obj(fold("1", "1").as_bytes(), "fold.obj", &opts, no_mtl).expect("loads");
+    let hard = parse_obj(fold("1", "2").as_bytes(), "fold.obj", &opts, no_mtl).expect("loads");
+    let flat = parse_obj(fold("off", "off").as_bytes(), "fold.obj", &opts, no_mtl).expect("loads");
+    let n0 = normal(&hard, 0, 0);
+    let n1 = normal(&hard, 1, 0);
+    assert!(
+        (n0.dot(n1)).abs() < NORMAL_TOL,
+        "hard edge: the two face normals, 90° apart: {n0} {n1}"
+    );
+    let shared = normal(&same, 0, 0);
+    assert_eq!(
+        shared,
+        normal(&same, 1, 0),
+        "one group: vertex 1 shares one normal"
+    );
+    let expect = (n0 + n1).normalize();
+    assert!(
+        (shared - expect).length() < NORMAL_TOL,
+        "uniform average of the two faces: {shared} vs {expect}"
+    );
+    assert_eq!(normal(&flat, 0, 0), n0, "group 0 is flat");
+    assert_eq!(normal(&flat, 1, 2), n1, "group 0 is flat");
+    assert_eq!(flat.normals.len(), 6, "three normals per flat triangle");
+    assert_eq!(hard.positions.len(), 4, "positions stay one per v");
 }

@@ -41,7 +41,7 @@ fn tobj_mtl(bytes: &[u8]) -> TobjMtl {
     }
 }
 
-fn tobj_obj(path: &Path) -> String {
+fn tobj_obj(path: &Path) -> (String, Option<usize>) {
     #[allow(
         clippy::needless_update,
         reason = "tobj's cargo features, which other crates may enable, add fields"
@@ -56,13 +56,14 @@ fn tobj_obj(path: &Path) -> String {
     match catch_unwind(|| tobj::load_obj(path, &opts)) {
         Ok(Ok((models, mats))) => {
             let tris: usize = models.iter().map(|m| m.mesh.indices.len() / 3).sum();
-            match mats {
+            let text = match mats {
                 Ok(m) => format!("{tris} triangles, {} materials", m.len()),
                 Err(e) => format!("{tris} triangles, materials: {e}"),
-            }
+            };
+            (text, Some(tris))
         }
-        Ok(Err(e)) => format!("error: {e}"),
-        Err(_) => "panics".to_owned(),
+        Ok(Err(e)) => (format!("error: {e}"), None),
+        Err(_) => ("panics".to_owned(), None),
     }
 }
 
@@ -315,7 +316,18 @@ fn every_shared_file_loads_or_fails_clearly() {
                 Ok(_) => "ok".to_owned(),
                 Err(e) => format!("error ({})", e.to_string().lines().count()),
             };
-            (ours, strict, tobj_obj(path))
+            let (theirs, their_tris) = tobj_obj(path);
+            // Same triangles where both load, except that tobj turns `l`
+            // polylines of 3+ points into triangles.
+            if let (Ok(m), Some(t)) = (&lenient, their_tris) {
+                if m.triangles.len() != t && !name.ends_with("line-prim.obj") {
+                    mismatches.push(format!(
+                        "{name}: {} triangles vs tobj's {t}",
+                        m.triangles.len()
+                    ));
+                }
+            }
+            (ours, strict, theirs)
         };
         let _ = writeln!(
             table,

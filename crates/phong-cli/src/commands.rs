@@ -769,9 +769,9 @@ fn info(a: &InfoArgs) -> Result<()> {
         fmt_v(c.eye.as_vec3()),
         fmt_v(c.target.as_vec3()),
         fmt_v(c.up.as_vec3()),
-        c.fovy_deg,
-        c.near,
-        c.far
+        c.fovy_deg as f32,
+        c.near as f32,
+        c.far as f32
     );
     s += &format!("  {} light(s)\n", f.lights.len());
     for (i, l) in f.lights.iter().enumerate() {

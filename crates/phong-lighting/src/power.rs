@@ -191,9 +191,10 @@ macro_rules! power_items {
         /// the tests; `docs/lighting.md` has the measured values:
         ///
         /// ```text
-        /// Powf     ≤ 2 ULP relative (glibc, libm)
-        /// Integer  ≤ 2 ULP relative in f32 (f64 squaring: ≤ n·2⁻⁵³ before the final rounding)
-        /// Fast     ≤ 1e-5 relative in f32 and f64 (see `docs/lighting.md` for the measured maximum)
+        /// Powf     ≤ 2 ULP relative (measured with glibc: correctly rounded)
+        /// Integer  ≤ 2 ULP relative in f32 (f64 squaring: ≤ n·2⁻⁵³ before the final
+        ///          rounding; measured: correctly rounded); f64: ≤ (4 + n)·2⁻⁵²
+        /// Fast     ≤ 1e-5 relative in f32 and f64 (measured maximum 3.8e-6)
         /// Schlick  a different function: the same value at x = 0, x = 1, n = 0 and n = 1;
         ///          for n ≥ 1 the absolute difference is below 0.2036 (its limit as n → ∞);
         ///          for 0 < n < 1 it is larger (0.45 at n = 0.25)

@@ -81,9 +81,17 @@ macro_rules! shade_items {
         /// No NaN for any finite input (channels where finite inputs overflow to
         /// both +∞ and −∞ give 0); the result is finite unless a product overflows.
         ///
-        /// Accuracy (f32 against the f64 path, `Powf`, unit vectors, values in
-        /// [0, 1]): each term within about `(2 + n)·2⁻²³` relative of the f64 value;
-        /// the tests check this bound.
+        /// Accuracy of the f32 path against the f64 path on the same inputs
+        /// (unit vectors, directional lights, n ≥ 1, ε = 2⁻²³), per channel:
+        ///
+        /// ```text
+        /// |I₃₂ − I₆₄| ≤ 2·[ 8ε·(ke + ka·Ia) + Σᵢ Ilᵢ·( kd·12ε + ks·((1 + n)·8ε + 4ε + f) ) ]
+        /// f = 1e-5 for SpecularPower::Fast, else 0
+        /// ```
+        ///
+        /// The term in n is inherent to f32: a cosine near 1 is known to 2⁻²⁴ and
+        /// xⁿ has slope n there. Point lights add the rounding of the positions
+        /// (`ε·|P|/distance` per cosine). The property tests check this bound.
         ///
         #[doc = concat!("```\nuse ", $path, "::{shade, Light, Material, ShadeOptions, SurfacePoint};")]
         #[doc = concat!("use glam::", stringify!($V), ";\n")]

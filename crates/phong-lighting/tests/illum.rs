@@ -41,3 +41,19 @@ fn defaults_are_the_scene_format_grey() {
     assert_eq!(o.specular, SpecularModel::Reflection, "textbook R·V");
     assert_eq!(o.power, SpecularPower::Powf, "reference power");
 }
+
+#[test]
+fn light_intensity_of_either_kind() {
+    use phong_lighting::Light;
+    let il = Vec3::new(0.1, 0.2, 0.3);
+    let point = Light::Point {
+        position: Vec3::ONE,
+        intensity: il,
+    };
+    let sun = Light::Directional {
+        to_light: Vec3::Y,
+        intensity: il * 2.0,
+    };
+    assert_eq!(point.intensity(), il, "point");
+    assert_eq!(sun.intensity(), il * 2.0, "directional");
+}

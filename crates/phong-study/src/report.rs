@@ -229,11 +229,12 @@ impl StudyReport {
         let _ = writeln!(s, "\n## About 1,000 triangles\n");
         let _ = writeln!(
             s,
-            "Time relative to Gouraud on the same mesh and exponent.\n"
+            "Time relative to Gouraud on the same mesh and exponent, by the medians and by \
+             the fastest frames (less sensitive to other load on the machine).\n"
         );
         let _ = writeln!(
             s,
-            "| n | mesh | triangles | technique | ms | × Gouraud | RMSE | max (LSB) | max off silhouette (LSB) | peak (LSB) | > 1 LSB | ΔE*ab |"
+            "| n | mesh | triangles | technique | ms | × Gouraud | × Gouraud (fastest frames) | RMSE | max (LSB) | max off silhouette (LSB) | peak (LSB) | > 1 LSB | ΔE*ab |"
         );
         let _ = writeln!(
             s,
@@ -247,16 +248,18 @@ impl StudyReport {
                 let base = self.find(mesh, Shading::Gouraud, n, SpecularPower::Powf);
                 for &sh in &cfg.shadings {
                     if let Some(m) = self.find(mesh, sh, n, SpecularPower::Powf) {
+                        let ratio_min = base.map_or(f64::NAN, |b| ratio(m.time.min, b.time.min));
                         let ratio = base.map_or(f64::NAN, |b| ratio(m.time.median, b.time.median));
                         let _ = writeln!(
                             s,
-                            "| {} | {} | {} | {} | {:.3} | {:.2} | {:.2e} | {:.1} | {:.1} | {:.1} | {:.1} % | {:.2} |",
+                            "| {} | {} | {} | {} | {:.3} | {:.2} | {:.2} | {:.2e} | {:.1} | {:.1} | {:.1} | {:.1} % | {:.2} |",
                             n,
                             mesh.label(),
                             m.triangles,
                             shading_name(sh),
                             ms(m.time.median),
                             ratio,
+                            ratio_min,
                             m.error.rmse,
                             m.error.max_lsb,
                             m.error.interior_max_lsb,

@@ -45,9 +45,12 @@ impl Stat {
             _ => self.failed += 1,
         }
     }
+    /// Error in ulps of the exact value rounded to `f32`.
     fn add_scalar(&mut self, got: f32, exact: f64) {
         if got.is_finite() {
-            self.worst = self.worst.max((f64::from(got) - exact).abs() / exact.abs());
+            let e = exact as f32;
+            let ulp = f64::from(f32::from_bits(e.to_bits() + 1)) - f64::from(e);
+            self.worst = self.worst.max((f64::from(got) - exact).abs() / ulp);
         } else {
             self.failed += 1;
         }
@@ -101,8 +104,11 @@ fn reference_normal(t: [Vec3; 3]) -> DVec3 {
     (b - a).cross(c - a).normalize()
 }
 
+/// Builds one random triangle of a test family.
+type MakeTriangle = dyn Fn(&mut Rng) -> [Vec3; 3];
+
 fn triangle_normal(r: &mut Rng) {
-    let cases: [(&str, Box<dyn Fn(&mut Rng) -> [Vec3; 3]>); 4] = [
+    let cases: [(&str, Box<MakeTriangle>); 4] = [
         (
             "triangle_normal, random in [−1,1]³",
             Box::new(|r: &mut Rng| [r.unit(), r.unit(), r.unit()].map(|v| (v * r.f()).as_vec3())),
@@ -165,9 +171,9 @@ fn angle(r: &mut Rng) {
         row(
             name,
             &[
-                ("phong", &ours, "rel"),
-                ("glam (acos)", &glam, "rel"),
-                ("atan2 in f32", &naive, "rel"),
+                ("phong", &ours, "ulp"),
+                ("glam (acos)", &glam, "ulp"),
+                ("atan2 in f32", &naive, "ulp"),
             ],
         );
     }

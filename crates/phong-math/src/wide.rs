@@ -73,20 +73,30 @@ pub(crate) fn cross(u: DVec3, v: DVec3, exact_products: bool) -> DVec3 {
     }
 }
 
-/// Largest absolute component.
-#[inline]
+/// Largest absolute component (plain comparisons: a NaN component may be
+/// ignored, which the callers tolerate because NaN propagates through the
+/// later arithmetic).
+#[inline(always)]
 pub(crate) fn max_abs(v: DVec3) -> f64 {
-    Real::abs(v.x).max(Real::abs(v.y)).max(Real::abs(v.z))
+    let (x, y, z) = (Real::abs(v.x), Real::abs(v.y), Real::abs(v.z));
+    let m = if x > y { x } else { y };
+    if m > z { m } else { z }
 }
 
 /// `v · 2^k` for a finite non-zero `v` so that its largest component lies in
 /// `[1, 2)`; returns `v` unchanged when it is already in the safe range.
-#[inline]
+#[inline(always)]
 pub(crate) fn into_safe_range(v: DVec3) -> DVec3 {
     let m = max_abs(v);
     if (SAFE_MIN..=SAFE_MAX).contains(&m) || m == 0.0 || !m.is_finite() {
         return v;
     }
+    rescale(v, m)
+}
+
+#[cold]
+#[inline(never)]
+fn rescale(v: DVec3, m: f64) -> DVec3 {
     let k = -Real::exponent(m);
     let (k1, k2) = (k / 2, k - k / 2);
     v * f64::exp2i(k1) * f64::exp2i(k2)
@@ -109,7 +119,7 @@ pub(crate) fn length(v: DVec3) -> f64 {
 ///
 /// Direct `v/|v|` inside the safe range, power-of-two rescaling outside it.
 /// Each component is within 2 ulp of `v/|v|`.
-#[inline]
+#[inline(always)]
 pub(crate) fn normalize(v: DVec3) -> Option<DVec3> {
     let v = into_safe_range(v);
     let l2 = v.dot(v);
@@ -137,7 +147,7 @@ impl Edges {
     /// for `f32` input widened to `f64`, and for translations that are exact),
     /// so the result is then exactly translation-invariant. If a difference
     /// overflows, all edges are computed from halved coordinates instead.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn new(v: [DVec3; 3], scale: f64) -> Option<Self> {
         if !(v[0].is_finite() && v[1].is_finite() && v[2].is_finite()) {
             return None;
@@ -158,30 +168,32 @@ impl Edges {
         // Longest edge e[i] is opposite vertex i+2. Ties are broken by the
         // position of the vertex, not by its slot, so that a triangle and
         // its reverse pick the same origin (exactly opposite normals).
-        let mut origin = 2;
-        let mut best = l[0];
-        for (i, &li) in l.iter().enumerate().skip(1) {
-            let cand = (i + 2) % 3;
-            if li > best || (li == best && lex_less(v[cand], v[origin])) {
-                best = li;
-                origin = cand;
-            }
-        }
+        let origin = if l[0] != l[1] && l[1] != l[2] && l[0] != l[2] {
+            let j = if l[1] > l[0] { 1 } else { 0 };
+            let j = if l[2] > l[j] { 2 } else { j };
+            (j + 2) % 3
+        } else {
+            origin_on_tie(v, l)
+        };
         Some(Self { e, origin })
     }
 
     /// The edge from the origin to the next vertex and to the previous one,
     /// in the triangle's winding order.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn origin_edges(&self) -> (DVec3, DVec3) {
-        let o = self.origin;
-        (self.e[o], -self.e[(o + 2) % 3])
+        let e = &self.e;
+        match self.origin {
+            0 => (e[0], -e[2]),
+            1 => (e[1], -e[0]),
+            _ => (e[2], -e[1]),
+        }
     }
 
     /// The counter-clockwise cross product `(v_next − v_o) × (v_prev − v_o)`
     /// at the origin, each edge first brought into the safe range (so the
     /// magnitude is scaled, the direction exact to 1.5 ulp per component).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn cross_direction(&self, exact_products: bool) -> DVec3 {
         let (a, b) = self.origin_edges();
         cross(into_safe_range(a), into_safe_range(b), exact_products)
@@ -189,20 +201,35 @@ impl Edges {
 
     /// The cross product at the origin without per-edge rescaling (its
     /// length is twice the area in the units of `e`).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn cross_unscaled(&self, exact_products: bool) -> DVec3 {
         let (a, b) = self.origin_edges();
         cross(a, b, exact_products)
     }
 }
 
-#[inline]
+/// Vertex opposite the longest edge when two lengths are equal: among the
+/// candidates, the lexicographically smallest vertex.
+#[cold]
+fn origin_on_tie(v: [DVec3; 3], l: [f64; 3]) -> usize {
+    let mut origin = 2;
+    let mut best = l[0];
+    for (i, &li) in l.iter().enumerate().skip(1) {
+        let cand = (i + 2) % 3;
+        if li > best || (li == best && lex_less(v[cand], v[origin])) {
+            best = li;
+            origin = cand;
+        }
+    }
+    origin
+}
+
 fn lex_less(a: DVec3, b: DVec3) -> bool {
     (a.x, a.y, a.z) < (b.x, b.y, b.z)
 }
 
 /// Unit normal of the counter-clockwise triangle `v`, or `None`.
-#[inline]
+#[inline(always)]
 pub(crate) fn triangle_normal(v: [DVec3; 3], exact_products: bool) -> Option<DVec3> {
     Edges::new(v, 1.0).and_then(|e| normalize(e.cross_direction(exact_products)))
 }

@@ -811,6 +811,11 @@ impl<'f> PrePass<'f> {
             }
             u32::try_from(r).ok()
         } else {
+            // Most indices refer to vertices already read; only forward
+            // references wait for the end of the file.
+            if idx <= count {
+                return u32::try_from(idx - 1).ok();
+            }
             self.deferred.push(Deferred {
                 index: idx,
                 kind,

@@ -873,7 +873,7 @@ impl Parser<'_> {
     }
 
     /// Parses the arguments of one known option; returns how many tokens it used.
-    #[expect(clippy::too_many_arguments, reason = "a private helper of `texture`")]
+    #[expect(clippy::too_many_arguments, reason = "private, called only by `texture`")]
     fn option(
         &mut self,
         n: u32,

@@ -302,10 +302,39 @@ fn skip_unneeded_terms(c: &mut Criterion) {
     group.finish();
 }
 
+/// Question 4: does flushing tiny powers to zero pay? `x ∈ [0.902, 0.916)`
+/// and n = 1000 give `xⁿ` between 1.4e-45 and 1e-38: subnormal in f32. "unflushed" is the plain `powf` result times `ks`, accumulated as a
+/// shader would; "flushed" is `specular_power` (returns exactly 0 below 2⁻³²).
+fn flush_subnormals(c: &mut Criterion) {
+    let mut group = c.benchmark_group("flush");
+    group.throughput(Throughput::Elements(BATCH as u64));
+    let mut rng = Rng(11);
+    let xs: Vec<f32> = (0..BATCH)
+        .map(|_| (0.902 + 0.014 * rng.next_f64()) as f32)
+        .collect();
+    let n = 1000.0f32;
+    let ks = 0.7f32;
+    group.bench_function("unflushed_powf", |b| {
+        b.iter(|| {
+            xs.iter()
+                .fold(0.0f32, |acc, &x| acc + black_box(ks) * x.powf(black_box(n)))
+        })
+    });
+    group.bench_function("flushed_specular_power", |b| {
+        b.iter(|| {
+            xs.iter().fold(0.0f32, |acc, &x| {
+                acc + black_box(ks) * specular_power(x, black_box(n), SpecularPower::Powf)
+            })
+        })
+    });
+    group.finish();
+}
+
 criterion_group!(
     benches,
     models_and_lights,
     power_options,
-    skip_unneeded_terms
+    skip_unneeded_terms,
+    flush_subnormals
 );
 criterion_main!(benches);

@@ -1241,6 +1241,28 @@ mod tests {
     }
 
     #[test]
+    fn more_lights_than_the_harness_draws_is_a_note_not_an_error() {
+        let light = r#"{"type": "point", "position": [1, 2, 3], "intensity": [0.1, 0.1, 0.1]}"#;
+        let nine = vec![light; 9].join(", ");
+        let t = MINIMAL.replacen(
+            "\"objects\"",
+            &format!("\"lights\": [{nine}], \"objects\""),
+            1,
+        );
+        let s = parse(&t).expect("nine lights are accepted");
+        assert_eq!(s.lights.len(), 9, "all kept");
+        assert_eq!(
+            s.notes(),
+            ["s.json: 9 lights; the llvmpipe harness draws at most 8"],
+            "one note"
+        );
+        assert!(
+            parse(MINIMAL).expect("parses").notes().is_empty(),
+            "no note otherwise"
+        );
+    }
+
+    #[test]
     fn the_full_scene_parses() {
         let s = parse(&full_scene().to_string()).expect("every key, valid values");
         assert_eq!(s.objects.len(), 2, "objects");

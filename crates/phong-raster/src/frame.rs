@@ -85,13 +85,15 @@ impl Frame {
 /// `round(255·clamp(v))` as a byte; NaN maps to 0.
 fn quantize(v: f32) -> u8 {
     let v = if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
-    // In [0.0, 255.0] after the clamp, so the cast is exact.
+    // round(x) = ⌊x + ½⌋ for x ≥ 0 (ties away from zero); the f64 sum is
+    // exact and the truncating cast is the floor. Without SSE4.1, f32::round
+    // is a library call that costs more than the rest of the conversion.
     #[expect(
         clippy::cast_possible_truncation,
         clippy::cast_sign_loss,
-        reason = "v·255 ∈ [0, 255]"
+        reason = "v·255 + ½ ∈ [0.5, 255.5]"
     )]
-    let q = (v * 255.0).round() as u8;
+    let q = (f64::from(v * 255.0) + 0.5) as u8;
     q
 }
 

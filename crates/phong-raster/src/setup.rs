@@ -332,13 +332,14 @@ fn emit(
     let px = s.map(|p| [p[0].to_pixels(), p[1].to_pixels()]);
     let (e1x, e1y) = (px[1][0] - px[0][0], px[1][1] - px[0][1]);
     let (e2x, e2y) = (px[2][0] - px[0][0], px[2][1] - px[0][1]);
-    let det = e1x * e2y - e1y * e2x;
+    // One division per triangle; the eight plane slopes multiply by it.
+    let inv_det = 1.0 / (e1x * e2y - e1y * e2x);
     let ox = f64::from(bbox[0]) + 0.5 - px[0][0];
     let oy = f64::from(bbox[1]) + 0.5 - px[0][1];
     let plane = |f: [f64; 3]| {
         let (d1, d2) = (f[1] - f[0], f[2] - f[0]);
-        let dx = (d1 * e2y - d2 * e1y) / det;
-        let dy = (d2 * e1x - d1 * e2x) / det;
+        let dx = (d1 * e2y - d2 * e1y) * inv_det;
+        let dy = (d2 * e1x - d1 * e2x) * inv_det;
         #[expect(
             clippy::cast_possible_truncation,
             reason = "planes are stored in f32 by design"

@@ -48,6 +48,10 @@ use crate::fixed::{Fixed, GUARD_PIXELS};
 /// buffers (8 KiB) in L1 and give enough bands to balance two cores at 480 p.
 pub(crate) const TILE: i32 = 32;
 
+/// Bounding boxes of at most this many pixels are tested for coverage
+/// during setup (see `emit`).
+const SMALL_BBOX_PIXELS: i32 = 4;
+
 /// Source triangles per setup chunk (local indices after clipping stay < 2¹⁶).
 pub(crate) const CHUNK_TRIS: usize = 8192;
 
@@ -327,6 +331,16 @@ fn emit(
         Edge::new(s[1], s[2]),
         Edge::new(s[2], s[0]),
     ];
+    // Tiny triangles (most of a dense mesh) often cover no pixel centre at
+    // all: test their few candidate pixels now and skip the planes, the
+    // shading payload and the binning when none is covered.
+    if (bbox[2] - bbox[0] + 1) * (bbox[3] - bbox[1] + 1) <= SMALL_BBOX_PIXELS {
+        let covers = |x: i32, y: i32| edges.iter().all(|e| e.at_pixel(x, y) >= 0);
+        let any = (bbox[1]..=bbox[3]).any(|y| (bbox[0]..=bbox[2]).any(|x| covers(x, y)));
+        if !any {
+            return;
+        }
+    }
 
     // Attribute planes in f64, relative to the centre of pixel (x0, y0).
     let px = s.map(|p| [p[0].to_pixels(), p[1].to_pixels()]);
@@ -497,6 +511,25 @@ mod tests {
             at(30.0, 30.0, 0.0, 1.0),
         ];
         assert!(one(&vp, line).tris.is_empty(), "zero area skipped");
+    }
+
+    #[test]
+    fn tiny_triangles_that_miss_every_pixel_centre_are_dropped() {
+        let vp = Viewport::new(64, 64, false);
+        // Inside pixel (10, 10) but away from its centre (10.5, 10.5).
+        let miss = [
+            at(10.1, 10.1, 0.0, 1.0),
+            at(10.3, 10.1, 0.0, 1.0),
+            at(10.1, 10.3, 0.0, 1.0),
+        ];
+        assert!(one(&vp, miss).tris.is_empty(), "covers no centre");
+        // Around the centre: kept.
+        let hit = [
+            at(10.3, 10.3, 0.0, 1.0),
+            at(10.8, 10.3, 0.0, 1.0),
+            at(10.3, 10.8, 0.0, 1.0),
+        ];
+        assert_eq!(one(&vp, hit).tris.len(), 1, "covers (10, 10)");
     }
 
     #[test]

@@ -128,7 +128,7 @@ macro_rules! impl_interpolate {
         ///
         /// Each component within 4ε of the exact unit blend (ε = `EPSILON`),
         /// away from cancellation.
-        #[inline]
+        #[inline(always)]
         pub fn barycentric_nlerp(n: [$V; 3], w: [$F; 3]) -> $V {
             normalize(n[0] * w[0] + n[1] * w[1] + n[2] * w[2]).unwrap_or($V::ZERO)
         }

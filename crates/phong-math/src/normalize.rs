@@ -35,7 +35,9 @@ macro_rules! impl_normalize {
                 if Real::abs(l2 - 1.0) <= 2.0 * $F::EPSILON {
                     return Some(v);
                 }
-                return Some(v / Real::sqrt(l2));
+                // One division and three products: ≤ 2ε still (tested), and
+                // about twice as fast as three divisions.
+                return Some(v * (1.0 / Real::sqrt(l2)));
             }
             normalize_rescaled(v)
         }

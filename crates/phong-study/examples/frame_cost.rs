@@ -1,0 +1,74 @@
+//! Renders one study candidate a given number of times, for counting
+//! instructions under callgrind, which, unlike wall-clock time, does not drift
+//! with the load of a shared machine.
+//!
+//! ```text
+//! cargo build --release -p phong-study --example frame_cost
+//! valgrind --tool=callgrind --callgrind-out-file=/dev/null \
+//!     target/release/examples/frame_cost phong ico3 500 3
+//! ```
+//!
+//! Arguments: technique (`flat`, `gouraud`, `phong`, `phong-slerp`), mesh
+//! (`icoL` or `uvR`), exponent, number of frames. Instructions per frame are
+//! `(Ir(k frames) − Ir(1 frame)) / (k − 1)`, which removes start-up and mesh
+//! construction. The study's scene and options, one render thread.
+
+use std::process::ExitCode;
+
+use phong_raster::{RenderOptions, Shading, icosphere, render, uv_sphere};
+use phong_study::{StudyConfig, shading_name, study_scene};
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let [shading, mesh, n, frames] = args.as_slice() else {
+        eprintln!("usage: frame_cost TECHNIQUE MESH N FRAMES   e.g. frame_cost phong ico3 500 3");
+        return ExitCode::from(2);
+    };
+    let Some(shading) = [
+        Shading::Flat,
+        Shading::Gouraud,
+        Shading::Phong,
+        Shading::PhongSlerp,
+    ]
+    .into_iter()
+    .find(|s| shading_name(*s) == shading)
+    else {
+        eprintln!("unknown technique {shading:?}");
+        return ExitCode::from(2);
+    };
+    let mesh = if let Some(l) = mesh.strip_prefix("ico").and_then(|l| l.parse().ok()) {
+        icosphere(l)
+    } else if let Some(r) = mesh.strip_prefix("uv").and_then(|r| r.parse::<u32>().ok()) {
+        uv_sphere(r, 2 * r)
+    } else {
+        eprintln!("unknown mesh {mesh:?} (icoL or uvR)");
+        return ExitCode::from(2);
+    };
+    let (Ok(n), Ok(frames)) = (n.parse::<f32>(), frames.parse::<u32>()) else {
+        eprintln!("N must be a number and FRAMES a count");
+        return ExitCode::from(2);
+    };
+    let config = StudyConfig::full();
+    let mut scene = study_scene(n);
+    scene.meshes.push(mesh);
+    let options = RenderOptions {
+        width: config.width,
+        height: config.height,
+        shading,
+        cull_backfaces: true,
+        threads: Some(1),
+        ..RenderOptions::default()
+    };
+    let mut covered = 0;
+    for _ in 0..frames {
+        match render(&scene, &options) {
+            Ok(frame) => covered = frame.stats.pixels_shaded,
+            Err(e) => {
+                eprintln!("render failed: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    println!("{frames} frame(s), {covered} pixels shaded per frame");
+    ExitCode::SUCCESS
+}

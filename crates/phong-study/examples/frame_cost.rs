@@ -31,8 +31,7 @@ fn main() -> ExitCode {
         Shading::PhongSlerp,
     ]
     .into_iter()
-    .find(|s| shading_name(*s) == shading)
-    else {
+    .find(|s| shading_name(*s) == shading) else {
         eprintln!("unknown technique {shading:?}");
         return ExitCode::from(2);
     };

@@ -448,6 +448,29 @@ fn panel(
     Ok((canvas, crate::stats::median(&samples)))
 }
 
+/// Refuses a figure of `panels` panels of `size` in rows of `columns` whose canvas (and the
+/// panels kept for it) would not fit in memory, before rendering any of them.
+fn check_figure(panels: usize, columns: usize, size: FrameSize) -> Result<()> {
+    // Label lines and gaps add about 60 pixels to each panel's height and 12 to its width.
+    const LABEL_ALLOWANCE: u64 = 60;
+    let columns = columns.clamp(1, panels.max(1)) as u64;
+    let rows = (panels as u64).div_ceil(columns);
+    let w = columns * (u64::from(size.width) + u64::from(crate::label::GAP));
+    let h = rows * (u64::from(size.height) + LABEL_ALLOWANCE);
+    let pixels = w.saturating_mul(h);
+    // The canvas and the panels, 4 bytes a pixel each, plus one frame being rendered.
+    let bytes = pixels
+        .saturating_mul(8)
+        .saturating_add(size.bytes_needed(1));
+    if pixels > phong_raster::MAX_PIXELS || bytes > memory_budget() {
+        bail!(
+            "a figure of {panels} panels of {size} would be {w}x{h} pixels; at most {} pixels fit (use a smaller --size)",
+            phong_raster::MAX_PIXELS
+        );
+    }
+    Ok(())
+}
+
 fn write_figure(canvas: &Canvas, output: &Path, quiet: bool) -> Result<()> {
     let png = encode_png(canvas.width, canvas.height, &canvas.to_rgba8())?;
     write_atomic(output, &png)?;
@@ -498,6 +521,7 @@ fn compare(a: &CompareArgs) -> Result<()> {
     if a.slerp {
         modes.push((ShadingName::PhongSlerp, "Phong (SLERP)", "lit per pixel"));
     }
+    check_figure(modes.len(), modes.len(), size)?;
     let bar = Progress::bar(modes.len() as u64, "comparing", interactive(a.frame.quiet));
     let mut panels = Vec::new();
     for (mode, title, how) in &modes {
@@ -600,6 +624,7 @@ fn materials(a: &MaterialsArgs) -> Result<()> {
         intensity: DVec3::ONE,
     }];
     let table = builtin_materials();
+    check_figure(table.len(), a.columns as usize, size)?;
     let bar = Progress::bar(table.len() as u64, "materials", interactive(a.frame.quiet));
     let mut panels = Vec::new();
     for b in table {
@@ -659,6 +684,7 @@ fn shininess(a: &ShininessArgs) -> Result<()> {
         position: DVec3::new(-2.0, 2.5, 3.0),
         intensity: DVec3::splat(0.9),
     }];
+    check_figure(a.exponents.len(), a.exponents.len().min(6), size)?;
     let bar = Progress::bar(
         a.exponents.len() as u64,
         "exponents",

@@ -1243,7 +1243,7 @@ mod tests {
     #[test]
     fn more_lights_than_the_harness_draws_is_a_note_not_an_error() {
         let light = r#"{"type": "point", "position": [1, 2, 3], "intensity": [0.1, 0.1, 0.1]}"#;
-        let nine = vec![light; 9].join(", ");
+        let nine = [light; 9].join(", ");
         let t = MINIMAL.replacen(
             "\"objects\"",
             &format!("\"lights\": [{nine}], \"objects\""),

@@ -205,6 +205,20 @@ fn frame_that_does_not_fit_in_memory_is_refused_before_rendering() {
 }
 
 #[test]
+fn figures_that_would_not_fit_in_memory_are_refused_before_rendering() {
+    fails(
+        &["materials", "--size", "8192x8192", "-o", "never.png"],
+        1,
+        &["29 panels of 8192x8192", "smaller --size"],
+    );
+    fails(
+        &["compare", "--size", "8000x8000", "-o", "never.png"],
+        1,
+        &["3 panels"],
+    );
+}
+
+#[test]
 fn missing_and_broken_obj() {
     bad_scene(
         "missing_obj.json",

@@ -221,6 +221,14 @@ mod tests {
 
     /// Sums of a few hundred squares in f64: relative error far below 1e-12.
     const EXACT: f64 = 1e-12;
+    /// Test colours are f32 (the candidate's precision): rounding them moves an
+    /// RMSE of values near 0.5 by up to 2⁻²⁴ relative ≈ 6e-8; 1e-6 leaves margin.
+    const F32_RELATIVE: f64 = 1e-6;
+    /// f64 rounding of sums and cube roots of at most 64 values in [0, 1]: ~1e-14,
+    /// with a wide margin.
+    const ROUNDING: f64 = 1e-9;
+    /// L* of 18 % grey is quoted to three decimals (49.496).
+    const QUOTED_LSTAR: f64 = 1e-2;
 
     fn grey(v: f64) -> DVec3 {
         DVec3::splat(v)
@@ -248,7 +256,7 @@ mod tests {
         let m = compare(&r, &cov, &cov, &a, &cov).unwrap();
         // f32 rounding of 0.5 + 2/255 moves it by at most 2^-25; in LSB: 255·2^-25 < 1e-5.
         const F32_LSB: f64 = 1e-5;
-        assert_relative_eq!(m.rmse, delta / 3f64.sqrt(), max_relative = 1e-6);
+        assert_relative_eq!(m.rmse, delta / 3f64.sqrt(), max_relative = F32_RELATIVE);
         assert_relative_eq!(m.max_lsb, 2.0, epsilon = F32_LSB);
         assert_relative_eq!(m.peak_lsb, 2.0, epsilon = F32_LSB);
         assert_eq!(m.frac_over_lsb, 1.0, "every pixel is off by 2 LSB");
@@ -293,7 +301,7 @@ mod tests {
         assert_relative_eq!(m.max_lsb, 0.3 * 255.0, epsilon = F32_LSB);
         assert_relative_eq!(m.frac_over_lsb, 2.0 / 3.0, epsilon = EXACT);
         let expected_rmse = ((2.0 * 0.09 * 3.0) / 9.0f64).sqrt();
-        assert_relative_eq!(m.rmse, expected_rmse, max_relative = 1e-6);
+        assert_relative_eq!(m.rmse, expected_rmse, max_relative = F32_RELATIVE);
     }
 
     #[test]
@@ -326,7 +334,11 @@ mod tests {
         let b = linear_srgb_to_lab(DVec3::ZERO);
         assert_relative_eq!(b.length(), 0.0, epsilon = LAB);
         // Mid grey 18 % is L* ≈ 49.5 (the photographic grey card).
-        assert_relative_eq!(linear_srgb_to_lab(grey(0.18)).x, 49.496, epsilon = 1e-2);
+        assert_relative_eq!(
+            linear_srgb_to_lab(grey(0.18)).x,
+            49.496,
+            epsilon = QUOTED_LSTAR
+        );
     }
 
     #[test]
@@ -358,13 +370,13 @@ mod tests {
             let interior: Vec<bool> = pixels.iter().map(|p| p.0.x < 0.5).collect();
             let m = compare(&r, &rc, &interior, &a, &ac).unwrap();
             prop_assert!(m.interior_max_lsb <= m.max_lsb, "{m:?}");
-            prop_assert!(m.interior_rmse * 255.0 <= m.interior_max_lsb + 1e-9, "{m:?}");
+            prop_assert!(m.interior_rmse * 255.0 <= m.interior_max_lsb + ROUNDING, "{m:?}");
             for v in [m.rmse, m.interior_rmse, m.max_lsb, m.interior_max_lsb, m.frac_over_lsb, m.peak_lsb, m.srgb_max_lsb, m.mean_delta_e] {
                 prop_assert!(v.is_finite() && v >= 0.0, "{m:?}");
             }
             // RMSE never exceeds the largest error; the peak error never exceeds it either.
-            prop_assert!(m.rmse * 255.0 <= m.max_lsb + 1e-9, "{m:?}");
-            prop_assert!(m.peak_lsb <= m.max_lsb + 1e-9, "{m:?}");
+            prop_assert!(m.rmse * 255.0 <= m.max_lsb + ROUNDING, "{m:?}");
+            prop_assert!(m.peak_lsb <= m.max_lsb + ROUNDING, "{m:?}");
             prop_assert!(m.frac_over_lsb <= 1.0, "{m:?}");
             prop_assert_eq!(
                 m.pixels_compared + m.reference_only + m.candidate_only,
@@ -375,8 +387,8 @@ mod tests {
         #[test]
         fn delta_e_is_a_metric(a in colour(), b in colour()) {
             // Symmetric, zero on the diagonal (up to f64 rounding of the cube root).
-            prop_assert!((delta_e76(a, b) - delta_e76(b, a)).abs() < 1e-9);
-            prop_assert!(delta_e76(a, a) < 1e-9);
+            prop_assert!((delta_e76(a, b) - delta_e76(b, a)).abs() < ROUNDING);
+            prop_assert!(delta_e76(a, a) < ROUNDING);
         }
     }
 }

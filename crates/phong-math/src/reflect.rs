@@ -11,8 +11,8 @@ macro_rules! impl_reflect {
         /// Derivation: `L∥ = (L·N)N`, `L⊥ = L − L∥`, `R = L∥ − L⊥`. Both `L`
         /// and `R` point *away* from the surface. `normal` must be unit
         /// length (every normal this crate returns is); `to_light` may have
-        /// any length and `|R| = |L|`. For a zero `normal` the result is
-        /// `−L`.
+        /// any length and `|R| = |L|`, also for `|L|` near `MAX` (no NaN from
+        /// an overflowing `2(L·N)`). For a zero `normal` the result is `−L`.
         ///
         /// glam's `Vec3::reflect(d, n) = d − 2(d·n)n` reflects an *incident*
         /// direction `d` (pointing *into* the surface): `(-to_light).reflect(normal)`
@@ -26,7 +26,24 @@ macro_rules! impl_reflect {
         /// tolerance, checked by property tests.
         #[inline]
         pub fn reflect(to_light: $V, normal: $V) -> $V {
-            normal * (2.0 * to_light.dot(normal)) - to_light
+            let r = normal * (2.0 * to_light.dot(normal)) - to_light;
+            if r.is_finite() {
+                r
+            } else {
+                reflect_huge(to_light, normal)
+            }
+        }
+
+        /// `2(L·N)` overflowed for a huge finite `L`: evaluate at `L/4`
+        /// (exact) and scale back, so that the result is finite (or ±∞
+        /// where a component of R itself exceeds `MAX`), never NaN.
+        #[cold]
+        fn reflect_huge(to_light: $V, normal: $V) -> $V {
+            if !(to_light.is_finite() && normal.is_finite()) {
+                return normal * (2.0 * to_light.dot(normal)) - to_light;
+            }
+            let l = to_light * 0.25;
+            (normal * (2.0 * l.dot(normal)) - l) * 4.0
         }
     };
 }

@@ -14,7 +14,8 @@ macro_rules! impl_angle {
         /// product moves the angle by √ε (glam returns 0 for a 10⁻⁴ rad
         /// angle in `f32`). The `atan2` form is well-conditioned everywhere.
         /// `f32` input is evaluated in `f64` (its products are exact there);
-        /// `f64` input uses an FMA cross product and power-of-two rescaling.
+        /// `f64` input uses a compensated cross product (exact Dekker products)
+        /// and power-of-two rescaling.
         ///
         /// Returns 0 if either vector is zero and NaN if any component is
         /// not finite.

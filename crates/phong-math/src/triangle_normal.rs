@@ -20,8 +20,8 @@ macro_rules! impl_triangle_normal {
         ///   edge (the two shortest edges carry the least rounding);
         /// - `f32` input is widened to `f64`, where the edge differences and
         ///   their products are exact, and rounded once at the end;
-        /// - each `f64` cross component is an FMA difference of products
-        ///   (Kahan), within 1.5 ulp, exactly antisymmetric, so reversing the
+        /// - each `f64` cross component is a compensated difference of exact
+        ///   (Dekker) products, within 2 ulp, exactly antisymmetric, so reversing the
         ///   winding negates the result bit for bit;
         /// - edges are rescaled by powers of two (exact), so any scale from
         ///   the smallest subnormal to `MAX` works.

@@ -106,8 +106,9 @@ macro_rules! impl_interpolate {
         ///
         /// # Error bound
         ///
-        /// Each component within 3ε of the exact unit blend (ε = `EPSILON`),
-        /// away from cancellation.
+        /// Each component within 5ε of the exact unit blend (ε = `EPSILON`):
+        /// the bound of [`normalize`] plus the blend's rounding, away from
+        /// cancellation (tested for normals up to 2π/3 apart).
         #[inline]
         pub fn nlerp(n0: $V, n1: $V, t: $F) -> $V {
             normalize(n0 * (1.0 - t) + n1 * t).unwrap_or($V::ZERO)
@@ -126,7 +127,7 @@ macro_rules! impl_interpolate {
         ///
         /// # Error bound
         ///
-        /// Each component within 4ε of the exact unit blend (ε = `EPSILON`),
+        /// Each component within 6ε of the exact unit blend (ε = `EPSILON`),
         /// away from cancellation.
         #[inline(always)]
         pub fn barycentric_nlerp(n: [$V; 3], w: [$F; 3]) -> $V {

@@ -16,23 +16,28 @@ macro_rules! impl_normalize {
         /// `Vec3::normalize` returns NaN below `|v| ≈ 2.6·10⁻²³` and zero above
         /// `|v| ≈ 1.8·10¹⁹` (`f32`); `try_normalize` returns `None` there.
         ///
-        /// Idempotent: a vector whose squared length is already within 2ε of 1
-        /// is returned unchanged, so `normalize(normalize(v)) == normalize(v)`
-        /// bit for bit and unit normals pass through untouched.
+        /// Idempotent: a vector whose computed squared length is within 6ε of
+        /// 1 is returned unchanged (every result of `normalize` is), so
+        /// `normalize(normalize(v)) == normalize(v)` bit for bit and unit
+        /// normals pass through untouched.
         ///
         /// # Error bound
         ///
-        /// Each component is within 2ε of the exact `v/|v|` and the length
-        /// is within 2ε of 1 (ε = `EPSILON`: 2⁻²³ for `f32`, 2⁻⁵² for `f64`);
-        /// the tests check `f32` against the `f64` result for random vectors
-        /// from 10⁻³⁸ to 10³⁸.
+        /// Each component is within 4ε of the exact `v/|v|` and the length
+        /// is within 4ε of 1 (ε = `EPSILON`: 2⁻²³ for `f32`, 2⁻⁵² for `f64`;
+        /// 2.25ε from the computation, up to 3.75ε for inputs returned
+        /// unchanged). The tests check `f32` against the `f64` result for
+        /// random vectors from 10⁻³⁸ to 10³⁸; the worst measured error is
+        /// 1.2ε (`docs/math-accuracy-and-speed.md`).
         #[inline]
         pub fn normalize(v: $V) -> Option<$V> {
             // Below MIN_L2 the smaller squares may have lost bits to underflow.
             const MIN_L2: $F = $F::MIN_POSITIVE / $F::EPSILON;
             let l2 = v.dot(v);
             if (MIN_L2..=$F::MAX).contains(&l2) {
-                if Real::abs(l2 - 1.0) <= 2.0 * $F::EPSILON {
+                // Every output of this function has |n·n − 1| ≤ 6ε (4.5 half-ulps
+                // per component, squared, plus the dot's own 3): idempotent.
+                if Real::abs(l2 - 1.0) <= 6.0 * $F::EPSILON {
                     return Some(v);
                 }
                 // One division and three products: ≤ 2ε still (tested), and

@@ -69,9 +69,12 @@ proptest! {
         prop_assert!(n == Vec3::ZERO || (n.length() - 1.0).abs() <= LEN_F32, "{n}");
         prop_assert_eq!(nlerp(a, b, 0.0), phong_math::normalize(a).expect("unit"));
         prop_assert_eq!(nlerp(a, b, 1.0), phong_math::normalize(b).expect("unit"));
-        let naive = (a.as_dvec3() * (1.0 - f64::from(t)) + b.as_dvec3() * f64::from(t)).normalize();
-        if angle_between(a, b) < 3.0 {
-            prop_assert!(max_abs_diff(n.as_dvec3(), naive) <= 1e-6, "{n} vs {naive}");
+        // Documented bound: 5ε per component away from cancellation (here the
+        // blend keeps at least half its length: θ ≤ 2π/3). The f64 reference
+        // uses the f32 value of 1 − t, as the f32 code does.
+        let exact = (a.as_dvec3() * f64::from(1.0 - t) + b.as_dvec3() * f64::from(t)).normalize();
+        if angle_between(a, b) <= 2.0 * core::f32::consts::FRAC_PI_3 {
+            prop_assert!(max_abs_diff(n.as_dvec3(), exact) <= 5.0 * f64::from(f32::EPSILON), "{n} vs {exact}");
         }
     }
 

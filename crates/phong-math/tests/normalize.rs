@@ -7,9 +7,9 @@ use phong_math::glam::{DVec3, Vec3};
 use phong_math::normalize;
 use proptest::prelude::*;
 
-/// The documented bound: 2ε per component and on the length (ε = EPSILON).
-const BOUND_F32: f64 = 2.0 * f32::EPSILON as f64;
-const BOUND_F64: f64 = 2.0 * f64::EPSILON;
+/// The documented bound: 4ε per component and on the length (ε = EPSILON).
+const BOUND_F32: f64 = 4.0 * f32::EPSILON as f64;
+const BOUND_F64: f64 = 4.0 * f64::EPSILON;
 
 proptest! {
     #[test]

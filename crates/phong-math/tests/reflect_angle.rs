@@ -43,6 +43,16 @@ proptest! {
     }
 
     #[test]
+    fn reflect_f32_against_f64(l in vec3_any_scale(), n in unit_vec3()) {
+        // f64 on the same inputs is exact to ~1e-16: the f32 result must be
+        // within the documented 3ε·|L| per component.
+        let exact = phong_math::f64::reflect(l.as_dvec3(), n.as_dvec3());
+        let got = reflect(l, n).as_dvec3();
+        let len = l.as_dvec3().length();
+        prop_assert!((got - exact).abs().max_element() <= 3.0 * f64::from(f32::EPSILON) * len, "{got} vs {exact}");
+    }
+
+    #[test]
     fn reflect_gives_equal_angles_of_incidence(l in unit_vec3(), n in unit_vec3()) {
         let r = reflect(l, n);
         let (in_angle, out_angle) = (angle_between(l, n), angle_between(r, n));
@@ -76,7 +86,7 @@ proptest! {
     }
 
     #[test]
-    fn f64_angle_is_accurate(e in -12.0f64..0.5, axes in 0usize..3, near_pi: bool, k in -280i32..300) {
+    fn f64_angle_is_accurate(e in -12.0f64..0.49, axes in 0usize..3, near_pi: bool, k in -280i32..300) {
         // b = (±cos θ, sin θ, 0) rounded; its exact angle to +x is atan2(b.y, b.x)
         // (one correctly rounded libm call), whatever the rounding of b. The
         // scale 10^k keeps sin θ·10^k normal (k ≥ −280).

@@ -5,13 +5,17 @@
 //! stay in L1:
 //!
 //! 1. **Visibility.** For every triangle binned to the tile, in submission
-//!    order, the three edge functions are stepped incrementally over the
-//!    triangle's bounding box clipped to the tile; a covered pixel runs the
+//!    order, the three edge functions are stepped incrementally from row to
+//!    row of the triangle's bounding box clipped to the tile; in each row the
+//!    covered pixels form one interval, solved exactly in integers from the
+//!    three edge values (`E + k·∂E/∂x ≥ 0`, a ceiling or floor division per
+//!    edge), so the pixel loop does no edge tests. A covered pixel runs the
 //!    depth test `z < depth` (`GL_LESS`, depth cleared to 1, the far plane) and
 //!    on success records the depth and the triangle's id.
 //! 2. **Shading.** Every pixel with an id is shaded once, with that
 //!    triangle's perspective-correct barycentrics; the others get the
-//!    background.
+//!    background. The frame is allocated zeroed, so with the default +0
+//!    background, uncovered tiles are never written at all.
 //!
 //! For opaque triangles under `GL_LESS` the colour that survives in a forward
 //! renderer is the colour of the triangle that wins the depth test, so
@@ -43,22 +47,28 @@ const NONE: u32 = u32::MAX;
 const TILE_PIXELS: usize = (TILE * TILE) as usize;
 
 /// Renders tile row `ty` into `band` (rows `ty·TILE ..`, full width
-/// `width`, already filled with the background), returning the number of
-/// pixels shaded.
+/// `width`, all +0 on entry), returning the number of pixels shaded.
+///
+/// Every pixel of the band is written once: with its triangle's colour, or
+/// with `background` where no triangle covers it. Tiles that no triangle
+/// touches are left alone when the background is +0 (the band is already
+/// zero), so a sparse frame costs little more than its allocation.
 pub(crate) fn render_band(
     chunks: &[Chunk],
     shader: &PixelShader<'_>,
+    background: Vec3,
     width: u32,
     tiles_x: usize,
     ty: usize,
     band: &mut [Vec3],
 ) -> usize {
-    let w = usize::try_from(width).unwrap_or(0);
-    let rows = band.len() / w.max(1);
+    let tile = usize::try_from(TILE).unwrap_or(1);
+    let w = usize::try_from(width).unwrap_or(0).max(1);
+    let rows = band.len() / w;
+    let zero_background = background.to_array().iter().all(|c| c.to_bits() == 0);
     let mut depth = [1.0f32; TILE_PIXELS];
     let mut ids = [NONE; TILE_PIXELS];
     let mut shaded = 0;
-    let tile = usize::try_from(TILE).unwrap_or(1);
     #[expect(
         clippy::cast_possible_truncation,
         clippy::cast_possible_wrap,
@@ -67,11 +77,15 @@ pub(crate) fn render_band(
     let y0 = (ty * tile) as i32;
     for tx in 0..tiles_x {
         let bin = ty * tiles_x + tx;
+        let cols = tile.min(w - tx * tile);
         if chunks.iter().all(|c| c.bins[bin].is_empty()) {
-            // The band was filled with the background when it was allocated.
+            if !zero_background {
+                for y in 0..rows {
+                    band[y * w + tx * tile..y * w + tx * tile + cols].fill(background);
+                }
+            }
             continue;
         }
-        let cols = tile.min(w - tx * tile);
         #[expect(
             clippy::cast_possible_truncation,
             clippy::cast_possible_wrap,
@@ -89,9 +103,17 @@ pub(crate) fn render_band(
         }
         for y in 0..rows {
             let row = &mut band[y * w + tx * tile..y * w + tx * tile + cols];
-            for (x, out) in row.iter_mut().enumerate() {
-                let id = ids[y * tile + x];
-                if id != NONE {
+            let row_ids = &ids[y * tile..y * tile + cols];
+            #[expect(
+                clippy::cast_possible_truncation,
+                clippy::cast_possible_wrap,
+                reason = "< TILE"
+            )]
+            let py = y0 + y as i32;
+            for (x, (out, &id)) in row.iter_mut().zip(row_ids).enumerate() {
+                *out = if id == NONE {
+                    background
+                } else {
                     shaded += 1;
                     let chunk = &chunks[(id >> 16) as usize];
                     let t = &chunk.tris[(id & 0xffff) as usize];
@@ -100,9 +122,9 @@ pub(crate) fn render_band(
                         clippy::cast_possible_wrap,
                         reason = "< TILE"
                     )]
-                    let (px, py) = (x0 + x as i32, y0 + y as i32);
-                    *out = shader.shade(chunk, t, px, py);
-                }
+                    let px = x0 + x as i32;
+                    shader.shade(chunk, t, px, py)
+                };
             }
         }
     }
@@ -135,33 +157,72 @@ fn visibility(
     let mut r0 = e0.at_pixel(xa, ya);
     let mut r1 = e1.at_pixel(xa, ya);
     let mut r2 = e2.at_pixel(xa, ya);
+    let last = i64::from(xb - xa);
     for y in ya..=yb {
-        let (mut w0, mut w1, mut w2) = (r0, r1, r2);
+        // The covered pixels of a row are an interval (the triangle is
+        // convex), found exactly from the three edge values at `xa`.
+        let (a0, b0) = span(r0, sx0, last);
+        let (a1, b1) = span(r1, sx1, last);
+        let (a2, b2) = span(r2, sx2, last);
+        let (lo, hi) = (a0.max(a1).max(a2), b0.min(b1).min(b2));
+        r0 += sy0;
+        r1 += sy1;
+        r2 += sy2;
+        if lo > hi {
+            continue;
+        }
+        // lo, hi ∈ [0, last] ⊂ [0, TILE).
+        #[expect(
+            clippy::cast_possible_truncation,
+            reason = "0 ≤ lo ≤ hi < TILE after the intersection"
+        )]
+        let (lo, hi) = (lo as i32 + xa, hi as i32 + xa);
         let base = usize::try_from(y - y0).unwrap_or(0) * TILE as usize;
         #[expect(clippy::cast_precision_loss, reason = "offsets ≤ 16384 are exact")]
         let fy = (y - t.bbox[1]) as f32;
         let zrow = t.z.c + t.z.dy * fy;
-        let mut inside_seen = false;
-        for x in xa..=xb {
-            if (w0 | w1 | w2) >= 0 {
-                inside_seen = true;
-                #[expect(clippy::cast_precision_loss, reason = "offsets ≤ 16384 are exact")]
-                let z = zrow + t.z.dx * (x - t.bbox[0]) as f32;
-                let i = base + usize::try_from(x - x0).unwrap_or(0);
-                if z < depth[i] {
-                    depth[i] = z;
-                    ids[i] = id;
-                }
-            } else if inside_seen {
-                // Triangles are convex: the span of a row is contiguous.
-                break;
+        let start = base + usize::try_from(lo - x0).unwrap_or(0);
+        let end = base + usize::try_from(hi - x0).unwrap_or(0) + 1;
+        let d0 = lo - t.bbox[0];
+        for (k, (d, i)) in depth[start..end]
+            .iter_mut()
+            .zip(&mut ids[start..end])
+            .enumerate()
+        {
+            #[expect(
+                clippy::cast_precision_loss,
+                clippy::cast_possible_truncation,
+                clippy::cast_possible_wrap,
+                reason = "offsets ≤ 16384 are exact"
+            )]
+            let z = zrow + t.z.dx * (d0 + k as i32) as f32;
+            if z < *d {
+                *d = z;
+                *i = id;
             }
-            w0 += sx0;
-            w1 += sx1;
-            w2 += sx2;
         }
-        r0 += sy0;
-        r1 += sy1;
-        r2 += sy2;
+    }
+}
+
+/// The pixels `k ∈ [0, last]` of a row where the edge value `r + s·k` is
+/// ≥ 0, as an inclusive interval (empty when `lo > hi`). Exact integer
+/// arithmetic: the same pixels as stepping the edge function one by one.
+#[inline]
+fn span(r: i64, s: i64, last: i64) -> (i64, i64) {
+    if s > 0 {
+        // r + s·k ≥ 0  ⇔  k ≥ ⌈−r/s⌉.
+        let lo = if r >= 0 { 0 } else { (-r + s - 1) / s };
+        (lo, last)
+    } else if s < 0 {
+        // r + s·k ≥ 0  ⇔  k ≤ ⌊r/(−s)⌋ (none when r < 0).
+        if r < 0 {
+            (1, 0)
+        } else {
+            (0, (r / -s).min(last))
+        }
+    } else if r >= 0 {
+        (0, last)
+    } else {
+        (1, 0)
     }
 }

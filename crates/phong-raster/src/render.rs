@@ -171,16 +171,14 @@ fn render_sized(
     let shader = PixelShader { shading, lighting };
     let w = iw as usize;
     let band_len = w * TILE.unsigned_abs() as usize;
-    // Filled in parallel with the background: tiles then write covered pixels only.
-    let mut color: Vec<Vec3> = (0..w * ih as usize)
-        .into_par_iter()
-        .with_min_len(1 << 16)
-        .map(|_| background)
-        .collect();
+    // Zeroed (calloc: the pages come zeroed from the system, nothing is
+    // written twice); each band then writes its covered pixels and, where
+    // the background is not +0, the uncovered ones.
+    let mut color: Vec<Vec3> = vec![Vec3::ZERO; w * ih as usize];
     let pixels_shaded = color
         .par_chunks_mut(band_len)
         .enumerate()
-        .map(|(ty, band)| render_band(&chunks, &shader, iw, vp.tiles_x, ty, band))
+        .map(|(ty, band)| render_band(&chunks, &shader, background, iw, vp.tiles_x, ty, band))
         .sum();
     let n = options.supersample;
     let color = if n == 1 {

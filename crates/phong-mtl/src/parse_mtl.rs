@@ -873,7 +873,10 @@ impl Parser<'_> {
     }
 
     /// Parses the arguments of one known option; returns how many tokens it used.
-    #[expect(clippy::too_many_arguments, reason = "private, called only by `texture`")]
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "private, called only by `texture`"
+    )]
     fn option(
         &mut self,
         n: u32,

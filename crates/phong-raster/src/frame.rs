@@ -71,29 +71,40 @@ impl Frame {
     }
 
     fn encode(&self, f: impl Fn(f32) -> f32) -> Vec<u8> {
-        let mut out = Vec::with_capacity(self.color.len() * 4);
-        for c in &self.color {
-            for v in [c.x, c.y, c.z] {
-                out.push(quantize(f(v.clamp(0.0, 1.0))));
-            }
-            out.push(255);
+        // One pass, preallocated: four bytes per pixel written through a
+        // fixed-size chunk (no per-byte capacity checks), branch-free.
+        let mut out = vec![255u8; self.color.len() * 4];
+        for (o, c) in out.chunks_exact_mut(4).zip(&self.color) {
+            o[0] = quantize(f(unit_clamp(c.x)));
+            o[1] = quantize(f(unit_clamp(c.y)));
+            o[2] = quantize(f(unit_clamp(c.z)));
         }
         out
     }
 }
 
-/// `round(255·clamp(v))` as a byte; NaN maps to 0.
+/// `clamp(v, 0, 1)` with NaN mapped to 0 (`f32::max` returns the non-NaN operand).
+#[inline]
+#[expect(clippy::manual_clamp, reason = "clamp keeps NaN; NaN must map to 0")]
+fn unit_clamp(v: f32) -> f32 {
+    v.max(0.0).min(1.0)
+}
+
+/// `round(255·clamp(v))` as a byte, ties away from zero; NaN maps to 0.
+#[inline]
 fn quantize(v: f32) -> u8 {
-    let v = if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
-    // round(x) = ⌊x + ½⌋ for x ≥ 0 (ties away from zero); the f64 sum is
-    // exact and the truncating cast is the floor. Without SSE4.1, f32::round
-    // is a library call that costs more than the rest of the conversion.
-    #[expect(
-        clippy::cast_possible_truncation,
-        clippy::cast_sign_loss,
-        reason = "v·255 + ½ ∈ [0.5, 255.5]"
-    )]
-    let q = (f64::from(v * 255.0) + 0.5) as u8;
+    let x = unit_clamp(v) * 255.0;
+    // y = x + 2²³ rounds x to the nearest integer, ties to even (the spacing
+    // of f32 at 2²³ is 1), and y − 2²³ is exact; a tie that went down to the
+    // even neighbour leaves x − ⌊x⌉ = ½ exactly and is moved up (ties away
+    // from zero, as f32::round). No float→int conversion, no branch: the
+    // loop vectorises. Without SSE4.1, f32::round is a library call.
+    const MAGIC: f32 = 8_388_608.0;
+    let y = x + MAGIC;
+    let nearest = y.to_bits() - MAGIC.to_bits();
+    let r = nearest + u32::from(x - (y - MAGIC) >= 0.5);
+    #[expect(clippy::cast_possible_truncation, reason = "r ∈ [0, 255]")]
+    let q = r as u8;
     q
 }
 

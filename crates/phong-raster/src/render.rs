@@ -171,10 +171,15 @@ fn render_sized(
     let shader = PixelShader { shading, lighting };
     let w = iw as usize;
     let band_len = w * TILE.unsigned_abs() as usize;
-    // Zeroed (calloc: the pages come zeroed from the system, nothing is
-    // written twice); each band then writes its covered pixels and, where
-    // the background is not +0, the uncovered ones.
-    let mut color: Vec<Vec3> = vec![Vec3::ZERO; w * ih as usize];
+    // Zeroed by the allocator (`[f32; 3]` zeros allocate with calloc, a
+    // bulk zeroing, where `Vec3::ZERO` would be written element by element;
+    // the map to `Vec3` reuses the allocation in place). Each band then
+    // writes its covered pixels and, where the background is not +0, the
+    // uncovered ones.
+    let mut color: Vec<Vec3> = vec![[0.0f32; 3]; w * ih as usize]
+        .into_iter()
+        .map(Vec3::from)
+        .collect();
     let pixels_shaded = color
         .par_chunks_mut(band_len)
         .enumerate()

@@ -110,21 +110,36 @@ pub(crate) fn render_band(
                 reason = "< TILE"
             )]
             let py = y0 + y as i32;
-            for (x, (out, &id)) in row.iter_mut().zip(row_ids).enumerate() {
-                *out = if id == NONE {
-                    background
-                } else {
-                    shaded += 1;
-                    let chunk = &chunks[(id >> 16) as usize];
-                    let t = &chunk.tris[(id & 0xffff) as usize];
-                    #[expect(
-                        clippy::cast_possible_truncation,
-                        clippy::cast_possible_wrap,
-                        reason = "< TILE"
-                    )]
-                    let px = x0 + x as i32;
-                    shader.shade(chunk, t, px, py)
-                };
+            let mut x = 0;
+            while x < cols {
+                let id = row_ids[x];
+                if id == NONE {
+                    row[x] = background;
+                    x += 1;
+                    continue;
+                }
+                // A run of pixels of one triangle: four at a time, then one by one.
+                let mut end = x + 1;
+                while end < cols && row_ids[end] == id {
+                    end += 1;
+                }
+                shaded += end - x;
+                let chunk = &chunks[(id >> 16) as usize];
+                let t = &chunk.tris[(id & 0xffff) as usize];
+                #[expect(
+                    clippy::cast_possible_truncation,
+                    clippy::cast_possible_wrap,
+                    reason = "< TILE"
+                )]
+                let px = |x: usize| x0 + x as i32;
+                while x + 4 <= end {
+                    row[x..x + 4].copy_from_slice(&shader.shade4(chunk, t, px(x), py));
+                    x += 4;
+                }
+                while x < end {
+                    row[x] = shader.shade(chunk, t, px(x), py);
+                    x += 1;
+                }
             }
         }
     }

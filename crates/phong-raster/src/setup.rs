@@ -144,6 +144,20 @@ impl SetupTri {
         [1.0 - b1 - b2, b1, b2]
     }
 
+    /// [`SetupTri::barycentrics`] of the four pixels (`x`..`x + 3`, `y`),
+    /// one lane each: the same operations per lane, so bit-identical.
+    #[inline]
+    pub(crate) fn barycentrics4(&self, x: i32, y: i32) -> [Vec4; 3] {
+        let (dx, dy) = self.offset(x, y);
+        let dx = Vec4::splat(dx) + Vec4::new(0.0, 1.0, 2.0, 3.0);
+        // Plane::at: (c + ∂x·dx) + ∂y·dy.
+        let at = |p: &Plane| Vec4::splat(p.c) + Vec4::splat(p.dx) * dx + Vec4::splat(p.dy * dy);
+        let w = Vec4::ONE / at(&self.q);
+        let b1 = at(&self.qb1) * w;
+        let b2 = at(&self.qb2) * w;
+        [Vec4::ONE - b1 - b2, b1, b2]
+    }
+
     /// Offset of pixel (`x`, `y`) from the plane origin (exact small integers).
     #[inline]
     #[expect(clippy::cast_precision_loss, reason = "|offset| ≤ 16384 is exact")]

@@ -16,7 +16,7 @@
 //! `shade` which terms are evaluated (no specular work where `ks = 0` or
 //! `illum < 2`).
 
-use glam::Vec3;
+use glam::{Vec3, Vec4};
 use phong_lighting::{Light, Material, ShadeOptions, SurfacePoint, shade};
 
 use crate::options::Shading;
@@ -41,7 +41,12 @@ impl Lighting<'_> {
     /// `clamp(shade(material, p, n, normalize(eye − p)))`, NaN mapped to 0.
     #[inline]
     pub(crate) fn lit(&self, material: u32, position: Vec3, normal: Vec3) -> Vec3 {
-        let to_viewer = unit(self.eye - position);
+        self.lit_toward(material, position, normal, unit(self.eye - position))
+    }
+
+    /// [`Lighting::lit`] with `to_viewer = unit(eye − position)` given.
+    #[inline]
+    fn lit_toward(&self, material: u32, position: Vec3, normal: Vec3, to_viewer: Vec3) -> Vec3 {
         let m = &self.materials[material as usize];
         let point = SurfacePoint {
             position,
@@ -102,6 +107,142 @@ impl PixelShader<'_> {
                 };
                 self.lighting.lit(material, p, n)
             }
+        }
+    }
+}
+
+/// Four lanes of 3-vectors, structure of arrays: lane `i` is
+/// `(x[i], y[i], z[i])`.
+#[derive(Clone, Copy, Debug)]
+struct Soa3 {
+    x: Vec4,
+    y: Vec4,
+    z: Vec4,
+}
+
+impl Soa3 {
+    #[inline]
+    fn splat(v: Vec3) -> Self {
+        Soa3 {
+            x: Vec4::splat(v.x),
+            y: Vec4::splat(v.y),
+            z: Vec4::splat(v.z),
+        }
+    }
+
+    /// `a·s + b·t + c·u` per lane, summed left to right as `Vec3` arithmetic
+    /// does, so every lane is bit-identical to the scalar expression.
+    #[inline]
+    fn combine(a: Vec3, s: Vec4, b: Vec3, t: Vec4, c: Vec3, u: Vec4) -> Self {
+        Soa3 {
+            x: Vec4::splat(a.x) * s + Vec4::splat(b.x) * t + Vec4::splat(c.x) * u,
+            y: Vec4::splat(a.y) * s + Vec4::splat(b.y) * t + Vec4::splat(c.y) * u,
+            z: Vec4::splat(a.z) * s + Vec4::splat(b.z) * t + Vec4::splat(c.z) * u,
+        }
+    }
+
+    #[inline]
+    fn lane(&self, i: usize) -> Vec3 {
+        Vec3::new(self.x[i], self.y[i], self.z[i])
+    }
+
+    /// [`unit`] per lane: the same operations in the same order where
+    /// `‖v‖²` is in range, the scalar fallback in the lanes where it is not.
+    #[inline]
+    fn unit(self) -> [Vec3; 4] {
+        let l2 = self.x * self.x + self.y * self.y + self.z * self.z;
+        let inv = Vec4::ONE / l2.map(f32::sqrt);
+        let (x, y, z) = (self.x * inv, self.y * inv, self.z * inv);
+        let ok = l2.cmpge(Vec4::splat(1e-30)) & l2.cmple(Vec4::splat(1e30));
+        let mut out = [
+            Vec3::new(x.x, y.x, z.x),
+            Vec3::new(x.y, y.y, z.y),
+            Vec3::new(x.z, y.z, z.z),
+            Vec3::new(x.w, y.w, z.w),
+        ];
+        if !ok.all() {
+            for (i, o) in out.iter_mut().enumerate() {
+                if !ok.test(i) {
+                    *o = unit(self.lane(i));
+                }
+            }
+        }
+        out
+    }
+
+    /// The four lanes as `Vec3`s.
+    #[inline]
+    fn lanes(&self) -> [Vec3; 4] {
+        let (x, y, z) = (self.x, self.y, self.z);
+        [
+            Vec3::new(x.x, y.x, z.x),
+            Vec3::new(x.y, y.y, z.y),
+            Vec3::new(x.z, y.z, z.z),
+            Vec3::new(x.w, y.w, z.w),
+        ]
+    }
+}
+
+/// [`clamp01`] of four colours at once (NaN → 0, then `max(0)`, `min(1)`:
+/// the same comparisons per lane).
+#[inline]
+fn clamp01_soa(c: Soa3) -> [Vec3; 4] {
+    let f = |v: Vec4| Vec4::select(v.cmpeq(v), v, Vec4::ZERO).clamp(Vec4::ZERO, Vec4::ONE);
+    let c = Soa3 {
+        x: f(c.x),
+        y: f(c.y),
+        z: f(c.z),
+    };
+    c.lanes()
+}
+
+impl PixelShader<'_> {
+    /// The colours of the four pixels (`x`..`x + 3`, `y`), all covered by `t`:
+    /// bit for bit `[shade(x), shade(x + 1), shade(x + 2), shade(x + 3)]`,
+    /// with the interpolation done four pixels at a time.
+    #[inline]
+    pub(crate) fn shade4(&self, chunk: &Chunk, t: &SetupTri, x: i32, y: i32) -> [Vec3; 4] {
+        match t.payload {
+            Payload::Flat(c) => [c; 4],
+            Payload::Gouraud(c) => {
+                let [b0, b1, b2] = t.barycentrics4(x, y);
+                clamp01_soa(Soa3::combine(c[0], b0, c[1], b1, c[2], b2))
+            }
+            Payload::Phong { attr, material } if self.shading == Shading::Phong => {
+                let [b0, b1, b2] = t.barycentrics4(x, y);
+                let a = &chunk.phong[attr as usize];
+                // p = p₀ + e₁β₁ + e₂β₂, as the scalar path.
+                let p = Soa3 {
+                    x: Vec4::splat(a.p0.x) + Vec4::splat(a.e1.x) * b1 + Vec4::splat(a.e2.x) * b2,
+                    y: Vec4::splat(a.p0.y) + Vec4::splat(a.e1.y) * b1 + Vec4::splat(a.e2.y) * b2,
+                    z: Vec4::splat(a.p0.z) + Vec4::splat(a.e1.z) * b1 + Vec4::splat(a.e2.z) * b2,
+                };
+                let n = Soa3::combine(a.n[0], b0, a.n[1], b1, a.n[2], b2).unit();
+                let eye = Soa3::splat(self.lighting.eye);
+                let v = Soa3 {
+                    x: eye.x - p.x,
+                    y: eye.y - p.y,
+                    z: eye.z - p.z,
+                }
+                .unit();
+                let p = p.lanes();
+                let l = &self.lighting;
+                [
+                    l.lit_toward(material, p[0], n[0], v[0]),
+                    l.lit_toward(material, p[1], n[1], v[1]),
+                    l.lit_toward(material, p[2], n[2], v[2]),
+                    l.lit_toward(material, p[3], n[3], v[3]),
+                ]
+            }
+            Payload::Phong { .. } => std::array::from_fn(|i| {
+                #[expect(
+                    clippy::cast_possible_truncation,
+                    clippy::cast_possible_wrap,
+                    reason = "i < 4"
+                )]
+                let xi = x + i as i32;
+                self.shade(chunk, t, xi, y)
+            }),
         }
     }
 }

@@ -251,6 +251,95 @@ impl PixelShader<'_> {
 mod tests {
     use super::*;
 
+    use glam::Vec4;
+    use phong_lighting::Material;
+
+    use crate::setup::{PhongAttrs, Source, Viewport, setup_chunk};
+
+    /// `shade4` must equal four calls of `shade` bit for bit (the image may
+    /// not depend on how a row is split into runs), for every payload,
+    /// including lanes whose normal is zero (the `unit` fallback).
+    #[test]
+    fn shade4_is_bit_identical_to_shade() {
+        let vp = Viewport::new(64, 64, false);
+        // A perspective triangle (different w per corner) covering a large area.
+        let corners = [
+            Vec4::new(-0.9, -0.9, 0.1, 1.0),
+            Vec4::new(2.7, -1.5, 0.9, 3.0),
+            Vec4::new(-1.0, 3.6, 0.2, 2.0),
+        ];
+        let materials = [Material::default()];
+        let lights = [
+            Light::Point {
+                position: Vec3::new(3.0, 3.0, 4.0),
+                intensity: Vec3::splat(0.8),
+            },
+            Light::Directional {
+                to_light: Vec3::new(-1.0, 0.3, 0.5),
+                intensity: Vec3::new(0.2, 0.25, 0.4),
+            },
+        ];
+        let lighting = Lighting {
+            materials: &materials,
+            ambient: Vec3::splat(0.2),
+            lights: &lights,
+            options: ShadeOptions::default(),
+            eye: Vec3::new(0.0, 0.0, 3.0),
+        };
+        let normals = [
+            [Vec3::Z, Vec3::X, Vec3::new(0.0, 0.6, 0.8)],
+            // Opposite normals: their interpolation passes through zero.
+            [Vec3::X, -Vec3::X, Vec3::X],
+        ];
+        let sources = [
+            Source::Ready(Payload::Flat(Vec3::new(0.1, 0.2, 0.3))),
+            Source::Ready(Payload::Gouraud([
+                Vec3::new(1.5, 0.0, 0.2),
+                Vec3::new(0.0, 0.7, -0.3),
+                Vec3::new(0.3, 0.3, 1.0),
+            ])),
+        ]
+        .into_iter()
+        .chain(normals.iter().map(|&n| {
+            Source::Phong(
+                PhongAttrs {
+                    p0: Vec3::new(-1.0, -1.0, 0.0),
+                    e1: Vec3::new(2.0, 0.0, -0.5),
+                    e2: Vec3::new(0.0, 2.0, 0.3),
+                    n,
+                },
+                0,
+            )
+        }));
+        let mut checked = 0;
+        for source in sources {
+            let chunk = setup_chunk(&vp, 1, |_| corners, |_| source);
+            let t = &chunk.tris[0];
+            for shading in [Shading::Gouraud, Shading::Phong, Shading::PhongSlerp] {
+                let shader = PixelShader { shading, lighting };
+                for y in t.bbox[1]..=t.bbox[3] {
+                    for x in t.bbox[0]..=t.bbox[2] - 3 {
+                        let four = shader.shade4(&chunk, t, x, y);
+                        for (i, c) in (0..).zip(four) {
+                            let one = shader.shade(&chunk, t, x + i, y);
+                            assert_eq!(
+                                c.to_array().map(f32::to_bits),
+                                one.to_array().map(f32::to_bits),
+                                "{shading:?} ({}, {y}): {c} vs {one}",
+                                x + i
+                            );
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(
+            checked > 10_000,
+            "the triangle covers many pixels: {checked}"
+        );
+    }
+
     #[test]
     fn clamp_maps_nan_to_zero() {
         let c = clamp01(Vec3::new(f32::NAN, 2.0, -1.0));

@@ -43,6 +43,11 @@ use crate::shader::PixelShader;
 /// Id of "no triangle".
 const NONE: u32 = u32::MAX;
 
+/// Below this many pixels per row (of the bounding box in a tile) the
+/// visibility pass steps the edge functions pixel by pixel instead of
+/// solving each row's span.
+const NARROW: i32 = 8;
+
 /// Pixels per tile.
 const TILE_PIXELS: usize = (TILE * TILE) as usize;
 
@@ -172,6 +177,34 @@ fn visibility(
     let mut r0 = e0.at_pixel(xa, ya);
     let mut r1 = e1.at_pixel(xa, ya);
     let mut r2 = e2.at_pixel(xa, ya);
+    if xb - xa < NARROW {
+        // Few pixels per row (most triangles of a dense mesh): stepping the
+        // edge functions is cheaper than the divisions of `span`.
+        for y in ya..=yb {
+            let (mut w0, mut w1, mut w2) = (r0, r1, r2);
+            let base = usize::try_from(y - y0).unwrap_or(0) * TILE as usize;
+            #[expect(clippy::cast_precision_loss, reason = "offsets ≤ 16384 are exact")]
+            let zrow = t.z.c + t.z.dy * (y - t.bbox[1]) as f32;
+            for x in xa..=xb {
+                if (w0 | w1 | w2) >= 0 {
+                    #[expect(clippy::cast_precision_loss, reason = "offsets ≤ 16384 are exact")]
+                    let z = zrow + t.z.dx * (x - t.bbox[0]) as f32;
+                    let i = base + usize::try_from(x - x0).unwrap_or(0);
+                    if z < depth[i] {
+                        depth[i] = z;
+                        ids[i] = id;
+                    }
+                }
+                w0 += sx0;
+                w1 += sx1;
+                w2 += sx2;
+            }
+            r0 += sy0;
+            r1 += sy1;
+            r2 += sy2;
+        }
+        return;
+    }
     let last = i64::from(xb - xa);
     for y in ya..=yb {
         // The covered pixels of a row are an interval (the triangle is

@@ -9,12 +9,17 @@
 //!    row of the triangle's bounding box clipped to the tile; in each row the
 //!    covered pixels form one interval, solved exactly in integers from the
 //!    three edge values (`E + k·∂E/∂x ≥ 0`, a ceiling or floor division per
-//!    edge), so the pixel loop does no edge tests. A covered pixel runs the
+//!    edge), so the pixel loop does no edge tests; bounding boxes narrower
+//!    than `NARROW` pixels (most triangles of a dense mesh) step the edge
+//!    functions pixel by pixel instead, which is cheaper than the divisions.
+//!    Both give exactly the same pixels. A covered pixel runs the
 //!    depth test `z < depth` (`GL_LESS`, depth cleared to 1, the far plane) and
 //!    on success records the depth and the triangle's id.
 //! 2. **Shading.** Every pixel with an id is shaded once, with that
-//!    triangle's perspective-correct barycentrics; the others get the
-//!    background. The frame is allocated zeroed, so with the default +0
+//!    triangle's perspective-correct barycentrics (runs of four pixels of one
+//!    triangle in a row are interpolated together, four lanes of f32, with
+//!    the scalar path's operations in the same order: bit-identical); the
+//!    others get the background. The frame is allocated zeroed, so with the default +0
 //!    background, uncovered tiles are never written at all.
 //!
 //! For opaque triangles under `GL_LESS` the colour that survives in a forward

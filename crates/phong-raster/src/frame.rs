@@ -3,6 +3,7 @@
 use std::time::Duration;
 
 use glam::Vec3;
+use rayon::prelude::*;
 
 /// Timings and counts of one frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -43,7 +44,8 @@ impl Frame {
     /// ```
     ///
     /// Exact: each channel is the nearest 8-bit value (ties away from zero;
-    /// NaN gives 0).
+    /// NaN gives 0). Converted in blocks on rayon's current pool; the bytes
+    /// do not depend on the number of threads.
     #[must_use]
     pub fn to_rgba8(&self) -> Vec<u8> {
         self.encode(|c| c)
@@ -70,15 +72,22 @@ impl Frame {
         })
     }
 
-    fn encode(&self, f: impl Fn(f32) -> f32) -> Vec<u8> {
-        // One pass, preallocated: four bytes per pixel written through a
-        // fixed-size chunk (no per-byte capacity checks), branch-free.
+    fn encode(&self, f: impl Fn(f32) -> f32 + Sync) -> Vec<u8> {
+        // One pass, preallocated, split into blocks across rayon's pool (each
+        // byte depends only on its own pixel): four bytes per pixel written
+        // through a fixed-size chunk (no per-byte capacity checks),
+        // branch-free.
+        const BLOCK: usize = 1 << 14;
         let mut out = vec![255u8; self.color.len() * 4];
-        for (o, c) in out.chunks_exact_mut(4).zip(&self.color) {
-            o[0] = quantize(f(unit_clamp(c.x)));
-            o[1] = quantize(f(unit_clamp(c.y)));
-            o[2] = quantize(f(unit_clamp(c.z)));
-        }
+        out.par_chunks_mut(4 * BLOCK)
+            .zip(self.color.par_chunks(BLOCK))
+            .for_each(|(out, color)| {
+                for (o, c) in out.chunks_exact_mut(4).zip(color) {
+                    o[0] = quantize(f(unit_clamp(c.x)));
+                    o[1] = quantize(f(unit_clamp(c.y)));
+                    o[2] = quantize(f(unit_clamp(c.z)));
+                }
+            });
         out
     }
 }

@@ -607,16 +607,7 @@ fn materials(a: &MaterialsArgs) -> Result<()> {
         bail!("--material does not apply to `phong materials`: it shows every built-in material");
     }
     check_writable(&a.output)?;
-    let size = a.frame.size.unwrap_or(FrameSize {
-        width: 160,
-        height: 160,
-    });
-    let opts = options(
-        size,
-        a.frame.shading.unwrap_or(ShadingName::Phong),
-        a.frame.specular.unwrap_or(SpecularName::Reflection),
-        &a.frame,
-    )?;
+    let (size, opts) = figure_options(&a.frame, 160)?;
     // The lighting of the table's source, teapots.c: global ambient 0.2 and one white
     // directional light from (0, 3, 3).
     let lights = vec![LightSpec::Directional {
@@ -649,6 +640,23 @@ fn materials(a: &MaterialsArgs) -> Result<()> {
     )
 }
 
+/// Panel size and render options of the sphere figures (`materials`, `shininess`):
+/// the frame arguments, defaulting to a `side`×`side` panel, Phong shading and the
+/// textbook specular term.
+fn figure_options(f: &FrameArgs, side: u32) -> Result<(FrameSize, RenderOptions)> {
+    let size = f.size.unwrap_or(FrameSize {
+        width: side,
+        height: side,
+    });
+    let opts = options(
+        size,
+        f.shading.unwrap_or(ShadingName::Phong),
+        f.specular.unwrap_or(SpecularName::Reflection),
+        f,
+    )?;
+    Ok((size, opts))
+}
+
 fn opts_shading_name(f: &FrameArgs) -> &'static str {
     f.shading.unwrap_or(ShadingName::Phong).as_str()
 }
@@ -666,16 +674,7 @@ const SHININESS_MATERIAL: Material = Material {
 /// `phong shininess`.
 fn shininess(a: &ShininessArgs) -> Result<()> {
     check_writable(&a.output)?;
-    let size = a.frame.size.unwrap_or(FrameSize {
-        width: 240,
-        height: 240,
-    });
-    let opts = options(
-        size,
-        a.frame.shading.unwrap_or(ShadingName::Phong),
-        a.frame.specular.unwrap_or(SpecularName::Reflection),
-        &a.frame,
-    )?;
+    let (size, opts) = figure_options(&a.frame, 240)?;
     let base = match &a.frame.material {
         Some(name) => crate::world::builtin(name).map_err(|m| anyhow!("--material: {m}"))?,
         None => SHININESS_MATERIAL,

@@ -177,26 +177,7 @@ impl StudyReport {
              Expected: 1 for flat, 2 for Gouraud and Phong.\n",
             cfg.fit_min_triangles
         );
-        let _ = writeln!(
-            s,
-            "| technique | mesh | n | order | slope | order off silhouette | meshes | triangles |"
-        );
-        let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---|");
-        for f in &self.fits {
-            let _ = writeln!(
-                s,
-                "| {} | {} | {} | {:.2} | {:.3} | {:.2} | {} | {}–{} |",
-                shading_name(f.shading),
-                f.family,
-                f.shininess,
-                f.order,
-                f.slope,
-                f.interior_order,
-                f.points,
-                f.min_triangles,
-                f.max_triangles
-            );
-        }
+        write_fit_table(&mut s, &self.fits);
 
         if !self.fine_fits.is_empty() {
             let _ = writeln!(
@@ -204,26 +185,7 @@ impl StudyReport {
                 "\nThe same over the meshes with at least {} triangles (asymptotic regime):\n",
                 cfg.fine_fit_min_triangles
             );
-            let _ = writeln!(
-                s,
-                "| technique | mesh | n | order | slope | order off silhouette | meshes | triangles |"
-            );
-            let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---|");
-            for f in &self.fine_fits {
-                let _ = writeln!(
-                    s,
-                    "| {} | {} | {} | {:.2} | {:.3} | {:.2} | {} | {}–{} |",
-                    shading_name(f.shading),
-                    f.family,
-                    f.shininess,
-                    f.order,
-                    f.slope,
-                    f.interior_order,
-                    f.points,
-                    f.min_triangles,
-                    f.max_triangles
-                );
-            }
+            write_fit_table(&mut s, &self.fine_fits);
         }
 
         let _ = writeln!(s, "\n## About 1,000 triangles\n");
@@ -427,6 +389,30 @@ fn ratio(a: Duration, b: Duration) -> f64 {
         a.as_secs_f64() / b
     } else {
         f64::NAN
+    }
+}
+
+/// Appends the Markdown table of convergence fits (one row per fit).
+fn write_fit_table(s: &mut String, fits: &[ConvergenceFit]) {
+    let _ = writeln!(
+        s,
+        "| technique | mesh | n | order | slope | order off silhouette | meshes | triangles |"
+    );
+    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---|");
+    for f in fits {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {:.2} | {:.3} | {:.2} | {} | {}–{} |",
+            shading_name(f.shading),
+            f.family,
+            f.shininess,
+            f.order,
+            f.slope,
+            f.interior_order,
+            f.points,
+            f.min_triangles,
+            f.max_triangles
+        );
     }
 }
 

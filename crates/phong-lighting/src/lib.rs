@@ -57,6 +57,7 @@ extern crate alloc;
 
 mod float;
 mod illum;
+mod lanes;
 mod light;
 mod material;
 mod names;
@@ -67,6 +68,9 @@ mod surface_point;
 mod table;
 
 pub use illum::Illum;
+pub use lanes::{
+    LANES, LaneMask, Lanes, SurfaceLanes, Vec3Lanes, shade_lanes, specular_power_lanes,
+};
 pub use names::closest_material_names;
 pub use options::{ShadeOptions, SpecularModel, SpecularPower};
 

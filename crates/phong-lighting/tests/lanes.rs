@@ -1,0 +1,434 @@
+//! `shade_lanes` and `specular_power_lanes` against the scalar reference
+//! (`shade`, `specular_power`) and against f64.
+
+mod common;
+
+use common::{hemisphere_dvec3, rgb, shininess, to_f32, unit_dvec3};
+use glam::Vec3;
+use phong_lighting::{
+    FLUSH_THRESHOLD, Illum, LANES, LaneMask, Lanes, Light, Material, ShadeOptions, SpecularModel,
+    SpecularPower, SurfaceLanes, SurfacePoint, Vec3Lanes, shade, shade_lanes, specular_power,
+    specular_power_lanes,
+};
+use proptest::prelude::*;
+
+const POWERS: [SpecularPower; 4] = [
+    SpecularPower::Powf,
+    SpecularPower::Integer,
+    SpecularPower::Fast,
+    SpecularPower::Schlick,
+];
+const MODELS: [SpecularModel; 2] = [SpecularModel::Reflection, SpecularModel::HalfVector];
+
+/// The documented bound of the lanes' `Powf`: `xⁿ·(4 + 2·|n·log₂ x|)·ε`
+/// relative to the exact power (ε = 2⁻²³).
+fn powf_lanes_bound(x: f32, n: f32) -> f64 {
+    let exact = f64::from(x).powf(f64::from(n));
+    let y = f64::from(n) * f64::from(x).log2();
+    exact * (4.0 + 2.0 * y.abs()) * f64::from(f32::EPSILON)
+}
+
+/// Whether the option evaluates `powf` (`Integer` falls back to it for an
+/// exponent that is not an integer).
+fn uses_powf(power: SpecularPower, n: f32) -> bool {
+    let n = if n > 0.0 { n } else { 0.0 };
+    match power {
+        SpecularPower::Powf => true,
+        SpecularPower::Integer => !(n < 4_294_967_296.0 && n.fract() == 0.0),
+        _ => false,
+    }
+}
+
+/// Sixteen points in the structure of arrays, and the same points one by one.
+fn pack(points: &[SurfacePoint; LANES]) -> SurfaceLanes {
+    let mut s = SurfaceLanes {
+        position: Vec3Lanes::ZERO,
+        normal: Vec3Lanes::ZERO,
+        to_viewer: Vec3Lanes::ZERO,
+    };
+    for (i, p) in points.iter().enumerate() {
+        s.position.set_lane(i, p.position);
+        s.normal.set_lane(i, p.normal);
+        s.to_viewer.set_lane(i, p.to_viewer);
+    }
+    s
+}
+
+fn bits(v: Vec3) -> [u32; 3] {
+    v.to_array().map(f32::to_bits)
+}
+
+fn material(ka: Vec3, kd: Vec3, ks: Vec3, n: f32, illum: Illum) -> Material {
+    Material {
+        ka,
+        kd,
+        ks,
+        ke: Vec3::new(0.01, 0.0, 0.02),
+        shininess: n,
+        illum,
+    }
+}
+
+/// A point light above, one at the side and a directional light: every
+/// kind, with lights below the horizon of some points.
+fn lights() -> [Light; 3] {
+    [
+        Light::Point {
+            position: Vec3::new(2.0, 3.0, 3.0),
+            intensity: Vec3::splat(0.8),
+        },
+        Light::Point {
+            position: Vec3::new(-3.0, 1.0, 1.0),
+            intensity: Vec3::new(0.3, 0.3, 0.45),
+        },
+        Light::Directional {
+            to_light: Vec3::new(0.0, 1.0, 0.5),
+            intensity: Vec3::splat(0.1),
+        },
+    ]
+}
+
+/// Every lane against `shade`: equal bit for bit, or (for `Powf` with a
+/// specular term) within the documented bound of `shade_lanes`.
+fn check_lanes(m: &Material, points: &[SurfacePoint; LANES], mask: LaneMask) {
+    let lights = lights();
+    let ambient = Vec3::splat(0.2);
+    let packed = pack(points);
+    for power in POWERS {
+        for specular in MODELS {
+            let options = ShadeOptions { specular, power };
+            let out = shade_lanes(m, ambient, &lights, &packed, mask, &options);
+            for (i, p) in points.iter().enumerate() {
+                let lane = out.lane(i);
+                if !mask.0[i] {
+                    assert_eq!(bits(lane), [0; 3], "masked lane {i} is +0");
+                    continue;
+                }
+                let one = shade(m, ambient, &lights, p, &options);
+                let exact_match = !uses_powf(power, m.shininess)
+                    || m.illum != Illum::Specular
+                    || m.ks == Vec3::ZERO;
+                if exact_match {
+                    assert_eq!(
+                        bits(lane),
+                        bits(one),
+                        "{options:?} lane {i}: {lane} vs {one}"
+                    );
+                } else {
+                    // Σ|ks·Il|·(1.1ε + 6ε·s) + 2 ULP of |I|, with s ≤ 1.
+                    let eps = f32::EPSILON;
+                    let il: Vec3 = lights.iter().map(Light::intensity).sum();
+                    let tol = (m.ks * il).abs() * (7.1 * eps) + one.abs() * (2.0 * eps);
+                    let d = (lane - one).abs();
+                    assert!(
+                        d.cmple(tol).all(),
+                        "{options:?} lane {i}: {lane} vs {one}, |d| {d} > {tol}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+fn points_from(
+    normals: &[glam::DVec3],
+    viewers: &[glam::DVec3],
+    offset: glam::DVec3,
+) -> [SurfacePoint; LANES] {
+    std::array::from_fn(|i| SurfacePoint {
+        position: to_f32(offset * (i as f64 / 7.0 - 1.0)),
+        normal: to_f32(normals[i % normals.len()]),
+        to_viewer: to_f32(viewers[i % viewers.len()]),
+    })
+}
+
+proptest! {
+    #[test]
+    fn lanes_equal_shade_on_random_points(
+        normals in proptest::collection::vec(unit_dvec3(), LANES),
+        viewers in proptest::collection::vec(hemisphere_dvec3(), LANES),
+        offset in unit_dvec3(),
+        ka in rgb(), kd in rgb(), ks in rgb(),
+        n in shininess(),
+        active in 0usize..=LANES,
+    ) {
+        let points = points_from(&normals, &viewers, offset);
+        let m = material(to_f32(ka), to_f32(kd), to_f32(ks), n as f32, Illum::Specular);
+        check_lanes(&m, &points, LaneMask::first(active));
+    }
+
+    /// Points near the mirror direction with high n: the specular power is
+    /// evaluated near 1, where its error is largest, and is not flushed.
+    #[test]
+    fn lanes_equal_shade_near_the_highlight(
+        spread in 1e-4f64..0.05,
+        n in 100.0f64..10_000.0,
+        ks in rgb(),
+    ) {
+        // L = V = N at the centre: R·V = 1 − O(spread²).
+        let l = glam::DVec3::new(2.0, 3.0, 3.0).normalize();
+        let normals: Vec<_> = (0..LANES)
+            .map(|i| {
+                let a = spread * (i as f64 / LANES as f64 - 0.5);
+                (l + glam::DVec3::new(a, -a * 0.5, a * 0.25)).normalize()
+            })
+            .collect();
+        let points: [SurfacePoint; LANES] = std::array::from_fn(|i| SurfacePoint {
+            position: Vec3::ZERO,
+            normal: to_f32(normals[i]),
+            to_viewer: to_f32(l),
+        });
+        let m = material(Vec3::splat(0.1), Vec3::splat(0.5), to_f32(ks), n as f32, Illum::Specular);
+        check_lanes(&m, &points, LaneMask::ALL);
+    }
+
+    /// The lanes' `Powf` against the exact power, in f64: the documented
+    /// bound, everywhere in x ∈ (0, 1), n ∈ [0, 10⁴], sampled densely near
+    /// x = 1 where high exponents are not flushed.
+    #[test]
+    fn powf_lanes_within_the_documented_bound(
+        xs in proptest::collection::vec(
+            prop_oneof![0.0f32..1.0, (1u32..100_000).prop_map(|k| 1.0 - k as f32 * f32::EPSILON / 2.0)],
+            LANES,
+        ),
+        n in shininess(),
+    ) {
+        let n = n as f32;
+        let mut x = Lanes::ZERO;
+        x.0.copy_from_slice(&xs);
+        let p = specular_power_lanes(x, n, SpecularPower::Powf);
+        for (i, &xi) in xs.iter().enumerate() {
+            let exact = f64::from(xi).powf(f64::from(n));
+            let got = f64::from(p.0[i]);
+            if exact < f64::from(FLUSH_THRESHOLD) * 0.999 {
+                prop_assert_eq!(got, 0.0, "flushed: x {} n {}", xi, n);
+            } else if exact > f64::from(FLUSH_THRESHOLD) * 1.001 {
+                let tol = powf_lanes_bound(xi, n);
+                prop_assert!((got - exact).abs() <= tol, "x {} n {}: {} vs {} (tol {})", xi, n, got, exact, tol);
+            }
+        }
+    }
+
+    /// The other options equal `specular_power` bit for bit in every lane.
+    #[test]
+    fn other_powers_equal_the_scalar_function(
+        xs in proptest::collection::vec(-0.5f32..1.5, LANES),
+        n in shininess(),
+    ) {
+        let n = n as f32;
+        let mut x = Lanes::ZERO;
+        x.0.copy_from_slice(&xs);
+        for power in [SpecularPower::Integer, SpecularPower::Fast, SpecularPower::Schlick] {
+            if uses_powf(power, n) {
+                continue;
+            }
+            let p = specular_power_lanes(x, n, power);
+            for (i, &xi) in xs.iter().enumerate() {
+                prop_assert_eq!(p.0[i].to_bits(), specular_power(xi, n, power).to_bits(), "{:?} x {} n {}", power, xi, n);
+            }
+        }
+    }
+}
+
+/// The grid of `power.rs`, in lanes: the bound at every x of the grid and
+/// at the largest f32 below 1, for the exponents users pick.
+#[test]
+fn powf_lanes_bound_on_a_grid() {
+    let mut xs: Vec<f32> = (1..=1000).map(|i| i as f32 / 1001.0).collect();
+    xs.extend([
+        1e-30,
+        1e-6,
+        0.999_999,
+        1.0 - f32::EPSILON / 2.0,
+        1.0 - f32::EPSILON,
+    ]);
+    let mut worst = 0.0f64;
+    for n in [
+        0.0f32, 0.25, 1.0, 2.0, 5.0, 10.0, 27.897_436, 128.0, 500.0, 1e4,
+    ] {
+        for chunk in xs.chunks(LANES) {
+            let mut x = Lanes::splat(0.5);
+            x.0[..chunk.len()].copy_from_slice(chunk);
+            let p = specular_power_lanes(x, n, SpecularPower::Powf);
+            for (i, &xi) in chunk.iter().enumerate() {
+                let exact = f64::from(xi).powf(f64::from(n));
+                if exact < f64::from(FLUSH_THRESHOLD) * 1.001 {
+                    continue;
+                }
+                let d = (f64::from(p.0[i]) - exact).abs();
+                let tol = powf_lanes_bound(xi, n);
+                assert!(d <= tol, "x {xi} n {n}: {} vs {exact}", p.0[i]);
+                worst = worst.max(d / tol);
+            }
+        }
+    }
+    assert!(
+        worst > 0.01,
+        "the bound is not vacuous: worst {worst} of it used"
+    );
+}
+
+#[test]
+fn policy_cases_in_lanes() {
+    for power in POWERS {
+        let x = Lanes([
+            0.0,
+            -0.0,
+            -0.5,
+            f32::NAN,
+            1.0,
+            1.5,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            1e-30,
+            0.5,
+            0.5,
+            0.999,
+            1e-45,
+            0.25,
+            0.75,
+            0.9,
+        ]);
+        for n in [0.0f32, 1.0, 10.0, 1e4, -3.0, f32::NAN] {
+            let p = specular_power_lanes(x, n, power);
+            for i in 0..LANES {
+                let s = specular_power(x.0[i], n, power);
+                if uses_powf(power, n) {
+                    let d = (p.0[i] - s).abs();
+                    assert!(d <= 1e-6, "{power:?} x {} n {n}: {} vs {s}", x.0[i], p.0[i]);
+                    assert_eq!(p.0[i] == 0.0, s == 0.0, "same zeros: x {} n {n}", x.0[i]);
+                } else {
+                    assert_eq!(
+                        p.0[i].to_bits(),
+                        s.to_bits(),
+                        "{power:?} x {} n {n}",
+                        x.0[i]
+                    );
+                }
+            }
+            // x ≤ 0, NaN → 0; x ≥ 1 → 1, for every n.
+            assert_eq!(&p.0[..4], &[0.0; 4], "{power:?} n {n}");
+            assert_eq!(&p.0[4..7], &[1.0; 3], "{power:?} n {n}");
+            assert_eq!(p.0[7], 0.0, "−∞ gives 0");
+        }
+    }
+}
+
+/// Named hard cases, each checked against `shade` in all sixteen lanes.
+#[test]
+fn hard_cases_match_shade() {
+    let shiny = material(
+        Vec3::splat(0.2),
+        Vec3::splat(0.6),
+        Vec3::splat(0.9),
+        1e4,
+        Illum::Specular,
+    );
+    let z = Vec3::Z;
+    let cases: [(&str, Material, SurfacePoint); 7] = [
+        (
+            "mirror direction (R·V = 1)",
+            shiny,
+            SurfacePoint {
+                position: Vec3::ZERO,
+                normal: Vec3::new(2.0, 3.0, 3.0).normalize(),
+                to_viewer: Vec3::new(2.0, 3.0, 3.0).normalize(),
+            },
+        ),
+        (
+            "zero normal",
+            shiny,
+            SurfacePoint {
+                position: Vec3::ZERO,
+                normal: Vec3::ZERO,
+                to_viewer: z,
+            },
+        ),
+        (
+            "point light at the point",
+            shiny,
+            SurfacePoint {
+                position: Vec3::new(2.0, 3.0, 3.0),
+                normal: z,
+                to_viewer: z,
+            },
+        ),
+        (
+            "grazing viewer",
+            shiny,
+            SurfacePoint {
+                position: Vec3::ZERO,
+                normal: z,
+                to_viewer: Vec3::X,
+            },
+        ),
+        (
+            "ks = 0",
+            material(Vec3::ONE, Vec3::ONE, Vec3::ZERO, 50.0, Illum::Specular),
+            SurfacePoint {
+                position: Vec3::ZERO,
+                normal: z,
+                to_viewer: z,
+            },
+        ),
+        (
+            "illum 1",
+            Material {
+                illum: Illum::Diffuse,
+                ..shiny
+            },
+            SurfacePoint {
+                position: Vec3::ZERO,
+                normal: z,
+                to_viewer: z,
+            },
+        ),
+        (
+            "illum 0",
+            Material {
+                illum: Illum::Color,
+                ..shiny
+            },
+            SurfacePoint {
+                position: Vec3::ZERO,
+                normal: z,
+                to_viewer: z,
+            },
+        ),
+    ];
+    for (name, m, p) in cases {
+        let mut points = [p; LANES];
+        // Huge and tiny positions in some lanes: the robust normalisation path.
+        points[3].position = Vec3::new(3e19, -2e19, 1e19);
+        points[5].position = Vec3::new(2.0, 3.0, 3.0) + Vec3::new(1e-20, 0.0, 0.0);
+        points[7].normal = Vec3::new(f32::NAN, 0.0, 1.0);
+        for active in [LANES, 11, 1, 0] {
+            check_lanes(&m, &points, LaneMask::first(active));
+        }
+        let out = shade_lanes(
+            &m,
+            Vec3::splat(0.2),
+            &lights(),
+            &pack(&points),
+            LaneMask::ALL,
+            &ShadeOptions::default(),
+        );
+        for i in 0..LANES {
+            assert!(!out.lane(i).is_nan(), "{name}: lane {i} is NaN");
+        }
+    }
+}
+
+#[test]
+fn masks() {
+    assert!(!LaneMask::NONE.any(), "none");
+    assert!(LaneMask::first(1).any(), "one");
+    assert_eq!(LaneMask::first(LANES + 3), LaneMask::ALL, "saturates");
+    let a = LaneMask::first(5).and_not(LaneMask::first(2));
+    assert_eq!(
+        a.0.iter().filter(|&&b| b).count(),
+        3,
+        "lanes 2, 3, 4: {a:?}"
+    );
+    assert!(a.and(LaneMask::first(3)).0[2], "lane 2 in both");
+}

@@ -99,6 +99,11 @@ pub struct FrameArgs {
     /// Worker threads [default: all cores].
     #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
     pub threads: Option<u16>,
+    /// Instruction set of the tile loop: auto (the widest this CPU has), avx512, avx2,
+    /// baseline (SSE2/NEON) or scalar (one scalar shade per pixel: the reference). A path
+    /// the CPU lacks falls back to the widest below it.
+    #[arg(long, value_name = "PATH", env = "PHONG_SIMD", value_parser = parse_simd)]
+    pub simd: Option<phong_raster::SimdPath>,
     /// Store sRGB-encoded 8-bit values instead of round(255·I) of the linear value (the
     /// format's rule, which the llvmpipe harness follows; sRGB looks right on screen).
     #[arg(long)]
@@ -291,4 +296,11 @@ mod tests {
             assert!(Cli::try_parse_from(bad).is_err(), "{bad:?} must be refused");
         }
     }
+}
+
+/// `--simd`: one of `SimdPath`'s names.
+fn parse_simd(s: &str) -> Result<phong_raster::SimdPath, String> {
+    phong_raster::SimdPath::from_name(s).ok_or_else(|| {
+        format!("unknown instruction-set path {s:?}: expected auto, avx512, avx2, baseline or scalar")
+    })
 }

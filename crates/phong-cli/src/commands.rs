@@ -265,6 +265,7 @@ fn options(
         supersample: ss,
         cull_backfaces: f.cull_backfaces,
         threads: f.threads.map(usize::from),
+        simd: f.simd.unwrap_or_default(),
         ..RenderOptions::default()
     })
 }
@@ -760,6 +761,7 @@ fn info(a: &InfoArgs) -> Result<()> {
         supersample: 1,
         cull_backfaces: false,
         threads: None,
+        simd: None,
         srgb: false,
         quiet: true,
     };

@@ -64,6 +64,7 @@ mod render;
 mod scene;
 mod setup;
 mod shader;
+mod simd;
 mod transform;
 
 pub use error::{MAX_DIMENSION, MAX_PIXELS, RenderError};
@@ -75,4 +76,5 @@ pub use reference::{
 };
 pub use render::render;
 pub use scene::{Camera, MaterialRun, Mesh, Scene};
+pub use simd::SimdPath;
 pub use transform::Transform;

@@ -3,6 +3,8 @@
 
 use phong_lighting::{SpecularModel, SpecularPower};
 
+use crate::simd::SimdPath;
+
 /// Where the lighting equation is evaluated (the four techniques of the lecture).
 ///
 /// ```text
@@ -57,6 +59,11 @@ pub struct RenderOptions {
     /// `Some(n)` a local pool of `n ≥ 1` threads. The image is bit-identical
     /// for every choice.
     pub threads: Option<usize>,
+    /// Instruction set of the tile loop. Default [`SimdPath::Auto`], the
+    /// widest this CPU has; every path gives the same image except
+    /// [`SimdPath::Scalar`] (the per-pixel reference), whose specular
+    /// powers use `powf` (see `phong_lighting::shade_lanes` for the bound).
+    pub simd: SimdPath,
 }
 
 impl Default for RenderOptions {
@@ -70,6 +77,7 @@ impl Default for RenderOptions {
             cull_backfaces: false,
             supersample: 1,
             threads: None,
+            simd: SimdPath::Auto,
         }
     }
 }

@@ -41,9 +41,13 @@
 //! bit-identical for any number of threads.
 
 use glam::Vec3;
+use phong_lighting::{LANES, LaneMask, Lanes, SurfaceLanes, Vec3Lanes, shade_lanes};
+use pulp::{Simd, WithSimd};
 
-use crate::setup::{Chunk, SetupTri, TILE};
-use crate::shader::PixelShader;
+use crate::options::Shading;
+use crate::setup::{Chunk, Payload, SetupTri, TILE};
+use crate::shader::{PixelShader, clamp01_lanes, unit_lanes};
+use crate::simd::{SimdPath, dispatch};
 
 /// Id of "no triangle".
 const NONE: u32 = u32::MAX;
@@ -63,7 +67,65 @@ const TILE_PIXELS: usize = (TILE * TILE) as usize;
 /// with `background` where no triangle covers it. Tiles that no triangle
 /// touches are left alone when the background is +0 (the band is already
 /// zero), so a sparse frame costs little more than its allocation.
+#[expect(clippy::too_many_arguments, reason = "the band's whole context, kept flat")]
 pub(crate) fn render_band(
+    chunks: &[Chunk],
+    shader: &PixelShader<'_>,
+    background: Vec3,
+    width: u32,
+    tiles_x: usize,
+    ty: usize,
+    band: &mut [Vec3],
+    simd: SimdPath,
+) -> usize {
+    match simd {
+        SimdPath::Scalar => band_tiles::<false>(chunks, shader, background, width, tiles_x, ty, band),
+        path => dispatch(
+            path,
+            BandOp {
+                chunks,
+                shader,
+                background,
+                width,
+                tiles_x,
+                ty,
+                band,
+            },
+        ),
+    }
+}
+
+/// [`band_tiles`] with lanes, as one operation for [`dispatch`].
+struct BandOp<'a, 'b> {
+    chunks: &'a [Chunk],
+    shader: &'a PixelShader<'b>,
+    background: Vec3,
+    width: u32,
+    tiles_x: usize,
+    ty: usize,
+    band: &'a mut [Vec3],
+}
+
+impl WithSimd for BandOp<'_, '_> {
+    type Output = usize;
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _simd: S) -> usize {
+        band_tiles::<true>(
+            self.chunks,
+            self.shader,
+            self.background,
+            self.width,
+            self.tiles_x,
+            self.ty,
+            self.band,
+        )
+    }
+}
+
+/// The tiles of one band; `LANES_PATH` shades Phong pixels through
+/// [`PhongQueue`] and `shade_lanes`, otherwise one `shade` per pixel.
+#[inline(always)]
+fn band_tiles<const LANES_PATH: bool>(
     chunks: &[Chunk],
     shader: &PixelShader<'_>,
     background: Vec3,
@@ -79,6 +141,8 @@ pub(crate) fn render_band(
     let mut depth = [1.0f32; TILE_PIXELS];
     let mut ids = [NONE; TILE_PIXELS];
     let mut shaded = 0;
+    let per_pixel = matches!(shader.shading, Shading::Phong | Shading::PhongSlerp);
+    let mut queue = (LANES_PATH && per_pixel).then(PhongQueue::new);
     #[expect(
         clippy::cast_possible_truncation,
         clippy::cast_possible_wrap,
@@ -110,6 +174,18 @@ pub(crate) fn render_band(
                 let t = &chunk.tris[usize::from(l)];
                 visibility(t, base | u32::from(l), x0, y0, nx, ny, &mut depth, &mut ids);
             }
+        }
+        if let Some(q) = queue.as_deref_mut() {
+            shaded += q.shade_tile(
+                chunks,
+                shader,
+                background,
+                &ids,
+                (x0, y0, cols, rows),
+                &mut band[tx * tile..],
+                w,
+            );
+            continue;
         }
         for y in 0..rows {
             let row = &mut band[y * w + tx * tile..y * w + tx * tile + cols];
@@ -158,7 +234,7 @@ pub(crate) fn render_band(
 
 /// Pass 1 for one triangle over the tile at (`x0`, `y0`) of `nx`×`ny` pixels.
 #[expect(clippy::too_many_arguments, reason = "hot inner function, kept flat")]
-#[inline]
+#[inline(always)]
 fn visibility(
     t: &SetupTri,
     id: u32,
@@ -260,7 +336,7 @@ fn visibility(
 /// The pixels `k ∈ [0, last]` of a row where the edge value `r + s·k` is
 /// ≥ 0, as an inclusive interval (empty when `lo > hi`). Exact integer
 /// arithmetic: the same pixels as stepping the edge function one by one.
-#[inline]
+#[inline(always)]
 fn span(r: i64, s: i64, last: i64) -> (i64, i64) {
     if s > 0 {
         // r + s·k ≥ 0  ⇔  k ≥ ⌈−r/s⌉.
@@ -278,4 +354,242 @@ fn span(r: i64, s: i64, last: i64) -> (i64, i64) {
     } else {
         (1, 0)
     }
+}
+
+/// Queue capacity: every pixel of a tile, plus the tail of one lane block
+/// (a run's last block is stored whole and only its valid part counted).
+const QUEUE: usize = TILE_PIXELS + LANES;
+
+/// The visible Phong pixels of one tile, gathered as a structure of arrays
+/// so the lighting runs over full lanes whatever the triangles' sizes:
+/// interpolation runs per triangle run (lanes of one triangle), lighting
+/// per block of sixteen queued pixels of one material (any triangles).
+struct PhongQueue {
+    /// Interpolated world positions.
+    p: [[f32; QUEUE]; 3],
+    /// Interpolated normals (not yet normalised for Phong, unit for Phong-SLERP).
+    n: [[f32; QUEUE]; 3],
+    /// Tile-local pixel index `y·TILE + x`.
+    pixel: [u16; QUEUE],
+    /// Material of each pixel.
+    material: [u32; QUEUE],
+    /// Queued pixels.
+    len: usize,
+}
+
+impl PhongQueue {
+    fn new() -> Box<Self> {
+        Box::new(PhongQueue {
+            p: [[0.0; QUEUE]; 3],
+            n: [[0.0; QUEUE]; 3],
+            pixel: [0; QUEUE],
+            material: [0; QUEUE],
+            len: 0,
+        })
+    }
+
+    /// Shades every pixel of a tile (`ids` from the visibility pass) into
+    /// `out` (row `y` of the tile at `out[y·stride..]`); returns the number
+    /// of pixels shaded.
+    #[expect(clippy::too_many_arguments, reason = "hot inner function, kept flat")]
+    #[inline(always)]
+    fn shade_tile(
+        &mut self,
+        chunks: &[Chunk],
+        shader: &PixelShader<'_>,
+        background: Vec3,
+        ids: &[u32; TILE_PIXELS],
+        (x0, y0, cols, rows): (i32, i32, usize, usize),
+        out: &mut [Vec3],
+        stride: usize,
+    ) -> usize {
+        let tile = TILE as usize;
+        let slerp = shader.shading == Shading::PhongSlerp;
+        let mut shaded = 0;
+        self.len = 0;
+        for y in 0..rows {
+            let row_ids = &ids[y * tile..y * tile + cols];
+            #[expect(
+                clippy::cast_possible_truncation,
+                clippy::cast_possible_wrap,
+                reason = "< TILE"
+            )]
+            let py = y0 + y as i32;
+            let mut x = 0;
+            while x < cols {
+                let id = row_ids[x];
+                if id == NONE {
+                    out[y * stride + x] = background;
+                    x += 1;
+                    continue;
+                }
+                let mut end = x + 1;
+                while end < cols && row_ids[end] == id {
+                    end += 1;
+                }
+                shaded += end - x;
+                let chunk = &chunks[(id >> 16) as usize];
+                let t = &chunk.tris[(id & 0xffff) as usize];
+                if let Payload::Phong { attr, material } = t.payload {
+                    self.push_run(chunk, t, attr, material, (x0, py), (y * tile, x, end), slerp);
+                } else {
+                    // Not reached: every payload of a Phong frame is Phong.
+                    for k in x..end {
+                        #[expect(
+                            clippy::cast_possible_truncation,
+                            clippy::cast_possible_wrap,
+                            reason = "< TILE"
+                        )]
+                        let px = x0 + k as i32;
+                        out[y * stride + k] = shader.shade(chunk, t, px, py);
+                    }
+                }
+                x = end;
+            }
+        }
+        self.light(shader, slerp, out, stride);
+        shaded
+    }
+
+    /// Interpolates the pixels `x..end` of tile row `row` (`row = y·TILE`)
+    /// of triangle `t` into the queue, sixteen at a time, with the scalar
+    /// path's operations in its order (`PixelShader::shade`).
+    #[expect(clippy::too_many_arguments, reason = "hot inner function, kept flat")]
+    #[inline(always)]
+    fn push_run(
+        &mut self,
+        chunk: &Chunk,
+        t: &SetupTri,
+        attr: u32,
+        material: u32,
+        (x0, py): (i32, i32),
+        (row, x, end): (usize, usize, usize),
+        slerp: bool,
+    ) {
+        let a = &chunk.phong[attr as usize];
+        let mut s = x;
+        while s < end {
+            let count = (end - s).min(LANES);
+            #[expect(
+                clippy::cast_possible_truncation,
+                clippy::cast_possible_wrap,
+                reason = "< TILE"
+            )]
+            let px = x0 + s as i32;
+            let [b0, b1, b2] = barycentrics_lanes(t, px, py);
+            let at = self.len;
+            let pos = [
+                Lanes::splat(a.p0.x) + b1 * a.e1.x + b2 * a.e2.x,
+                Lanes::splat(a.p0.y) + b1 * a.e1.y + b2 * a.e2.y,
+                Lanes::splat(a.p0.z) + b1 * a.e1.z + b2 * a.e2.z,
+            ];
+            let nrm = if slerp {
+                let mut n = [Lanes::ZERO; 3];
+                for i in 0..count {
+                    let v = phong_math::barycentric_slerp(a.n, [b0.0[i], b1.0[i], b2.0[i]]);
+                    n[0].0[i] = v.x;
+                    n[1].0[i] = v.y;
+                    n[2].0[i] = v.z;
+                }
+                n
+            } else {
+                [
+                    b0 * a.n[0].x + b1 * a.n[1].x + b2 * a.n[2].x,
+                    b0 * a.n[0].y + b1 * a.n[1].y + b2 * a.n[2].y,
+                    b0 * a.n[0].z + b1 * a.n[1].z + b2 * a.n[2].z,
+                ]
+            };
+            for c in 0..3 {
+                self.p[c][at..at + LANES].copy_from_slice(&pos[c].0);
+                self.n[c][at..at + LANES].copy_from_slice(&nrm[c].0);
+            }
+            for (i, (p, m)) in self.pixel[at..at + LANES]
+                .iter_mut()
+                .zip(&mut self.material[at..at + LANES])
+                .enumerate()
+            {
+                #[expect(clippy::cast_possible_truncation, reason = "< TILE_PIXELS + LANES")]
+                let k = (row + s + i) as u16;
+                *p = k;
+                *m = material;
+            }
+            self.len += count;
+            s += count;
+        }
+    }
+
+    /// Lights the queue in blocks of up to sixteen pixels of one material
+    /// and writes the clamped colours.
+    #[inline(always)]
+    fn light(&self, shader: &PixelShader<'_>, slerp: bool, out: &mut [Vec3], stride: usize) {
+        let tile = TILE as usize;
+        let l = &shader.lighting;
+        let eye = Vec3Lanes::splat(l.eye);
+        let load = |c: &[f32; QUEUE], k: usize| {
+            let mut v = Lanes::ZERO;
+            v.0.copy_from_slice(&c[k..k + LANES]);
+            v
+        };
+        let mut k = 0;
+        while k < self.len {
+            let m = self.material[k];
+            let mut end = (k + LANES).min(self.len);
+            if let Some(j) = self.material[k + 1..end].iter().position(|&x| x != m) {
+                end = k + 1 + j;
+            }
+            let count = end - k;
+            let active = LaneMask::first(count);
+            let position = Vec3Lanes {
+                x: load(&self.p[0], k),
+                y: load(&self.p[1], k),
+                z: load(&self.p[2], k),
+            };
+            let n = Vec3Lanes {
+                x: load(&self.n[0], k),
+                y: load(&self.n[1], k),
+                z: load(&self.n[2], k),
+            };
+            let normal = if slerp { n } else { unit_lanes(n, active) };
+            let to_viewer = unit_lanes(eye - position, active);
+            let points = SurfaceLanes {
+                position,
+                normal,
+                to_viewer,
+            };
+            let c = shade_lanes(
+                &l.materials[m as usize],
+                l.ambient,
+                l.lights,
+                &points,
+                active,
+                &l.options,
+            );
+            let c = clamp01_lanes(c);
+            for i in 0..count {
+                let p = usize::from(self.pixel[k + i]);
+                out[(p / tile) * stride + p % tile] = c.lane(i);
+            }
+            k = end;
+        }
+    }
+}
+
+/// [`SetupTri::barycentrics`] of the sixteen pixels (`x`..`x + 15`, `y`),
+/// one lane each: the same operations per lane, so bit-identical.
+#[inline(always)]
+fn barycentrics_lanes(t: &SetupTri, x: i32, y: i32) -> [Lanes; 3] {
+    let (dx, dy) = t.offset(x, y);
+    let mut d = Lanes::ZERO;
+    for (i, d) in d.0.iter_mut().enumerate() {
+        // dx + i: small integers, exact.
+        #[expect(clippy::cast_precision_loss, reason = "i < 16")]
+        let i = i as f32;
+        *d = dx + i;
+    }
+    // Plane::at: (c + ∂x·dx) + ∂y·dy.
+    let at = |p: &crate::setup::Plane| Lanes::splat(p.c) + d * p.dx + p.dy * dy;
+    let w = Lanes::splat(1.0) / at(&t.q);
+    let b1 = at(&t.qb1) * w;
+    let b2 = at(&t.qb2) * w;
+    [Lanes::splat(1.0) - b1 - b2, b1, b2]
 }

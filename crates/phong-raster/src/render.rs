@@ -180,10 +180,13 @@ fn render_sized(
         .into_iter()
         .map(Vec3::from)
         .collect();
+    let simd = options.simd.resolve();
     let pixels_shaded = color
         .par_chunks_mut(band_len)
         .enumerate()
-        .map(|(ty, band)| render_band(&chunks, &shader, background, iw, vp.tiles_x, ty, band))
+        .map(|(ty, band)| {
+            render_band(&chunks, &shader, background, iw, vp.tiles_x, ty, band, simd)
+        })
         .sum();
     let n = options.supersample;
     let color = if n == 1 {

@@ -17,7 +17,9 @@
 //! `illum < 2`).
 
 use glam::{Vec3, Vec4};
-use phong_lighting::{Light, Material, ShadeOptions, SurfacePoint, shade};
+use phong_lighting::{
+    LANES, LaneMask, Lanes, Light, Material, ShadeOptions, SurfacePoint, Vec3Lanes, shade,
+};
 
 use crate::options::Shading;
 use crate::setup::{Chunk, Payload, SetupTri};
@@ -74,6 +76,39 @@ pub(crate) fn unit(v: Vec3) -> Vec3 {
         v * (1.0 / l2.sqrt())
     } else {
         phong_math::normalize(v).unwrap_or(Vec3::ZERO)
+    }
+}
+
+/// [`unit`] of every lane: the same operations where `‖v‖²` is in range,
+/// the scalar function in the other active lanes (inactive lanes: anything).
+#[inline(always)]
+pub(crate) fn unit_lanes(v: Vec3Lanes, active: LaneMask) -> Vec3Lanes {
+    let l2 = v.dot(v);
+    let inv = l2.map(|l2| 1.0 / l2.sqrt());
+    let mut out = Vec3Lanes {
+        x: v.x * inv,
+        y: v.y * inv,
+        z: v.z * inv,
+    };
+    let slow = active.and_not(l2.test(|l2| (1e-30..=1e30).contains(&l2)));
+    if slow.any() {
+        for i in 0..LANES {
+            if slow.0[i] {
+                out.set_lane(i, unit(v.lane(i)));
+            }
+        }
+    }
+    out
+}
+
+/// [`clamp01`] of every lane (NaN and −0 → +0, then at most 1).
+#[inline(always)]
+pub(crate) fn clamp01_lanes(c: Vec3Lanes) -> Vec3Lanes {
+    let f = |v: Lanes| v.map(|v| if v > 0.0 { if v < 1.0 { v } else { 1.0 } } else { 0.0 });
+    Vec3Lanes {
+        x: f(c.x),
+        y: f(c.y),
+        z: f(c.z),
     }
 }
 

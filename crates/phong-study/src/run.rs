@@ -178,6 +178,7 @@ pub fn run(
         // The renders run inside `pool` (one `install` per chunk or round),
         // whose size is `config.threads`; `None` makes the renderer use it.
         threads: None,
+        simd: phong_raster::SimdPath::Auto,
     };
 
     // Warm-up round (not timed): the error of every candidate, in chunks so

@@ -92,7 +92,7 @@ impl Lanes {
     pub fn select(mask: LaneMask, if_true: Self, if_false: Self) -> Self {
         let mut r = [0.0; LANES];
         for (((r, m), a), b) in r.iter_mut().zip(mask.0).zip(if_true.0).zip(if_false.0) {
-            *r = if m { a } else { b };
+            *r = f32::from_bits((a.to_bits() & m) | (b.to_bits() & !m));
         }
         Self(r)
     }
@@ -101,9 +101,9 @@ impl Lanes {
     #[inline(always)]
     #[must_use]
     pub fn test(self, f: impl Fn(f32) -> bool) -> LaneMask {
-        let mut r = [false; LANES];
+        let mut r = [0; LANES];
         for (r, a) in r.iter_mut().zip(self.0) {
-            *r = f(a);
+            *r = if f(a) { u32::MAX } else { 0 };
         }
         LaneMask(r)
     }
@@ -132,32 +132,60 @@ lanes_op!(Sub, sub, -);
 lanes_op!(Mul, mul, *);
 lanes_op!(Div, div, /);
 
-/// Which lanes are active: `true` lanes are evaluated, `false` lanes give 0.
+/// Which lanes are active: active lanes are evaluated, the others give 0.
+///
+/// Held as one all-ones or all-zeros 32-bit word per lane, the form vector
+/// comparisons produce, so selecting by a mask is a bitwise blend.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct LaneMask(pub [bool; LANES]);
+pub struct LaneMask([u32; LANES]);
 
 impl LaneMask {
     /// Every lane active.
-    pub const ALL: Self = Self([true; LANES]);
+    pub const ALL: Self = Self([u32::MAX; LANES]);
     /// No lane active.
-    pub const NONE: Self = Self([false; LANES]);
+    pub const NONE: Self = Self([0; LANES]);
 
     /// The first `n` lanes active (all of them for `n ≥ LANES`).
     #[inline(always)]
     #[must_use]
     pub fn first(n: usize) -> Self {
-        let mut r = [false; LANES];
+        let mut r = [0; LANES];
         for (i, r) in r.iter_mut().enumerate() {
-            *r = i < n;
+            *r = if i < n { u32::MAX } else { 0 };
         }
         Self(r)
+    }
+
+    /// The mask with lane `i` active exactly where `active[i]`.
+    #[inline(always)]
+    #[must_use]
+    pub fn from_array(active: [bool; LANES]) -> Self {
+        let mut r = [0; LANES];
+        for (r, a) in r.iter_mut().zip(active) {
+            *r = if a { u32::MAX } else { 0 };
+        }
+        Self(r)
+    }
+
+    /// Whether lane `i` is active (`false` for `i ≥ LANES`).
+    #[inline(always)]
+    #[must_use]
+    pub fn get(self, i: usize) -> bool {
+        self.0.get(i).is_some_and(|&m| m != 0)
+    }
+
+    /// The number of active lanes.
+    #[inline(always)]
+    #[must_use]
+    pub fn count(self) -> usize {
+        self.0.iter().filter(|&&m| m != 0).count()
     }
 
     /// Lanes active in both.
     #[inline(always)]
     #[must_use]
     pub fn and(self, o: Self) -> Self {
-        let mut r = [false; LANES];
+        let mut r = [0; LANES];
         for ((r, a), b) in r.iter_mut().zip(self.0).zip(o.0) {
             *r = a & b;
         }
@@ -168,7 +196,7 @@ impl LaneMask {
     #[inline(always)]
     #[must_use]
     pub fn and_not(self, o: Self) -> Self {
-        let mut r = [false; LANES];
+        let mut r = [0; LANES];
         for ((r, a), b) in r.iter_mut().zip(self.0).zip(o.0) {
             *r = a & !b;
         }
@@ -179,7 +207,7 @@ impl LaneMask {
     #[inline(always)]
     #[must_use]
     pub fn any(self) -> bool {
-        self.0.iter().fold(false, |a, &b| a | b)
+        self.0.iter().fold(0, |a, &b| a | b) != 0
     }
 }
 
@@ -303,10 +331,10 @@ fn normalize_lanes(v: Vec3Lanes, active: LaneMask) -> (Vec3Lanes, LaneMask) {
     let slow = active.and_not(fast);
     if slow.any() {
         for i in 0..LANES {
-            if slow.0[i] {
+            if slow.get(i) {
                 if let Some(u) = normalize(v.lane(i)) {
                     out.set_lane(i, u);
-                    ok.0[i] = true;
+                    ok.0[i] = u32::MAX;
                 }
             }
         }
@@ -359,11 +387,17 @@ fn split_exponent(x: f32) -> (f32, f32) {
 /// scalar `SpecularPower::Fast` path, in its order.
 #[inline(always)]
 fn exp2_poly(y: f32) -> f32 {
+    // 2²³: adding it rounds a value in [0, 2²²] to an integer (ties to even).
+    const MAGIC: f32 = 8_388_608.0;
     let y = if (-32.0..=0.0).contains(&y) { y } else { 0.0 };
-    #[expect(clippy::cast_possible_truncation, reason = "y − ½ ∈ [−32.5, −½]")]
-    let k = (y - 0.5) as i32;
-    #[expect(clippy::cast_precision_loss, reason = "|k| ≤ 32 is exact")]
-    let f = (y - k as f32) * core::f32::consts::LN_2;
+    // The scalar path's k = (y − ½) as i32 (towards zero), without a
+    // float-to-int conversion: u = −(y − ½) ∈ [½, 32.5] (negation is exact
+    // and rounds symmetrically), k = −⌊u⌋, ⌊u⌋ from round-to-nearest.
+    let u = -(y - 0.5);
+    let r = (u + MAGIC) - MAGIC;
+    let floor_u = if r > u { r - 1.0 } else { r };
+    let k = -floor_u;
+    let f = (y - k) * core::f32::consts::LN_2;
     const P2: f32 = 1.0 / 2.0;
     const P3: f32 = 1.0 / 6.0;
     const P4: f32 = 1.0 / 24.0;
@@ -371,8 +405,9 @@ fn exp2_poly(y: f32) -> f32 {
     const P6: f32 = 1.0 / 720.0;
     const P7: f32 = 1.0 / 5040.0;
     let p = 1.0 + f * (1.0 + f * (P2 + f * (P3 + f * (P4 + f * (P5 + f * (P6 + f * P7))))));
-    #[expect(clippy::cast_sign_loss, reason = "k + 127 ∈ [95, 127]")]
-    let scale = f32::from_bits((k.wrapping_add(127) as u32) << 23);
+    // 2ᵏ from its exponent field k + 127 ∈ [94, 127], an exact small integer.
+    let biased = (127.0 - floor_u) + MAGIC;
+    let scale = f32::from_bits(biased.to_bits().wrapping_sub(MAGIC.to_bits()) << 23);
     p * scale
 }
 
@@ -590,12 +625,7 @@ pub fn shade_lanes(
         let lit = has_direction.and(n_dot_l.test(|c| c > 0.0));
         // ≤ 1 for unit vectors up to rounding, as in `shade`.
         let c = n_dot_l.map(|c| if c < 1.0 { c } else { 1.0 });
-        let add = |acc: Vec3Lanes, t: Lanes| Vec3Lanes {
-            x: Lanes::select(lit, acc.x + t * intensity.x, acc.x),
-            y: Lanes::select(lit, acc.y + t * intensity.y, acc.y),
-            z: Lanes::select(lit, acc.z + t * intensity.z, acc.z),
-        };
-        diffuse = add(diffuse, c);
+        diffuse = accumulate(lit, diffuse, c, intensity);
         if specular {
             let cos = if half {
                 let h = l + v;
@@ -605,18 +635,38 @@ pub fn shade_lanes(
             } else {
                 n_dot_l * 2.0 * n_dot_v - l.dot(v)
             };
-            spec = add(spec, eval_power(cos, power));
+            spec = accumulate(lit, spec, eval_power(cos, power), intensity);
         }
     }
-    let no_nan = |c: Lanes| c.map(|c| if c.is_nan() { 0.0 } else { c });
-    let channel = |base: f32, kd: f32, ks: f32, d: Lanes, s: Lanes| {
-        let lit = Lanes::splat(base) + d * kd;
-        let total = if specular { lit + s * ks } else { lit };
-        Lanes::select(active, no_nan(total), Lanes::ZERO)
+    let ch = |c: fn(Vec3) -> f32, d: Lanes, s: Lanes| {
+        channel(c(base), c(m.kd), specular.then(|| (c(m.ks), s)), d, active)
     };
     Vec3Lanes {
-        x: channel(base.x, m.kd.x, m.ks.x, diffuse.x, spec.x),
-        y: channel(base.y, m.kd.y, m.ks.y, diffuse.y, spec.y),
-        z: channel(base.z, m.kd.z, m.ks.z, diffuse.z, spec.z),
+        x: ch(|v| v.x, diffuse.x, spec.x),
+        y: ch(|v| v.y, diffuse.y, spec.y),
+        z: ch(|v| v.z, diffuse.z, spec.z),
     }
+}
+
+/// `acc + t·Il` in the lanes where the light is `lit`, `acc` elsewhere.
+#[inline(always)]
+fn accumulate(lit: LaneMask, acc: Vec3Lanes, t: Lanes, intensity: Vec3) -> Vec3Lanes {
+    Vec3Lanes {
+        x: Lanes::select(lit, acc.x + t * intensity.x, acc.x),
+        y: Lanes::select(lit, acc.y + t * intensity.y, acc.y),
+        z: Lanes::select(lit, acc.z + t * intensity.z, acc.z),
+    }
+}
+
+/// One channel of the sum, `(base + kd·diffuse) + ks·specular` (the scalar
+/// order), NaN → 0, inactive lanes 0.
+#[inline(always)]
+fn channel(base: f32, kd: f32, ks: Option<(f32, Lanes)>, d: Lanes, active: LaneMask) -> Lanes {
+    let lit = Lanes::splat(base) + d * kd;
+    let total = match ks {
+        Some((ks, s)) => lit + s * ks,
+        None => lit,
+    };
+    let finite = total.map(|c| if c.is_nan() { 0.0 } else { c });
+    Lanes::select(active, finite, Lanes::ZERO)
 }

@@ -100,7 +100,7 @@ fn check_lanes(m: &Material, points: &[SurfacePoint; LANES], mask: LaneMask) {
             let out = shade_lanes(m, ambient, &lights, &packed, mask, &options);
             for (i, p) in points.iter().enumerate() {
                 let lane = out.lane(i);
-                if !mask.0[i] {
+                if !mask.get(i) {
                     assert_eq!(bits(lane), [0; 3], "masked lane {i} is +0");
                     continue;
                 }
@@ -425,10 +425,16 @@ fn masks() {
     assert!(LaneMask::first(1).any(), "one");
     assert_eq!(LaneMask::first(LANES + 3), LaneMask::ALL, "saturates");
     let a = LaneMask::first(5).and_not(LaneMask::first(2));
-    assert_eq!(
-        a.0.iter().filter(|&&b| b).count(),
-        3,
-        "lanes 2, 3, 4: {a:?}"
-    );
-    assert!(a.and(LaneMask::first(3)).0[2], "lane 2 in both");
+    assert_eq!(a.count(), 3, "lanes 2, 3, 4: {a:?}");
+    assert!(a.and(LaneMask::first(3)).get(2), "lane 2 in both");
+    assert!(!a.get(1) && !a.get(LANES), "lane 1 off, past the end off");
+    let mut alternate = [false; LANES];
+    for (i, b) in alternate.iter_mut().enumerate() {
+        *b = i % 2 == 0;
+    }
+    let m = LaneMask::from_array(alternate);
+    assert_eq!(m.count(), LANES / 2, "every other lane");
+    let picked = Lanes::select(m, Lanes::splat(1.0), Lanes::splat(-0.0));
+    assert_eq!(picked.0[0], 1.0, "active lane takes the first");
+    assert_eq!(picked.0[1].to_bits(), (-0.0f32).to_bits(), "inactive lane takes the second, bit for bit");
 }

@@ -37,6 +37,14 @@ pub enum RenderError {
         /// Requested supersampling factor.
         supersample: u32,
     },
+    /// The caller's RGBA8 buffer does not hold exactly `4·width·height` bytes.
+    #[error("the RGBA8 buffer holds {actual} bytes; the image needs {expected}")]
+    BufferSize {
+        /// `4·width·height`.
+        expected: usize,
+        /// The buffer's length.
+        actual: usize,
+    },
     /// `supersample` is 0.
     #[error("supersample must be at least 1")]
     ZeroSupersample,

@@ -5,8 +5,11 @@ use std::time::Duration;
 use glam::Vec3;
 use rayon::prelude::*;
 
+use crate::simd::SimdPath;
+
 /// Timings and counts of one frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct RenderStats {
     /// Triangles submitted (all meshes, before clipping and culling).
     pub triangles: usize,
@@ -18,12 +21,17 @@ pub struct RenderStats {
     /// lighting, clipping, triangle setup and binning.
     pub setup: Duration,
     /// Rasterization, depth test, per-pixel shading and the resolve into
-    /// [`Frame::color`].
+    /// [`Frame::color`] (or the caller's RGBA8 buffer).
     pub raster: Duration,
+    /// The instruction-set path the tiles ran with (never `Auto`).
+    pub simd: SimdPath,
 }
 
 /// One rendered image.
-#[derive(Clone, Debug, PartialEq)]
+///
+/// Equality compares the image (size and colours) and the counts of
+/// [`RenderStats`], never its timings.
+#[derive(Clone, Debug)]
 pub struct Frame {
     /// Width in pixels.
     pub width: u32,
@@ -34,6 +42,16 @@ pub struct Frame {
     pub color: Vec<Vec3>,
     /// How long it took.
     pub stats: RenderStats,
+}
+
+impl PartialEq for Frame {
+    fn eq(&self, o: &Self) -> bool {
+        self.width == o.width
+            && self.height == o.height
+            && self.color == o.color
+            && self.stats.triangles == o.stats.triangles
+            && self.stats.pixels_shaded == o.stats.pixels_shaded
+    }
 }
 
 impl Frame {
@@ -73,23 +91,30 @@ impl Frame {
     }
 
     fn encode(&self, f: impl Fn(f32) -> f32 + Sync) -> Vec<u8> {
-        // One pass, preallocated, split into blocks across rayon's pool (each
-        // byte depends only on its own pixel): four bytes per pixel written
-        // through a fixed-size chunk (no per-byte capacity checks),
-        // branch-free.
-        const BLOCK: usize = 1 << 14;
         let mut out = vec![255u8; self.color.len() * 4];
-        out.par_chunks_mut(4 * BLOCK)
-            .zip(self.color.par_chunks(BLOCK))
-            .for_each(|(out, color)| {
-                for (o, c) in out.chunks_exact_mut(4).zip(color) {
-                    o[0] = quantize(f(unit_clamp(c.x)));
-                    o[1] = quantize(f(unit_clamp(c.y)));
-                    o[2] = quantize(f(unit_clamp(c.z)));
-                }
-            });
+        encode_into(&self.color, &mut out, f);
         out
     }
+}
+
+/// `color` as 8-bit RGBA into `out` (`4·color.len()` bytes), each channel
+/// `quantize(f(clamp(c)))`, alpha 255.
+///
+/// One pass, split into blocks across rayon's pool (each byte depends only
+/// on its own pixel): four bytes per pixel written through a fixed-size
+/// chunk (no per-byte capacity checks), branch-free.
+pub(crate) fn encode_into(color: &[Vec3], out: &mut [u8], f: impl Fn(f32) -> f32 + Sync) {
+    const BLOCK: usize = 1 << 14;
+    out.par_chunks_mut(4 * BLOCK)
+        .zip(color.par_chunks(BLOCK))
+        .for_each(|(out, color)| {
+            for (o, c) in out.chunks_exact_mut(4).zip(color) {
+                o[0] = quantize(f(unit_clamp(c.x)));
+                o[1] = quantize(f(unit_clamp(c.y)));
+                o[2] = quantize(f(unit_clamp(c.z)));
+                o[3] = 255;
+            }
+        });
 }
 
 /// `clamp(v, 0, 1)` with NaN mapped to 0 (`f32::max` returns the non-NaN operand).
@@ -100,8 +125,8 @@ fn unit_clamp(v: f32) -> f32 {
 }
 
 /// `round(255·clamp(v))` as a byte, ties away from zero; NaN maps to 0.
-#[inline]
-fn quantize(v: f32) -> u8 {
+#[inline(always)]
+pub(crate) fn quantize(v: f32) -> u8 {
     let x = unit_clamp(v) * 255.0;
     // y = x + 2²³ rounds x to the nearest integer, ties to even (the spacing
     // of f32 at 2²³ is 1), and y − 2²³ is exact; a tie that went down to the

@@ -74,7 +74,7 @@ pub use options::{RenderOptions, Shading};
 pub use reference::{
     AnalyticSphere, ReferenceDifference, ReferenceImage, ReferenceOptions, raycast_sphere,
 };
-pub use render::render;
+pub use render::{Renderer, render};
 pub use scene::{Camera, MaterialRun, Mesh, Scene};
 pub use simd::SimdPath;
 pub use transform::Transform;

@@ -44,10 +44,131 @@ use glam::Vec3;
 use phong_lighting::{LANES, LaneMask, Lanes, SurfaceLanes, Vec3Lanes, shade_lanes};
 use pulp::{Simd, WithSimd};
 
+use crate::frame::quantize;
 use crate::options::Shading;
 use crate::setup::{Chunk, Payload, SetupTri, TILE};
 use crate::shader::{PixelShader, clamp01_lanes, unit_lanes};
 use crate::simd::{SimdPath, dispatch};
+
+/// Where a band's pixels go: linear floats or 8-bit RGBA, indexed by pixel
+/// (`y·width + x` within the band).
+pub(crate) trait Sink {
+    /// Whether every pixel is +0 on entry (then tiles that no triangle
+    /// touches are not written when the background is +0).
+    fn prezeroed(&self) -> bool;
+    /// The number of pixels.
+    fn pixels(&self) -> usize;
+    /// Pixel `i` gets the clamped colour `c`.
+    fn set(&mut self, i: usize, c: Vec3);
+    /// Pixel `at[k]` gets lane `k` of the clamped colours `c`, for `k < count`.
+    #[inline(always)]
+    fn set_lanes(&mut self, at: &[usize; LANES], count: usize, c: &Vec3Lanes) {
+        for (k, &i) in at.iter().enumerate().take(count) {
+            self.set(i, c.lane(k));
+        }
+    }
+    /// Pixels `i..i + n` get `c`.
+    #[inline(always)]
+    fn fill(&mut self, i: usize, n: usize, c: Vec3) {
+        for k in i..i + n {
+            self.set(k, c);
+        }
+    }
+}
+
+/// A band of a zeroed (freshly allocated) float frame.
+pub(crate) struct FreshFloats<'a>(pub(crate) &'a mut [Vec3]);
+
+/// A band of a float frame with any content.
+pub(crate) struct Floats<'a>(pub(crate) &'a mut [Vec3]);
+
+/// A band of an RGBA8 image: `round(255·c)` per channel, alpha 255.
+pub(crate) struct Rgba8<'a>(pub(crate) &'a mut [u8]);
+
+impl Sink for FreshFloats<'_> {
+    #[inline(always)]
+    fn pixels(&self) -> usize {
+        self.0.len()
+    }
+    #[inline(always)]
+    fn prezeroed(&self) -> bool {
+        true
+    }
+    #[inline(always)]
+    fn set(&mut self, i: usize, c: Vec3) {
+        self.0[i] = c;
+    }
+    #[inline(always)]
+    fn fill(&mut self, i: usize, n: usize, c: Vec3) {
+        self.0[i..i + n].fill(c);
+    }
+}
+
+impl Sink for Floats<'_> {
+    #[inline(always)]
+    fn pixels(&self) -> usize {
+        self.0.len()
+    }
+    #[inline(always)]
+    fn prezeroed(&self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn set(&mut self, i: usize, c: Vec3) {
+        self.0[i] = c;
+    }
+    #[inline(always)]
+    fn fill(&mut self, i: usize, n: usize, c: Vec3) {
+        self.0[i..i + n].fill(c);
+    }
+}
+
+impl Sink for Rgba8<'_> {
+    #[inline(always)]
+    fn pixels(&self) -> usize {
+        self.0.len() / 4
+    }
+    #[inline(always)]
+    fn prezeroed(&self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn set(&mut self, i: usize, c: Vec3) {
+        let px = &mut self.0[4 * i..4 * i + 4];
+        px[0] = quantize(c.x);
+        px[1] = quantize(c.y);
+        px[2] = quantize(c.z);
+        px[3] = 255;
+    }
+    #[inline(always)]
+    fn set_lanes(&mut self, at: &[usize; LANES], count: usize, c: &Vec3Lanes) {
+        // Quantised in lanes (the same exact rounding as `quantize`), then
+        // stored as one little-endian RGBA word per pixel.
+        let (r, g, b) = (quantize_lanes(c.x), quantize_lanes(c.y), quantize_lanes(c.z));
+        let mut word = [0u32; LANES];
+        for (k, w) in word.iter_mut().enumerate() {
+            *w = r[k] | (g[k] << 8) | (b[k] << 16) | (255 << 24);
+        }
+        for (k, &i) in at.iter().enumerate().take(count) {
+            self.0[4 * i..4 * i + 4].copy_from_slice(&word[k].to_le_bytes());
+        }
+    }
+}
+
+/// [`quantize`] of every lane of clamped values (in [0, 1], no NaN), as
+/// integers in [0, 255]: `round(255·v)`, ties away from zero.
+#[inline(always)]
+fn quantize_lanes(v: Lanes) -> [u32; LANES] {
+    const MAGIC: f32 = 8_388_608.0;
+    let mut out = [0u32; LANES];
+    for (o, v) in out.iter_mut().zip(v.0) {
+        let x = v * 255.0;
+        let y = x + MAGIC;
+        let nearest = y.to_bits().wrapping_sub(MAGIC.to_bits());
+        *o = nearest + u32::from(x - (y - MAGIC) >= 0.5);
+    }
+    out
+}
 
 /// Id of "no triangle".
 const NONE: u32 = u32::MAX;
@@ -75,7 +196,7 @@ pub(crate) fn render_band(
     width: u32,
     tiles_x: usize,
     ty: usize,
-    band: &mut [Vec3],
+    band: impl Sink,
     simd: SimdPath,
 ) -> usize {
     match simd {
@@ -96,17 +217,17 @@ pub(crate) fn render_band(
 }
 
 /// [`band_tiles`] with lanes, as one operation for [`dispatch`].
-struct BandOp<'a, 'b> {
+struct BandOp<'a, 'b, T> {
     chunks: &'a [Chunk],
     shader: &'a PixelShader<'b>,
     background: Vec3,
     width: u32,
     tiles_x: usize,
     ty: usize,
-    band: &'a mut [Vec3],
+    band: T,
 }
 
-impl WithSimd for BandOp<'_, '_> {
+impl<T: Sink> WithSimd for BandOp<'_, '_, T> {
     type Output = usize;
     #[inline(always)]
     fn with_simd<S: Simd>(self, _simd: S) -> usize {
@@ -132,12 +253,13 @@ fn band_tiles<const LANES_PATH: bool>(
     width: u32,
     tiles_x: usize,
     ty: usize,
-    band: &mut [Vec3],
+    mut band: impl Sink,
 ) -> usize {
     let tile = usize::try_from(TILE).unwrap_or(1);
     let w = usize::try_from(width).unwrap_or(0).max(1);
-    let rows = band.len() / w;
-    let zero_background = background.to_array().iter().all(|c| c.to_bits() == 0);
+    let rows = band.pixels() / w;
+    let skip_empty =
+        band.prezeroed() && background.to_array().iter().all(|c| c.to_bits() == 0);
     let mut depth = [1.0f32; TILE_PIXELS];
     let mut ids = [NONE; TILE_PIXELS];
     let mut shaded = 0;
@@ -153,9 +275,9 @@ fn band_tiles<const LANES_PATH: bool>(
         let bin = ty * tiles_x + tx;
         let cols = tile.min(w - tx * tile);
         if chunks.iter().all(|c| c.bins[bin].is_empty()) {
-            if !zero_background {
+            if !skip_empty {
                 for y in 0..rows {
-                    band[y * w + tx * tile..y * w + tx * tile + cols].fill(background);
+                    band.fill(y * w + tx * tile, cols, background);
                 }
             }
             continue;
@@ -182,13 +304,14 @@ fn band_tiles<const LANES_PATH: bool>(
                 background,
                 &ids,
                 (x0, y0, cols, rows),
-                &mut band[tx * tile..],
+                &mut band,
+                tx * tile,
                 w,
             );
             continue;
         }
         for y in 0..rows {
-            let row = &mut band[y * w + tx * tile..y * w + tx * tile + cols];
+            let row = y * w + tx * tile;
             let row_ids = &ids[y * tile..y * tile + cols];
             #[expect(
                 clippy::cast_possible_truncation,
@@ -200,7 +323,7 @@ fn band_tiles<const LANES_PATH: bool>(
             while x < cols {
                 let id = row_ids[x];
                 if id == NONE {
-                    row[x] = background;
+                    band.set(row + x, background);
                     x += 1;
                     continue;
                 }
@@ -219,11 +342,13 @@ fn band_tiles<const LANES_PATH: bool>(
                 )]
                 let px = |x: usize| x0 + x as i32;
                 while x + 4 <= end {
-                    row[x..x + 4].copy_from_slice(&shader.shade4(chunk, t, px(x), py));
+                    for (i, c) in shader.shade4(chunk, t, px(x), py).into_iter().enumerate() {
+                        band.set(row + x + i, c);
+                    }
                     x += 4;
                 }
                 while x < end {
-                    row[x] = shader.shade(chunk, t, px(x), py);
+                    band.set(row + x, shader.shade(chunk, t, px(x), py));
                     x += 1;
                 }
             }
@@ -400,7 +525,8 @@ impl PhongQueue {
         background: Vec3,
         ids: &[u32; TILE_PIXELS],
         (x0, y0, cols, rows): (i32, i32, usize, usize),
-        out: &mut [Vec3],
+        out: &mut impl Sink,
+        origin: usize,
         stride: usize,
     ) -> usize {
         let tile = TILE as usize;
@@ -419,7 +545,7 @@ impl PhongQueue {
             while x < cols {
                 let id = row_ids[x];
                 if id == NONE {
-                    out[y * stride + x] = background;
+                    out.set(origin + y * stride + x, background);
                     x += 1;
                     continue;
                 }
@@ -441,13 +567,13 @@ impl PhongQueue {
                             reason = "< TILE"
                         )]
                         let px = x0 + k as i32;
-                        out[y * stride + k] = shader.shade(chunk, t, px, py);
+                        out.set(origin + y * stride + k, shader.shade(chunk, t, px, py));
                     }
                 }
                 x = end;
             }
         }
-        self.light(shader, slerp, out, stride);
+        self.light(shader, slerp, out, origin, stride);
         shaded
     }
 
@@ -521,7 +647,14 @@ impl PhongQueue {
     /// Lights the queue in blocks of up to sixteen pixels of one material
     /// and writes the clamped colours.
     #[inline(always)]
-    fn light(&self, shader: &PixelShader<'_>, slerp: bool, out: &mut [Vec3], stride: usize) {
+    fn light(
+        &self,
+        shader: &PixelShader<'_>,
+        slerp: bool,
+        out: &mut impl Sink,
+        origin: usize,
+        stride: usize,
+    ) {
         let tile = TILE as usize;
         let l = &shader.lighting;
         let eye = Vec3Lanes::splat(l.eye);
@@ -565,10 +698,12 @@ impl PhongQueue {
                 &l.options,
             );
             let c = clamp01_lanes(c);
-            for i in 0..count {
+            let mut at = [0usize; LANES];
+            for (i, a) in at.iter_mut().enumerate() {
                 let p = usize::from(self.pixel[k + i]);
-                out[(p / tile) * stride + p % tile] = c.lane(i);
+                *a = origin + (p / tile) * stride + p % tile;
             }
+            out.set_lanes(&at, count, &c);
             k = end;
         }
     }

@@ -24,7 +24,8 @@ use crate::camera::world_to_clip;
 use crate::error::{MAX_DIMENSION, MAX_PIXELS, RenderError};
 use crate::frame::{Frame, RenderStats};
 use crate::options::{RenderOptions, Shading};
-use crate::raster::render_band;
+use crate::raster::{Floats, FreshFloats, Rgba8, Sink, render_band};
+use crate::simd::SimdPath;
 use crate::scene::{Mesh, Scene};
 use crate::setup::{CHUNK_TRIS, Chunk, Payload, PhongAttrs, Source, TILE, Viewport, setup_chunk};
 use crate::shader::{Lighting, PixelShader, clamp01};
@@ -52,6 +53,231 @@ const MAX_CHUNKS: usize = 1 << 16;
 /// index out of range, a run past the end of its mesh, a normal count that
 /// does not match the positions, or more than 2²⁹ triangles.
 pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderError> {
+    Renderer::new(options)?.render(scene, options)
+}
+
+/// A renderer that keeps its thread pool and buffers between frames.
+///
+/// [`render`] builds one for a single frame. For animation, interactive
+/// use or measurement, keep one: [`Renderer::render_rgba8`] writes 8-bit
+/// RGBA straight into the caller's buffer without the 12-byte-per-pixel
+/// float frame, and [`Renderer::render_into`] reuses a [`Frame`]'s
+/// allocation, so a second frame of the same size allocates no image
+/// memory. The images are those of [`render`], bit for bit.
+///
+/// ```
+/// use glam::Vec3;
+/// use phong_lighting::{Light, Material};
+/// use phong_raster::{Camera, RenderOptions, Renderer, Scene, icosphere};
+///
+/// let mut mesh = icosphere(3);
+/// mesh.compute_normals(phong_math::NormalWeighting::Uniform).expect("indices in range"); // once
+/// let mut scene = Scene {
+///     camera: Camera { eye: Vec3::new(0.0, 0.0, 3.0), target: Vec3::ZERO, up: Vec3::Y,
+///                      fovy_deg: 45.0, near: 0.1, far: 100.0 },
+///     background: Vec3::ZERO,
+///     ambient: Vec3::splat(0.2),
+///     lights: vec![Light::Point { position: Vec3::new(3.0, 3.0, 4.0), intensity: Vec3::ONE }],
+///     materials: vec![Material::default()],
+///     meshes: vec![mesh],
+/// };
+/// let options = RenderOptions { width: 64, height: 48, ..RenderOptions::default() };
+/// let mut renderer = Renderer::new(&options)?;
+/// let mut rgba = vec![0u8; 64 * 48 * 4];
+/// for frame in 0..3 {
+///     scene.lights[0] = Light::Point {
+///         position: Vec3::new(3.0 - frame as f32, 3.0, 4.0),
+///         intensity: Vec3::ONE,
+///     };
+///     let stats = renderer.render_rgba8(&scene, &options, &mut rgba)?;
+///     assert!(stats.pixels_shaded > 0);
+/// }
+/// assert_eq!(rgba[..4], [0, 0, 0, 255]); // the corner is background
+/// # Ok::<(), phong_raster::RenderError>(())
+/// ```
+#[derive(Debug, Default)]
+pub struct Renderer {
+    /// A local pool for `RenderOptions::threads = Some(n)`, and its size.
+    pool: Option<(usize, rayon::ThreadPool)>,
+    /// Supersampled float samples, kept between frames.
+    samples: Vec<Vec3>,
+}
+
+impl Renderer {
+    /// A renderer for frames with these options' `threads` (a local pool
+    /// for `Some(n)`; rayon's global pool for `None`). Later calls may use
+    /// other options; a different thread count rebuilds the pool.
+    ///
+    /// # Errors
+    /// [`RenderError::Threads`] for `threads: Some(0)` or a pool that
+    /// cannot be built.
+    pub fn new(options: &RenderOptions) -> Result<Self, RenderError> {
+        let mut r = Renderer::default();
+        pool_for(&mut r.pool, options.threads)?;
+        Ok(r)
+    }
+
+
+    /// Renders one frame into a new [`Frame`], as [`render`].
+    ///
+    /// # Errors
+    /// As [`render`].
+    pub fn render(&mut self, scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderError> {
+        let mut frame = Frame {
+            width: 0,
+            height: 0,
+            color: Vec::new(),
+            stats: RenderStats::default(),
+        };
+        self.render_into(scene, options, &mut frame)?;
+        Ok(frame)
+    }
+
+    /// Renders one frame into `frame`, reusing its colour allocation when it
+    /// is large enough. On error `frame` is left as it was.
+    ///
+    /// # Errors
+    /// As [`render`].
+    pub fn render_into(
+        &mut self,
+        scene: &Scene,
+        options: &RenderOptions,
+        frame: &mut Frame,
+    ) -> Result<(), RenderError> {
+        let (iw, ih) = check_size(options)?;
+        let mut color = std::mem::take(&mut frame.color);
+        let samples = &mut self.samples;
+        let run = |color: &mut Vec<Vec3>, samples: &mut Vec<Vec3>| {
+            if options.supersample == 1 {
+                let fresh = color.capacity() < (iw as usize) * (ih as usize);
+                if fresh {
+                    *color = zeroed_frame(iw as usize * ih as usize);
+                } else {
+                    color.resize(iw as usize * ih as usize, Vec3::ZERO);
+                }
+                render_sized(scene, options, iw, ih, Target::Float { color, fresh })
+            } else {
+                let stats = render_samples(scene, options, iw, ih, samples)?;
+                downsample_into(samples, options.width, options.height, options.supersample, color);
+                Ok(stats)
+            }
+        };
+        let pool = pool_for(&mut self.pool, options.threads)?;
+        let result = match pool {
+            None => run(&mut color, samples),
+            Some(pool) => pool.install(|| run(&mut color, samples)),
+        };
+        match result {
+            Ok(stats) => {
+                *frame = Frame {
+                    width: options.width,
+                    height: options.height,
+                    color,
+                    stats,
+                };
+                Ok(())
+            }
+            Err(e) => {
+                frame.color = color;
+                Err(e)
+            }
+        }
+    }
+
+    /// Renders one frame as 8-bit RGBA (`round(255·c)`, alpha 255, row 0 at
+    /// the top, the bytes of [`Frame::to_rgba8`]) straight into `rgba`,
+    /// which must hold exactly `4·width·height` bytes. Without
+    /// supersampling no float frame is made at all.
+    ///
+    /// # Errors
+    /// As [`render`], and [`RenderError::BufferSize`] when `rgba` has the
+    /// wrong length (checked first; `rgba` is then untouched).
+    pub fn render_rgba8(
+        &mut self,
+        scene: &Scene,
+        options: &RenderOptions,
+        rgba: &mut [u8],
+    ) -> Result<RenderStats, RenderError> {
+        let (iw, ih) = check_size(options)?;
+        let expected = 4 * options.width as usize * options.height as usize;
+        if rgba.len() != expected {
+            return Err(RenderError::BufferSize {
+                expected,
+                actual: rgba.len(),
+            });
+        }
+        let samples = &mut self.samples;
+        let run = |rgba: &mut [u8], samples: &mut Vec<Vec3>| {
+            if options.supersample == 1 {
+                render_sized(scene, options, iw, ih, Target::Rgba8(rgba))
+            } else {
+                let stats = render_samples(scene, options, iw, ih, samples)?;
+                let mut color = Vec::new();
+                downsample_into(samples, options.width, options.height, options.supersample, &mut color);
+                crate::frame::encode_into(&color, rgba, |c| c);
+                Ok(stats)
+            }
+        };
+        match pool_for(&mut self.pool, options.threads)? {
+            None => run(rgba, samples),
+            Some(pool) => pool.install(|| run(rgba, samples)),
+        }
+    }
+}
+
+/// The local pool for `threads` (built, or rebuilt for another size, in
+/// `slot`), or `None` for rayon's global pool.
+fn pool_for(
+    slot: &mut Option<(usize, rayon::ThreadPool)>,
+    threads: Option<usize>,
+) -> Result<Option<&rayon::ThreadPool>, RenderError> {
+    match threads {
+            None => Ok(None),
+            Some(0) => Err(RenderError::Threads {
+                reason: "threads must be at least 1".into(),
+            }),
+            Some(t) => {
+                if slot.as_ref().is_none_or(|(n, _)| *n != t) {
+                    let pool = rayon::ThreadPoolBuilder::new()
+                        .num_threads(t)
+                        .build()
+                        .map_err(|e| RenderError::Threads {
+                            reason: e.to_string(),
+                        })?;
+                    *slot = Some((t, pool));
+                }
+                Ok(slot.as_ref().map(|(_, p)| p))
+            }
+    }
+}
+
+/// The supersampled frame into `samples` (reused between frames).
+fn render_samples(
+    scene: &Scene,
+    options: &RenderOptions,
+    iw: u32,
+    ih: u32,
+    samples: &mut Vec<Vec3>,
+) -> Result<RenderStats, RenderError> {
+    let n = iw as usize * ih as usize;
+    let fresh = samples.capacity() < n;
+    if fresh {
+        *samples = zeroed_frame(n);
+    } else {
+        samples.resize(n, Vec3::ZERO);
+    }
+    render_sized(scene, options, iw, ih, Target::Float { color: samples, fresh })
+}
+
+/// `n` zero pixels, zeroed by the allocator (`[f32; 3]` zeros allocate with
+/// calloc, a bulk zeroing, where `Vec3::ZERO` would be written element by
+/// element; the map to `Vec3` reuses the allocation in place).
+fn zeroed_frame(n: usize) -> Vec<Vec3> {
+    vec![[0.0f32; 3]; n].into_iter().map(Vec3::from).collect()
+}
+
+/// The internal (supersampled) size, validated before anything is allocated.
+fn check_size(options: &RenderOptions) -> Result<(u32, u32), RenderError> {
     let (width, height, n) = (options.width, options.height, options.supersample);
     if width == 0 || height == 0 {
         return Err(RenderError::ZeroSize { width, height });
@@ -71,19 +297,18 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
     if u64::from(iw) * u64::from(ih) > MAX_PIXELS {
         return Err(too_large);
     }
-    match options.threads {
-        None => render_sized(scene, options, iw, ih),
-        Some(0) => Err(RenderError::Threads {
-            reason: "threads must be at least 1".into(),
-        }),
-        Some(t) => rayon::ThreadPoolBuilder::new()
-            .num_threads(t)
-            .build()
-            .map_err(|e| RenderError::Threads {
-                reason: e.to_string(),
-            })?
-            .install(|| render_sized(scene, options, iw, ih)),
-    }
+    Ok((iw, ih))
+}
+
+/// Where the tiles write.
+enum Target<'a> {
+    /// The float frame; `fresh` when it was just allocated zeroed.
+    Float {
+        color: &'a mut Vec<Vec3>,
+        fresh: bool,
+    },
+    /// 8-bit RGBA.
+    Rgba8(&'a mut [u8]),
 }
 
 /// Which material each triangle of a mesh uses.
@@ -113,7 +338,8 @@ fn render_sized(
     options: &RenderOptions,
     iw: u32,
     ih: u32,
-) -> Result<Frame, RenderError> {
+    target: Target<'_>,
+) -> Result<RenderStats, RenderError> {
     let start = Instant::now();
     let aspect = f64::from(options.width) / f64::from(options.height);
     let to_clip = world_to_clip(&scene.camera, aspect)?;
@@ -171,41 +397,63 @@ fn render_sized(
     let shader = PixelShader { shading, lighting };
     let w = iw as usize;
     let band_len = w * TILE.unsigned_abs() as usize;
-    // Zeroed by the allocator (`[f32; 3]` zeros allocate with calloc, a
-    // bulk zeroing, where `Vec3::ZERO` would be written element by element;
-    // the map to `Vec3` reuses the allocation in place). Each band then
-    // writes its covered pixels and, where the background is not +0, the
-    // uncovered ones.
-    let mut color: Vec<Vec3> = vec![[0.0f32; 3]; w * ih as usize]
-        .into_iter()
-        .map(Vec3::from)
-        .collect();
     let simd = options.simd.resolve();
-    let pixels_shaded = color
-        .par_chunks_mut(band_len)
-        .enumerate()
-        .map(|(ty, band)| {
-            render_band(&chunks, &shader, background, iw, vp.tiles_x, ty, band, simd)
-        })
-        .sum();
-    let n = options.supersample;
-    let color = if n == 1 {
-        color
-    } else {
-        downsample(&color, options.width, options.height, n)
+    let tiles = Tiles {
+        chunks: &chunks,
+        shader: &shader,
+        background,
+        width: iw,
+        tiles_x: vp.tiles_x,
+        simd,
     };
-    let stats = RenderStats {
+    let pixels_shaded = match target {
+        Target::Float { color, fresh: true } => {
+            tiles.run(color.par_chunks_mut(band_len).map(FreshFloats))
+        }
+        Target::Float { color, fresh: false } => {
+            tiles.run(color.par_chunks_mut(band_len).map(Floats))
+        }
+        Target::Rgba8(rgba) => tiles.run(rgba.par_chunks_mut(4 * band_len).map(Rgba8)),
+    };
+    Ok(RenderStats {
         triangles: scene.meshes.iter().map(|m| m.triangles.len()).sum(),
         pixels_shaded,
         setup,
         raster: raster_start.elapsed(),
-    };
-    Ok(Frame {
-        width: options.width,
-        height: options.height,
-        color,
-        stats,
+        simd,
     })
+}
+
+/// The raster stage's context, shared by every band.
+struct Tiles<'a, 'b> {
+    chunks: &'a [Chunk],
+    shader: &'a PixelShader<'b>,
+    background: Vec3,
+    width: u32,
+    tiles_x: usize,
+    simd: SimdPath,
+}
+
+impl Tiles<'_, '_> {
+    /// Renders every band (one per tile row, in order) in parallel; returns
+    /// the pixels shaded.
+    fn run<T: Sink + Send>(&self, bands: impl IndexedParallelIterator<Item = T>) -> usize {
+        bands
+            .enumerate()
+            .map(|(ty, band)| {
+                render_band(
+                    self.chunks,
+                    self.shader,
+                    self.background,
+                    self.width,
+                    self.tiles_x,
+                    ty,
+                    band,
+                    self.simd,
+                )
+            })
+            .sum()
+    }
 }
 
 /// The shading payload of triangle `t` of mesh `mi` (called once per
@@ -445,13 +693,15 @@ fn material_is_finite(m: &Material) -> bool {
         && m.shininess.is_finite()
 }
 
-/// Box filter: the mean of each N×N block of samples, summed in a fixed order.
-fn downsample(samples: &[Vec3], width: u32, height: u32, n: u32) -> Vec<Vec3> {
+/// Box filter: the mean of each N×N block of samples, summed in a fixed
+/// order, into `out` (resized; its allocation reused).
+fn downsample_into(samples: &[Vec3], width: u32, height: u32, n: u32, out: &mut Vec<Vec3>) {
     let (w, n) = (width as usize, n as usize);
     let sw = w * n;
     #[expect(clippy::cast_precision_loss, reason = "n² ≤ 2²⁸")]
     let inv = 1.0 / (n * n) as f32;
-    let mut out = vec![Vec3::ZERO; w * height as usize];
+    out.clear();
+    out.resize(w * height as usize, Vec3::ZERO);
     out.par_chunks_mut(w).enumerate().for_each(|(y, row)| {
         for (x, o) in row.iter_mut().enumerate() {
             let mut sum = Vec3::ZERO;
@@ -464,5 +714,4 @@ fn downsample(samples: &[Vec3], width: u32, height: u32, n: u32) -> Vec<Vec3> {
             *o = sum * inv;
         }
     });
-    out
 }

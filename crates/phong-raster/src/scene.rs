@@ -46,6 +46,29 @@ pub struct Mesh {
     pub runs: Vec<MaterialRun>,
 }
 
+impl Mesh {
+    /// Fills `normals` with `phong_math::vertex_normals` of the mesh (unit
+    /// length, or exactly zero for a vertex with no usable face), so that
+    /// frames do not compute them again: a mesh with `normals: None` has
+    /// them computed in every frame that needs them.
+    /// [`Transform::apply`](crate::Transform::apply) turns them with the mesh.
+    ///
+    /// # Errors
+    /// [`phong_math::IndexError`] for a triangle index out of range (the
+    /// mesh is then unchanged).
+    pub fn compute_normals(
+        &mut self,
+        weighting: phong_math::NormalWeighting,
+    ) -> Result<(), phong_math::IndexError> {
+        self.normals = Some(phong_math::vertex_normals(
+            &self.positions,
+            &self.triangles,
+            weighting,
+        )?);
+        Ok(())
+    }
+}
+
 /// Everything one frame needs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {

@@ -93,7 +93,7 @@ pub(crate) fn unit_lanes(v: Vec3Lanes, active: LaneMask) -> Vec3Lanes {
     let slow = active.and_not(l2.test(|l2| (1e-30..=1e30).contains(&l2)));
     if slow.any() {
         for i in 0..LANES {
-            if slow.0[i] {
+            if slow.get(i) {
                 out.set_lane(i, unit(v.lane(i)));
             }
         }

@@ -1,0 +1,160 @@
+//! Renders an OBJ model (or an icosphere) a given number of times, for
+//! counting instructions per frame under callgrind, which, unlike wall-clock
+//! time, does not drift with the load of a shared machine.
+//!
+//! ```text
+//! cargo build --release -p phong-raster --example frame_cost
+//! valgrind --tool=callgrind --callgrind-out-file=cg.out \
+//!     target/release/examples/frame_cost MODEL SIZE SHADING SIMD FRAMES
+//! ```
+//!
+//! `MODEL` is an `.obj` path or `icoL`; `SIZE` `WxH`; `SHADING` `flat`,
+//! `gouraud`, `phong` or `phong-slerp`; `SIMD` a `SimdPath` name (callgrind
+//! emulates no AVX-512: `auto` runs the AVX2 path there); one render thread.
+//! Instructions per frame are `(Ir(k frames) − Ir(1 frame)) / (k − 1)`,
+//! which removes start-up and loading. The scene is the llvmpipe peer's
+//! `bunny_phong_blinn.json`: camera at (0, 0.25, 2.3), two point lights and a
+//! directional one, the `clay` material (`Ns 16`), half-vector specular; the
+//! model is scaled into the unit sphere.
+
+use std::process::ExitCode;
+
+use glam::Vec3;
+use phong_lighting::{Light, Material, SpecularModel};
+use phong_mtl::{ObjOptions, load_obj};
+use phong_raster::{
+    Camera, Mesh, RenderOptions, Renderer, Scene, Shading, SimdPath, icosphere,
+};
+
+fn mesh(model: &str) -> Result<Mesh, String> {
+    if let Some(level) = model.strip_prefix("ico").and_then(|l| l.parse().ok()) {
+        return Ok(icosphere(level));
+    }
+    let obj = load_obj(model, &ObjOptions::default()).map_err(|e| e.to_string())?;
+    // Into the unit sphere about the bounding-box centre, as the CLI does.
+    let (lo, hi) = obj.positions.iter().fold(
+        (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
+        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+    );
+    let centre = (lo + hi) * 0.5;
+    let radius = obj
+        .positions
+        .iter()
+        .map(|p| (*p - centre).length())
+        .fold(0.0f32, f32::max)
+        .max(f32::MIN_POSITIVE);
+    Ok(Mesh {
+        positions: obj.positions.iter().map(|p| (*p - centre) / radius).collect(),
+        normals: None,
+        triangles: obj.triangles,
+        runs: Vec::new(),
+    })
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let [model, size, shading, simd, frames] = args.as_slice() else {
+        eprintln!(
+            "usage: frame_cost MODEL WxH SHADING SIMD FRAMES   e.g. frame_cost bunny.obj 1920x1080 phong auto 3"
+        );
+        return ExitCode::from(2);
+    };
+    let parsed = (|| {
+        let (w, h) = size.split_once('x')?;
+        let shading = match shading.as_str() {
+            "flat" => Shading::Flat,
+            "gouraud" => Shading::Gouraud,
+            "phong" => Shading::Phong,
+            "phong-slerp" => Shading::PhongSlerp,
+            _ => return None,
+        };
+        Some((
+            w.parse::<u32>().ok()?,
+            h.parse::<u32>().ok()?,
+            shading,
+            SimdPath::from_name(simd)?,
+            frames.parse::<u32>().ok()?,
+        ))
+    })();
+    let Some((width, height, shading, simd, frames)) = parsed else {
+        eprintln!("bad arguments: {args:?}");
+        return ExitCode::from(2);
+    };
+    let mut mesh = match mesh(model) {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("{model}: {e}");
+            return ExitCode::from(1);
+        }
+    };
+    if let Err(e) = mesh.compute_normals(phong_math::NormalWeighting::Uniform) {
+        eprintln!("{model}: {e}");
+        return ExitCode::from(1);
+    }
+    let scene = Scene {
+        camera: Camera {
+            eye: Vec3::new(0.0, 0.25, 2.3),
+            target: Vec3::ZERO,
+            up: Vec3::Y,
+            fovy_deg: 45.0,
+            near: 0.1,
+            far: 100.0,
+        },
+        background: Vec3::ZERO,
+        ambient: Vec3::splat(0.2),
+        lights: vec![
+            Light::Point {
+                position: Vec3::new(2.0, 3.0, 3.0),
+                intensity: Vec3::splat(0.8),
+            },
+            Light::Point {
+                position: Vec3::new(-3.0, 1.0, 1.0),
+                intensity: Vec3::new(0.3, 0.3, 0.45),
+            },
+            Light::Directional {
+                to_light: Vec3::new(0.0, 1.0, 0.5),
+                intensity: Vec3::splat(0.1),
+            },
+        ],
+        materials: vec![Material {
+            ka: Vec3::new(0.25, 0.22, 0.20),
+            kd: Vec3::new(0.75, 0.68, 0.60),
+            ks: Vec3::splat(0.3),
+            shininess: 16.0,
+            ..Material::default()
+        }],
+        meshes: vec![mesh],
+    };
+    let options = RenderOptions {
+        width,
+        height,
+        shading,
+        specular: SpecularModel::HalfVector,
+        threads: Some(1),
+        simd,
+        ..RenderOptions::default()
+    };
+    let mut renderer = match Renderer::new(&options) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("{e}");
+            return ExitCode::from(1);
+        }
+    };
+    let mut rgba = vec![0u8; width as usize * height as usize * 4];
+    let mut shaded = 0;
+    for _ in 0..frames {
+        match renderer.render_rgba8(&scene, &options, &mut rgba) {
+            Ok(stats) => shaded = stats.pixels_shaded,
+            Err(e) => {
+                eprintln!("{e}");
+                return ExitCode::from(1);
+            }
+        }
+    }
+    println!(
+        "{frames} frames, {shaded} pixels shaded per frame, path {}",
+        simd.resolve().name()
+    );
+    ExitCode::SUCCESS
+}

@@ -1,0 +1,304 @@
+//! Every instruction-set path against the others and against the scalar
+//! reference, and the reusable renderer against `render`.
+//!
+//! The lane paths (baseline, AVX2, AVX-512) run the same operations in the
+//! same order without fused multiply-adds, so their images must be equal
+//! bit for bit on every CPU. Against `SimdPath::Scalar` (one scalar `shade`
+//! per pixel) they are equal bit for bit except for `SpecularPower::Powf`,
+//! where the lanes' polynomial power carries the bound of
+//! `phong_lighting::shade_lanes`.
+
+use glam::Vec3;
+use phong_lighting::{Light, Material, SpecularModel, SpecularPower};
+use phong_raster::{
+    Camera, Frame, MaterialRun, Mesh, RenderError, RenderOptions, Renderer, Scene, Shading,
+    SimdPath, icosphere, render, uv_sphere,
+};
+use proptest::prelude::*;
+
+/// `shade_lanes`' bound for `Powf` (Σ|ks·Il|·7.1ε + 2 ULP of |I|) with
+/// |ks| ≤ 1, Σ Il ≤ 2 and |I| ≤ 1 after the clamp, plus the clamp's and the
+/// interpolation's exact agreement: 20ε is above it.
+const POWF_LANES_TOL: f32 = 20.0 * f32::EPSILON;
+
+fn camera() -> Camera {
+    Camera {
+        eye: Vec3::new(0.3, 0.4, 3.2),
+        target: Vec3::ZERO,
+        up: Vec3::Y,
+        fovy_deg: 40.0,
+        near: 0.1,
+        far: 100.0,
+    }
+}
+
+/// Two spheres with two materials (one run each), a shiny one and a dull
+/// one, two point lights and a directional light, a non-zero background.
+fn scene(n: f32) -> Scene {
+    let mut a = icosphere(3);
+    let mut b = uv_sphere(12, 24);
+    for p in &mut a.positions {
+        *p = *p * 0.8 + Vec3::new(-0.6, 0.0, 0.0);
+    }
+    for p in &mut b.positions {
+        *p = *p * 0.7 + Vec3::new(0.7, 0.1, -0.4);
+    }
+    // One mesh, two materials: the runs change inside tiles.
+    let offset = u32::try_from(a.positions.len()).expect("small mesh");
+    let mut mesh = Mesh {
+        positions: [a.positions, b.positions].concat(),
+        normals: Some([a.normals.expect("exact"), b.normals.expect("exact")].concat()),
+        triangles: a.triangles.clone(),
+        runs: vec![],
+    };
+    let first_b = u32::try_from(mesh.triangles.len()).expect("small mesh");
+    mesh.triangles
+        .extend(b.triangles.iter().map(|t| t.map(|i| i + offset)));
+    let count_b = u32::try_from(b.triangles.len()).expect("small mesh");
+    mesh.runs = vec![
+        MaterialRun {
+            first: 0,
+            count: first_b,
+            material: 0,
+        },
+        MaterialRun {
+            first: first_b,
+            count: count_b,
+            material: 1,
+        },
+    ];
+    Scene {
+        camera: camera(),
+        background: Vec3::new(0.05, 0.1, 0.15),
+        ambient: Vec3::splat(0.2),
+        lights: vec![
+            Light::Point {
+                position: Vec3::new(3.0, 3.0, 4.0),
+                intensity: Vec3::splat(0.8),
+            },
+            Light::Point {
+                position: Vec3::new(-2.0, 0.5, 2.0),
+                intensity: Vec3::new(0.3, 0.25, 0.4),
+            },
+            Light::Directional {
+                to_light: Vec3::new(0.0, 1.0, 0.3),
+                intensity: Vec3::splat(0.15),
+            },
+        ],
+        materials: vec![
+            Material {
+                ks: Vec3::splat(0.7),
+                shininess: n,
+                ..Material::default()
+            },
+            Material {
+                kd: Vec3::new(0.3, 0.6, 0.2),
+                ks: Vec3::splat(0.4),
+                shininess: 12.0,
+                ..Material::default()
+            },
+        ],
+        meshes: vec![mesh],
+    }
+}
+
+fn options(shading: Shading, specular: SpecularModel, power: SpecularPower) -> RenderOptions {
+    RenderOptions {
+        width: 160,
+        height: 120,
+        shading,
+        specular,
+        power,
+        ..RenderOptions::default()
+    }
+}
+
+fn frame(scene: &Scene, o: &RenderOptions, simd: SimdPath) -> Frame {
+    render(scene, &RenderOptions { simd, ..*o }).expect("renders")
+}
+
+fn bits(f: &Frame) -> Vec<[u32; 3]> {
+    f.color.iter().map(|c| c.to_array().map(f32::to_bits)).collect()
+}
+
+const SHADINGS: [Shading; 4] = [
+    Shading::Flat,
+    Shading::Gouraud,
+    Shading::Phong,
+    Shading::PhongSlerp,
+];
+
+#[test]
+fn resolve_names_and_availability() {
+    assert_ne!(SimdPath::Auto.resolve(), SimdPath::Auto, "auto resolves");
+    assert_eq!(SimdPath::Scalar.resolve(), SimdPath::Scalar, "scalar always runs");
+    assert_eq!(SimdPath::Baseline.resolve(), SimdPath::Baseline, "baseline always runs");
+    for p in SimdPath::ALL {
+        assert_eq!(SimdPath::from_name(p.name()), Some(p), "{p:?} round-trips");
+        assert!(p.resolve().is_available(), "{p:?} resolves to an available path");
+    }
+    assert_eq!(SimdPath::from_name("sse9"), None, "unknown name");
+    let stats = render(&scene(50.0), &options(Shading::Phong, SpecularModel::Reflection, SpecularPower::Powf))
+        .expect("renders")
+        .stats;
+    assert_eq!(stats.simd, SimdPath::Auto.resolve(), "the stats name the path that ran");
+}
+
+/// Every lane path gives the baseline's image bit for bit, for every
+/// technique, specular model and power.
+#[test]
+fn every_lane_path_is_bit_identical() {
+    let s = scene(80.0);
+    let paths: Vec<SimdPath> = SimdPath::ALL
+        .into_iter()
+        .filter(|p| *p != SimdPath::Scalar && p.is_available())
+        .collect();
+    assert!(paths.contains(&SimdPath::Baseline), "the baseline is always there");
+    for shading in SHADINGS {
+        for specular in [SpecularModel::Reflection, SpecularModel::HalfVector] {
+            for power in [SpecularPower::Powf, SpecularPower::Fast] {
+                let o = options(shading, specular, power);
+                let base = bits(&frame(&s, &o, SimdPath::Baseline));
+                for &p in &paths {
+                    assert!(bits(&frame(&s, &o, p)) == base, "{p:?} {o:?} differs from the baseline");
+                }
+            }
+        }
+    }
+}
+
+/// Against the scalar reference: bit for bit where no `powf` is evaluated,
+/// within the documented bound where it is.
+#[test]
+fn lanes_match_the_scalar_reference() {
+    let s = scene(300.0);
+    for shading in SHADINGS {
+        for specular in [SpecularModel::Reflection, SpecularModel::HalfVector] {
+            for power in [
+                SpecularPower::Powf,
+                SpecularPower::Integer,
+                SpecularPower::Fast,
+                SpecularPower::Schlick,
+            ] {
+                let o = options(shading, specular, power);
+                let lanes = frame(&s, &o, SimdPath::Auto);
+                let scalar = frame(&s, &o, SimdPath::Scalar);
+                let per_pixel = matches!(shading, Shading::Phong | Shading::PhongSlerp);
+                if power == SpecularPower::Powf && per_pixel {
+                    let worst = lanes
+                        .color
+                        .iter()
+                        .zip(&scalar.color)
+                        .map(|(a, b)| (*a - *b).abs().max_element())
+                        .fold(0.0f32, f32::max);
+                    assert!(worst <= POWF_LANES_TOL, "{o:?}: worst {worst:e} > {POWF_LANES_TOL:e}");
+                    let (a8, b8) = (lanes.to_rgba8(), scalar.to_rgba8());
+                    let off = a8.iter().zip(&b8).filter(|(a, b)| a != b).count();
+                    assert!(
+                        a8.iter().zip(&b8).all(|(a, b)| a.abs_diff(*b) <= 1),
+                        "{o:?}: an 8-bit value moved by more than 1"
+                    );
+                    assert!(off * 1000 < a8.len(), "{o:?}: {off} bytes differ");
+                } else {
+                    assert!(bits(&lanes) == bits(&scalar), "{o:?}: lanes differ from the scalar path");
+                }
+            }
+        }
+    }
+}
+
+/// The injected fault a lane test must catch: the image of a changed
+/// exponent differs from the reference by far more than the tolerance.
+#[test]
+fn the_tolerance_detects_a_wrong_exponent() {
+    let o = options(Shading::Phong, SpecularModel::Reflection, SpecularPower::Powf);
+    let a = frame(&scene(300.0), &o, SimdPath::Auto);
+    let b = frame(&scene(301.0), &o, SimdPath::Scalar);
+    let worst = a
+        .color
+        .iter()
+        .zip(&b.color)
+        .map(|(a, b)| (*a - *b).abs().max_element())
+        .fold(0.0f32, f32::max);
+    assert!(worst > 100.0 * POWF_LANES_TOL, "n = 300 vs 301 differ by {worst:e}");
+}
+
+#[test]
+fn renderer_reuses_buffers_and_matches_render() {
+    let s = scene(40.0);
+    for threads in [None, Some(1), Some(2)] {
+        for supersample in [1, 2] {
+            let o = RenderOptions {
+                threads,
+                supersample,
+                ..options(Shading::Phong, SpecularModel::HalfVector, SpecularPower::Powf)
+            };
+            let once = render(&s, &o).expect("renders");
+            let mut r = Renderer::new(&o).expect("a renderer");
+            let mut f = r.render(&s, &o).expect("first frame");
+            assert!(f == once, "Renderer::render equals render ({threads:?}, ss {supersample})");
+            let ptr = f.color.as_ptr();
+            r.render_into(&s, &o, &mut f).expect("second frame");
+            assert!(f == once, "a second frame is the same image");
+            assert_eq!(f.color.as_ptr(), ptr, "the second frame reuses the allocation");
+            let mut rgba = vec![7u8; 160 * 120 * 4];
+            let stats = r.render_rgba8(&s, &o, &mut rgba).expect("rgba8");
+            assert_eq!(rgba, once.to_rgba8(), "render_rgba8 = to_rgba8 of the frame");
+            assert_eq!(stats.pixels_shaded, once.stats.pixels_shaded, "same count");
+            // Twice into the same buffer: nothing of the first frame remains.
+            r.render_rgba8(&s, &o, &mut rgba).expect("rgba8 again");
+            assert_eq!(rgba, once.to_rgba8(), "second rgba8 frame");
+        }
+    }
+}
+
+#[test]
+fn render_rgba8_checks_the_buffer_first() {
+    let s = scene(40.0);
+    let o = options(Shading::Phong, SpecularModel::Reflection, SpecularPower::Powf);
+    let mut r = Renderer::new(&o).expect("a renderer");
+    let mut short = vec![9u8; 10];
+    let e = r.render_rgba8(&s, &o, &mut short).expect_err("wrong size");
+    assert_eq!(
+        e,
+        RenderError::BufferSize {
+            expected: 160 * 120 * 4,
+            actual: 10
+        },
+        "names both sizes"
+    );
+    assert!(short.iter().all(|&b| b == 9), "buffer untouched");
+    let bad = RenderOptions {
+        threads: Some(0),
+        ..o
+    };
+    assert!(Renderer::new(&bad).is_err(), "zero threads refused");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    /// Random cameras, lights and exponents: every lane path equals the
+    /// baseline, and the scalar reference within the bound.
+    #[test]
+    fn random_views_agree(
+        yaw in -3.0f32..3.0,
+        pitch in -1.2f32..1.2,
+        dist in 1.6f32..6.0,
+        n in 1.0f32..2000.0,
+        light in (-5.0f32..5.0, -5.0f32..5.0, 0.5f32..5.0),
+        half in any::<bool>(),
+    ) {
+        let mut s = scene(n);
+        s.camera.eye = Vec3::new(dist * yaw.sin() * pitch.cos(), dist * pitch.sin(), dist * yaw.cos() * pitch.cos());
+        s.lights[0] = Light::Point { position: Vec3::new(light.0, light.1, light.2), intensity: Vec3::splat(0.9) };
+        let specular = if half { SpecularModel::HalfVector } else { SpecularModel::Reflection };
+        let o = options(Shading::Phong, specular, SpecularPower::Powf);
+        let base = frame(&s, &o, SimdPath::Baseline);
+        let auto = frame(&s, &o, SimdPath::Auto);
+        prop_assert!(bits(&auto) == bits(&base), "auto equals baseline");
+        let scalar = frame(&s, &o, SimdPath::Scalar);
+        let worst = base.color.iter().zip(&scalar.color).map(|(a, b)| (*a - *b).abs().max_element()).fold(0.0f32, f32::max);
+        prop_assert!(worst <= POWF_LANES_TOL, "worst {:e}", worst);
+    }
+}

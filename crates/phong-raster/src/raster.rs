@@ -53,9 +53,9 @@ use crate::simd::{SimdPath, dispatch};
 /// Where a band's pixels go: linear floats or 8-bit RGBA, indexed by pixel
 /// (`y·width + x` within the band).
 pub(crate) trait Sink {
-    /// Whether every pixel is +0 on entry (then tiles that no triangle
-    /// touches are not written when the background is +0).
-    fn prezeroed(&self) -> bool;
+    /// Whether every pixel already holds the background (a zeroed frame and
+    /// a +0 background): tiles that no triangle touches are then not written.
+    fn holds_background(&self) -> bool;
     /// The number of pixels.
     fn pixels(&self) -> usize;
     /// Pixel `i` gets the clamped colour `c`.
@@ -67,74 +67,75 @@ pub(crate) trait Sink {
             self.set(i, c.lane(k));
         }
     }
-    /// Pixels `i..i + n` get `c`.
-    #[inline(always)]
-    fn fill(&mut self, i: usize, n: usize, c: Vec3) {
-        for k in i..i + n {
-            self.set(k, c);
-        }
-    }
+    /// Pixels `i..i + n` get the background.
+    fn fill_background(&mut self, i: usize, n: usize);
 }
 
-/// A band of a zeroed (freshly allocated) float frame.
-pub(crate) struct FreshFloats<'a>(pub(crate) &'a mut [Vec3]);
-
-/// A band of a float frame with any content.
-pub(crate) struct Floats<'a>(pub(crate) &'a mut [Vec3]);
+/// A band of a float frame; `fresh` when it was allocated zeroed.
+pub(crate) struct Floats<'a> {
+    /// The band's pixels.
+    pub(crate) pixels: &'a mut [Vec3],
+    /// The (clamped) background colour.
+    pub(crate) background: Vec3,
+    /// Every pixel is +0 on entry.
+    pub(crate) fresh: bool,
+}
 
 /// A band of an RGBA8 image: `round(255·c)` per channel, alpha 255.
-pub(crate) struct Rgba8<'a>(pub(crate) &'a mut [u8]);
+pub(crate) struct Rgba8<'a> {
+    /// The band's bytes, four per pixel.
+    pub(crate) bytes: &'a mut [u8],
+    /// The background's four bytes.
+    pub(crate) background: [u8; 4],
+}
 
-impl Sink for FreshFloats<'_> {
-    #[inline(always)]
-    fn pixels(&self) -> usize {
-        self.0.len()
-    }
-    #[inline(always)]
-    fn prezeroed(&self) -> bool {
-        true
-    }
-    #[inline(always)]
-    fn set(&mut self, i: usize, c: Vec3) {
-        self.0[i] = c;
-    }
-    #[inline(always)]
-    fn fill(&mut self, i: usize, n: usize, c: Vec3) {
-        self.0[i..i + n].fill(c);
+impl<'a> Rgba8<'a> {
+    /// The band `bytes` with the (clamped) background `c`.
+    pub(crate) fn new(bytes: &'a mut [u8], c: Vec3) -> Self {
+        Rgba8 {
+            bytes,
+            background: [quantize(c.x), quantize(c.y), quantize(c.z), 255],
+        }
     }
 }
 
 impl Sink for Floats<'_> {
     #[inline(always)]
     fn pixels(&self) -> usize {
-        self.0.len()
+        self.pixels.len()
     }
     #[inline(always)]
-    fn prezeroed(&self) -> bool {
-        false
+    fn holds_background(&self) -> bool {
+        self.fresh && self.background.to_array().iter().all(|c| c.to_bits() == 0)
     }
     #[inline(always)]
     fn set(&mut self, i: usize, c: Vec3) {
-        self.0[i] = c;
+        self.pixels[i] = c;
     }
     #[inline(always)]
-    fn fill(&mut self, i: usize, n: usize, c: Vec3) {
-        self.0[i..i + n].fill(c);
+    fn fill_background(&mut self, i: usize, n: usize) {
+        self.pixels[i..i + n].fill(self.background);
     }
 }
 
 impl Sink for Rgba8<'_> {
     #[inline(always)]
     fn pixels(&self) -> usize {
-        self.0.len() / 4
+        self.bytes.len() / 4
     }
     #[inline(always)]
-    fn prezeroed(&self) -> bool {
+    fn holds_background(&self) -> bool {
         false
     }
     #[inline(always)]
+    fn fill_background(&mut self, i: usize, n: usize) {
+        for px in self.bytes[4 * i..4 * (i + n)].chunks_exact_mut(4) {
+            px.copy_from_slice(&self.background);
+        }
+    }
+    #[inline(always)]
     fn set(&mut self, i: usize, c: Vec3) {
-        let px = &mut self.0[4 * i..4 * i + 4];
+        let px = &mut self.bytes[4 * i..4 * i + 4];
         px[0] = quantize(c.x);
         px[1] = quantize(c.y);
         px[2] = quantize(c.z);
@@ -150,7 +151,7 @@ impl Sink for Rgba8<'_> {
             *w = r[k] | (g[k] << 8) | (b[k] << 16) | (255 << 24);
         }
         for (k, &i) in at.iter().enumerate().take(count) {
-            self.0[4 * i..4 * i + 4].copy_from_slice(&word[k].to_le_bytes());
+            self.bytes[4 * i..4 * i + 4].copy_from_slice(&word[k].to_le_bytes());
         }
     }
 }
@@ -192,7 +193,6 @@ const TILE_PIXELS: usize = (TILE * TILE) as usize;
 pub(crate) fn render_band(
     chunks: &[Chunk],
     shader: &PixelShader<'_>,
-    background: Vec3,
     width: u32,
     tiles_x: usize,
     ty: usize,
@@ -200,13 +200,12 @@ pub(crate) fn render_band(
     simd: SimdPath,
 ) -> usize {
     match simd {
-        SimdPath::Scalar => band_tiles::<false>(chunks, shader, background, width, tiles_x, ty, band),
+        SimdPath::Scalar => band_tiles::<false>(chunks, shader, width, tiles_x, ty, band),
         path => dispatch(
             path,
             BandOp {
                 chunks,
                 shader,
-                background,
                 width,
                 tiles_x,
                 ty,
@@ -220,7 +219,6 @@ pub(crate) fn render_band(
 struct BandOp<'a, 'b, T> {
     chunks: &'a [Chunk],
     shader: &'a PixelShader<'b>,
-    background: Vec3,
     width: u32,
     tiles_x: usize,
     ty: usize,
@@ -234,7 +232,6 @@ impl<T: Sink> WithSimd for BandOp<'_, '_, T> {
         band_tiles::<true>(
             self.chunks,
             self.shader,
-            self.background,
             self.width,
             self.tiles_x,
             self.ty,
@@ -249,7 +246,6 @@ impl<T: Sink> WithSimd for BandOp<'_, '_, T> {
 fn band_tiles<const LANES_PATH: bool>(
     chunks: &[Chunk],
     shader: &PixelShader<'_>,
-    background: Vec3,
     width: u32,
     tiles_x: usize,
     ty: usize,
@@ -258,8 +254,7 @@ fn band_tiles<const LANES_PATH: bool>(
     let tile = usize::try_from(TILE).unwrap_or(1);
     let w = usize::try_from(width).unwrap_or(0).max(1);
     let rows = band.pixels() / w;
-    let skip_empty =
-        band.prezeroed() && background.to_array().iter().all(|c| c.to_bits() == 0);
+    let skip_empty = band.holds_background();
     let mut depth = [1.0f32; TILE_PIXELS];
     let mut ids = [NONE; TILE_PIXELS];
     let mut shaded = 0;
@@ -277,7 +272,7 @@ fn band_tiles<const LANES_PATH: bool>(
         if chunks.iter().all(|c| c.bins[bin].is_empty()) {
             if !skip_empty {
                 for y in 0..rows {
-                    band.fill(y * w + tx * tile, cols, background);
+                    band.fill_background(y * w + tx * tile, cols);
                 }
             }
             continue;
@@ -301,7 +296,6 @@ fn band_tiles<const LANES_PATH: bool>(
             shaded += q.shade_tile(
                 chunks,
                 shader,
-                background,
                 &ids,
                 (x0, y0, cols, rows),
                 &mut band,
@@ -323,8 +317,11 @@ fn band_tiles<const LANES_PATH: bool>(
             while x < cols {
                 let id = row_ids[x];
                 if id == NONE {
-                    band.set(row + x, background);
-                    x += 1;
+                    let start = x;
+                    while x < cols && row_ids[x] == NONE {
+                        x += 1;
+                    }
+                    band.fill_background(row + start, x - start);
                     continue;
                 }
                 // A run of pixels of one triangle: four at a time, then one by one.
@@ -522,7 +519,6 @@ impl PhongQueue {
         &mut self,
         chunks: &[Chunk],
         shader: &PixelShader<'_>,
-        background: Vec3,
         ids: &[u32; TILE_PIXELS],
         (x0, y0, cols, rows): (i32, i32, usize, usize),
         out: &mut impl Sink,
@@ -545,8 +541,11 @@ impl PhongQueue {
             while x < cols {
                 let id = row_ids[x];
                 if id == NONE {
-                    out.set(origin + y * stride + x, background);
-                    x += 1;
+                    let start = x;
+                    while x < cols && row_ids[x] == NONE {
+                        x += 1;
+                    }
+                    out.fill_background(origin + y * stride + start, x - start);
                     continue;
                 }
                 let mut end = x + 1;

@@ -24,7 +24,7 @@ use crate::camera::world_to_clip;
 use crate::error::{MAX_DIMENSION, MAX_PIXELS, RenderError};
 use crate::frame::{Frame, RenderStats};
 use crate::options::{RenderOptions, Shading};
-use crate::raster::{Floats, FreshFloats, Rgba8, Sink, render_band};
+use crate::raster::{Floats, Rgba8, Sink, render_band};
 use crate::simd::SimdPath;
 use crate::scene::{Mesh, Scene};
 use crate::setup::{CHUNK_TRIS, Chunk, Payload, PhongAttrs, Source, TILE, Viewport, setup_chunk};
@@ -401,19 +401,22 @@ fn render_sized(
     let tiles = Tiles {
         chunks: &chunks,
         shader: &shader,
-        background,
         width: iw,
         tiles_x: vp.tiles_x,
         simd,
     };
     let pixels_shaded = match target {
-        Target::Float { color, fresh: true } => {
-            tiles.run(color.par_chunks_mut(band_len).map(FreshFloats))
-        }
-        Target::Float { color, fresh: false } => {
-            tiles.run(color.par_chunks_mut(band_len).map(Floats))
-        }
-        Target::Rgba8(rgba) => tiles.run(rgba.par_chunks_mut(4 * band_len).map(Rgba8)),
+        Target::Float { color, fresh } => tiles.run(color.par_chunks_mut(band_len).map(|pixels| {
+            Floats {
+                pixels,
+                background,
+                fresh,
+            }
+        })),
+        Target::Rgba8(rgba) => tiles.run(
+            rgba.par_chunks_mut(4 * band_len)
+                .map(|bytes| Rgba8::new(bytes, background)),
+        ),
     };
     Ok(RenderStats {
         triangles: scene.meshes.iter().map(|m| m.triangles.len()).sum(),
@@ -428,7 +431,6 @@ fn render_sized(
 struct Tiles<'a, 'b> {
     chunks: &'a [Chunk],
     shader: &'a PixelShader<'b>,
-    background: Vec3,
     width: u32,
     tiles_x: usize,
     simd: SimdPath,
@@ -444,7 +446,6 @@ impl Tiles<'_, '_> {
                 render_band(
                     self.chunks,
                     self.shader,
-                    self.background,
                     self.width,
                     self.tiles_x,
                     ty,

@@ -104,6 +104,10 @@ pub struct FrameArgs {
     /// the CPU lacks falls back to the widest below it.
     #[arg(long, value_name = "PATH", env = "PHONG_SIMD", value_parser = parse_simd)]
     pub simd: Option<phong_raster::SimdPath>,
+    /// PNG encoding: fast (quick deflate, Sub filter: about 4 ms at 1080p) or small (best
+    /// deflate, about half the file size, some 100 times slower).
+    #[arg(long, value_enum, default_value_t = PngSize::Fast)]
+    pub png: PngSize,
     /// Store sRGB-encoded 8-bit values instead of round(255·I) of the linear value (the
     /// format's rule, which the llvmpipe harness follows; sRGB looks right on screen).
     #[arg(long)]
@@ -301,6 +305,18 @@ mod tests {
 /// `--simd`: one of `SimdPath`'s names.
 fn parse_simd(s: &str) -> Result<phong_raster::SimdPath, String> {
     phong_raster::SimdPath::from_name(s).ok_or_else(|| {
-        format!("unknown instruction-set path {s:?}: expected auto, avx512, avx2, baseline or scalar")
+        format!(
+            "unknown instruction-set path {s:?}: expected auto, avx512, avx2, baseline or scalar"
+        )
     })
+}
+
+/// How hard the PNG encoder works.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum PngSize {
+    /// Fast deflate and the Sub filter: the default.
+    #[default]
+    Fast,
+    /// The best deflate and the Sub filter: the smallest file.
+    Small,
 }

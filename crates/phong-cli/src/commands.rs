@@ -10,8 +10,8 @@ use phong_lighting::{Material, SpecularModel, builtin_materials};
 use phong_raster::{Frame, RenderOptions, Shading};
 
 use crate::cli::{
-    Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, RenderArgs, ShininessArgs,
-    StudyArgs,
+    Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, PngSize, RenderArgs,
+    ShininessArgs, StudyArgs,
 };
 use crate::label::{Canvas, Panel, compose};
 use crate::output::{check_writable, write_atomic};
@@ -284,19 +284,27 @@ fn frame_rgba(frame: &Frame, srgb: bool) -> Vec<u8> {
 }
 
 /// PNG bytes (RGB, 8 bits) of an RGBA8 buffer.
-fn encode_png(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>> {
+fn encode_png(width: u32, height: u32, rgba: &[u8], size: PngSize) -> Result<Vec<u8>> {
     use image::ImageEncoder;
-    let rgb: Vec<u8> = rgba
-        .chunks_exact(4)
-        .flat_map(|p| [p[0], p[1], p[2]])
-        .collect();
+    use image::codecs::png::CompressionType;
+    // Preallocated and written through fixed-size chunks (a `flat_map` collect
+    // pushes byte by byte: 15 ms of the 18 ms this step took at 1080p).
+    let mut rgb = vec![0u8; rgba.len() / 4 * 3];
+    for (o, p) in rgb.chunks_exact_mut(3).zip(rgba.chunks_exact(4)) {
+        o.copy_from_slice(&p[..3]);
+    }
     let mut out = Vec::new();
-    // Fast deflate: about 3× quicker than the default level for rendered images, and
-    // the files stay small (large flat backgrounds).
+    // Measured on a 1080p render (docs/raster-performance.md): fast deflate with the Sub
+    // filter is 1.6× quicker than with the adaptive filter and 30 times quicker than the
+    // default level; the best level gives the smallest file (about half the size).
+    let compression = match size {
+        PngSize::Fast => CompressionType::Fast,
+        PngSize::Small => CompressionType::Best,
+    };
     image::codecs::png::PngEncoder::new_with_quality(
         &mut out,
-        image::codecs::png::CompressionType::Fast,
-        image::codecs::png::FilterType::Adaptive,
+        compression,
+        image::codecs::png::FilterType::Sub,
     )
     .write_image(&rgb, width, height, image::ExtendedColorType::Rgb8)
     .context("encoding the PNG")?;
@@ -366,7 +374,12 @@ fn render(a: &RenderArgs) -> Result<()> {
         )?;
         let frame = render_frame(&loaded.world, &opts, &loaded.file.file)?;
         let t1 = Instant::now();
-        let png = encode_png(frame.width, frame.height, &frame_rgba(&frame, a.frame.srgb))?;
+        let png = encode_png(
+            frame.width,
+            frame.height,
+            &frame_rgba(&frame, a.frame.srgb),
+            a.frame.png,
+        )?;
         let encode = t1.elapsed();
         if run > 0 || runs == 1 {
             times.push(StageTimes {
@@ -473,7 +486,12 @@ fn check_figure(panels: usize, columns: usize, size: FrameSize) -> Result<()> {
 }
 
 fn write_figure(canvas: &Canvas, output: &Path, quiet: bool) -> Result<()> {
-    let png = encode_png(canvas.width, canvas.height, &canvas.to_rgba8())?;
+    let png = encode_png(
+        canvas.width,
+        canvas.height,
+        &canvas.to_rgba8(),
+        PngSize::Fast,
+    )?;
     write_atomic(output, &png)?;
     say(
         quiet,
@@ -762,6 +780,7 @@ fn info(a: &InfoArgs) -> Result<()> {
         cull_backfaces: false,
         threads: None,
         simd: None,
+        png: PngSize::Fast,
         srgb: false,
         quiet: true,
     };

@@ -436,5 +436,9 @@ fn masks() {
     assert_eq!(m.count(), LANES / 2, "every other lane");
     let picked = Lanes::select(m, Lanes::splat(1.0), Lanes::splat(-0.0));
     assert_eq!(picked.0[0], 1.0, "active lane takes the first");
-    assert_eq!(picked.0[1].to_bits(), (-0.0f32).to_bits(), "inactive lane takes the second, bit for bit");
+    assert_eq!(
+        picked.0[1].to_bits(),
+        (-0.0f32).to_bits(),
+        "inactive lane takes the second, bit for bit"
+    );
 }

@@ -22,9 +22,7 @@ use std::process::ExitCode;
 use glam::Vec3;
 use phong_lighting::{Light, Material, SpecularModel};
 use phong_mtl::{ObjOptions, load_obj};
-use phong_raster::{
-    Camera, Mesh, RenderOptions, Renderer, Scene, Shading, SimdPath, icosphere,
-};
+use phong_raster::{Camera, Mesh, RenderOptions, Renderer, Scene, Shading, SimdPath, icosphere};
 
 fn mesh(model: &str) -> Result<Mesh, String> {
     if let Some(level) = model.strip_prefix("ico").and_then(|l| l.parse().ok()) {
@@ -44,7 +42,11 @@ fn mesh(model: &str) -> Result<Mesh, String> {
         .fold(0.0f32, f32::max)
         .max(f32::MIN_POSITIVE);
     Ok(Mesh {
-        positions: obj.positions.iter().map(|p| (*p - centre) / radius).collect(),
+        positions: obj
+            .positions
+            .iter()
+            .map(|p| (*p - centre) / radius)
+            .collect(),
         normals: None,
         triangles: obj.triangles,
         runs: Vec::new(),

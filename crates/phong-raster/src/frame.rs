@@ -66,7 +66,7 @@ impl Frame {
     /// do not depend on the number of threads.
     #[must_use]
     pub fn to_rgba8(&self) -> Vec<u8> {
-        self.encode(|c| c)
+        self.encode::<false>()
     }
 
     /// 8-bit RGBA with the sRGB transfer function (IEC 61966-2-1), for
@@ -81,29 +81,34 @@ impl Frame {
     /// Error: within 1 of the exactly rounded value (f32 `powf`).
     #[must_use]
     pub fn to_srgb8(&self) -> Vec<u8> {
-        self.encode(|c| {
-            if c <= 0.003_130_8 {
-                12.92 * c
-            } else {
-                1.055 * c.powf(1.0 / 2.4) - 0.055
-            }
-        })
+        self.encode::<true>()
     }
 
-    fn encode(&self, f: impl Fn(f32) -> f32 + Sync) -> Vec<u8> {
+    fn encode<const SRGB: bool>(&self) -> Vec<u8> {
         let mut out = vec![255u8; self.color.len() * 4];
-        encode_into(&self.color, &mut out, f);
+        encode_into::<SRGB>(&self.color, &mut out);
         out
     }
 }
 
+/// The sRGB transfer function (IEC 61966-2-1) of a linear value in [0, 1].
+#[inline(always)]
+fn srgb(c: f32) -> f32 {
+    if c <= 0.003_130_8 {
+        12.92 * c
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
+}
+
 /// `color` as 8-bit RGBA into `out` (`4·color.len()` bytes), each channel
-/// `quantize(f(clamp(c)))`, alpha 255.
+/// `quantize(clamp(c))` (with `SRGB`, of its sRGB encoding), alpha 255.
 ///
 /// One pass, split into blocks across rayon's pool (each byte depends only
 /// on its own pixel): four bytes per pixel written through a fixed-size
 /// chunk (no per-byte capacity checks), branch-free.
-pub(crate) fn encode_into(color: &[Vec3], out: &mut [u8], f: impl Fn(f32) -> f32 + Sync) {
+pub(crate) fn encode_into<const SRGB: bool>(color: &[Vec3], out: &mut [u8]) {
+    let f = |c: f32| if SRGB { srgb(c) } else { c };
     const BLOCK: usize = 1 << 14;
     out.par_chunks_mut(4 * BLOCK)
         .zip(color.par_chunks(BLOCK))

@@ -145,7 +145,11 @@ impl Sink for Rgba8<'_> {
     fn set_lanes(&mut self, at: &[usize; LANES], count: usize, c: &Vec3Lanes) {
         // Quantised in lanes (the same exact rounding as `quantize`), then
         // stored as one little-endian RGBA word per pixel.
-        let (r, g, b) = (quantize_lanes(c.x), quantize_lanes(c.y), quantize_lanes(c.z));
+        let (r, g, b) = (
+            quantize_lanes(c.x),
+            quantize_lanes(c.y),
+            quantize_lanes(c.z),
+        );
         let mut word = [0u32; LANES];
         for (k, w) in word.iter_mut().enumerate() {
             *w = r[k] | (g[k] << 8) | (b[k] << 16) | (255 << 24);
@@ -189,7 +193,10 @@ const TILE_PIXELS: usize = (TILE * TILE) as usize;
 /// with `background` where no triangle covers it. Tiles that no triangle
 /// touches are left alone when the background is +0 (the band is already
 /// zero), so a sparse frame costs little more than its allocation.
-#[expect(clippy::too_many_arguments, reason = "the band's whole context, kept flat")]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the band's whole context, kept flat"
+)]
 pub(crate) fn render_band(
     chunks: &[Chunk],
     shader: &PixelShader<'_>,
@@ -556,7 +563,15 @@ impl PhongQueue {
                 let chunk = &chunks[(id >> 16) as usize];
                 let t = &chunk.tris[(id & 0xffff) as usize];
                 if let Payload::Phong { attr, material } = t.payload {
-                    self.push_run(chunk, t, attr, material, (x0, py), (y * tile, x, end), slerp);
+                    self.push_run(
+                        chunk,
+                        t,
+                        attr,
+                        material,
+                        (x0, py),
+                        (y * tile, x, end),
+                        slerp,
+                    );
                 } else {
                     // Not reached: every payload of a Phong frame is Phong.
                     for k in x..end {

@@ -25,10 +25,10 @@ use crate::error::{MAX_DIMENSION, MAX_PIXELS, RenderError};
 use crate::frame::{Frame, RenderStats};
 use crate::options::{RenderOptions, Shading};
 use crate::raster::{Floats, Rgba8, Sink, render_band};
-use crate::simd::SimdPath;
 use crate::scene::{Mesh, Scene};
 use crate::setup::{CHUNK_TRIS, Chunk, Payload, PhongAttrs, Source, TILE, Viewport, setup_chunk};
 use crate::shader::{Lighting, PixelShader, clamp01};
+use crate::simd::SimdPath;
 
 /// Most setup chunks per frame (a pixel's triangle id stores the chunk in 16 bits).
 const MAX_CHUNKS: usize = 1 << 16;
@@ -117,7 +117,6 @@ impl Renderer {
         Ok(r)
     }
 
-
     /// Renders one frame into a new [`Frame`], as [`render`].
     ///
     /// # Errors
@@ -158,7 +157,13 @@ impl Renderer {
                 render_sized(scene, options, iw, ih, Target::Float { color, fresh })
             } else {
                 let stats = render_samples(scene, options, iw, ih, samples)?;
-                downsample_into(samples, options.width, options.height, options.supersample, color);
+                downsample_into(
+                    samples,
+                    options.width,
+                    options.height,
+                    options.supersample,
+                    color,
+                );
                 Ok(stats)
             }
         };
@@ -213,8 +218,14 @@ impl Renderer {
             } else {
                 let stats = render_samples(scene, options, iw, ih, samples)?;
                 let mut color = Vec::new();
-                downsample_into(samples, options.width, options.height, options.supersample, &mut color);
-                crate::frame::encode_into(&color, rgba, |c| c);
+                downsample_into(
+                    samples,
+                    options.width,
+                    options.height,
+                    options.supersample,
+                    &mut color,
+                );
+                crate::frame::encode_into::<false>(&color, rgba);
                 Ok(stats)
             }
         };
@@ -232,22 +243,22 @@ fn pool_for(
     threads: Option<usize>,
 ) -> Result<Option<&rayon::ThreadPool>, RenderError> {
     match threads {
-            None => Ok(None),
-            Some(0) => Err(RenderError::Threads {
-                reason: "threads must be at least 1".into(),
-            }),
-            Some(t) => {
-                if slot.as_ref().is_none_or(|(n, _)| *n != t) {
-                    let pool = rayon::ThreadPoolBuilder::new()
-                        .num_threads(t)
-                        .build()
-                        .map_err(|e| RenderError::Threads {
-                            reason: e.to_string(),
-                        })?;
-                    *slot = Some((t, pool));
-                }
-                Ok(slot.as_ref().map(|(_, p)| p))
+        None => Ok(None),
+        Some(0) => Err(RenderError::Threads {
+            reason: "threads must be at least 1".into(),
+        }),
+        Some(t) => {
+            if slot.as_ref().is_none_or(|(n, _)| *n != t) {
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .num_threads(t)
+                    .build()
+                    .map_err(|e| RenderError::Threads {
+                        reason: e.to_string(),
+                    })?;
+                *slot = Some((t, pool));
             }
+            Ok(slot.as_ref().map(|(_, p)| p))
+        }
     }
 }
 
@@ -266,7 +277,16 @@ fn render_samples(
     } else {
         samples.resize(n, Vec3::ZERO);
     }
-    render_sized(scene, options, iw, ih, Target::Float { color: samples, fresh })
+    render_sized(
+        scene,
+        options,
+        iw,
+        ih,
+        Target::Float {
+            color: samples,
+            fresh,
+        },
+    )
 }
 
 /// `n` zero pixels, zeroed by the allocator (`[f32; 3]` zeros allocate with
@@ -406,13 +426,13 @@ fn render_sized(
         simd,
     };
     let pixels_shaded = match target {
-        Target::Float { color, fresh } => tiles.run(color.par_chunks_mut(band_len).map(|pixels| {
-            Floats {
+        Target::Float { color, fresh } => {
+            tiles.run(color.par_chunks_mut(band_len).map(|pixels| Floats {
                 pixels,
                 background,
                 fresh,
-            }
-        })),
+            }))
+        }
         Target::Rgba8(rgba) => tiles.run(
             rgba.par_chunks_mut(4 * band_len)
                 .map(|bytes| Rgba8::new(bytes, background)),

@@ -104,7 +104,15 @@ pub(crate) fn unit_lanes(v: Vec3Lanes, active: LaneMask) -> Vec3Lanes {
 /// [`clamp01`] of every lane (NaN and −0 → +0, then at most 1).
 #[inline(always)]
 pub(crate) fn clamp01_lanes(c: Vec3Lanes) -> Vec3Lanes {
-    let f = |v: Lanes| v.map(|v| if v > 0.0 { if v < 1.0 { v } else { 1.0 } } else { 0.0 });
+    let f = |v: Lanes| {
+        v.map(|v| {
+            if v > 0.0 {
+                if v < 1.0 { v } else { 1.0 }
+            } else {
+                0.0
+            }
+        })
+    };
     Vec3Lanes {
         x: f(c.x),
         y: f(c.y),

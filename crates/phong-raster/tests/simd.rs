@@ -118,7 +118,10 @@ fn frame(scene: &Scene, o: &RenderOptions, simd: SimdPath) -> Frame {
 }
 
 fn bits(f: &Frame) -> Vec<[u32; 3]> {
-    f.color.iter().map(|c| c.to_array().map(f32::to_bits)).collect()
+    f.color
+        .iter()
+        .map(|c| c.to_array().map(f32::to_bits))
+        .collect()
 }
 
 const SHADINGS: [Shading; 4] = [
@@ -131,17 +134,39 @@ const SHADINGS: [Shading; 4] = [
 #[test]
 fn resolve_names_and_availability() {
     assert_ne!(SimdPath::Auto.resolve(), SimdPath::Auto, "auto resolves");
-    assert_eq!(SimdPath::Scalar.resolve(), SimdPath::Scalar, "scalar always runs");
-    assert_eq!(SimdPath::Baseline.resolve(), SimdPath::Baseline, "baseline always runs");
+    assert_eq!(
+        SimdPath::Scalar.resolve(),
+        SimdPath::Scalar,
+        "scalar always runs"
+    );
+    assert_eq!(
+        SimdPath::Baseline.resolve(),
+        SimdPath::Baseline,
+        "baseline always runs"
+    );
     for p in SimdPath::ALL {
         assert_eq!(SimdPath::from_name(p.name()), Some(p), "{p:?} round-trips");
-        assert!(p.resolve().is_available(), "{p:?} resolves to an available path");
+        assert!(
+            p.resolve().is_available(),
+            "{p:?} resolves to an available path"
+        );
     }
     assert_eq!(SimdPath::from_name("sse9"), None, "unknown name");
-    let stats = render(&scene(50.0), &options(Shading::Phong, SpecularModel::Reflection, SpecularPower::Powf))
-        .expect("renders")
-        .stats;
-    assert_eq!(stats.simd, SimdPath::Auto.resolve(), "the stats name the path that ran");
+    let stats = render(
+        &scene(50.0),
+        &options(
+            Shading::Phong,
+            SpecularModel::Reflection,
+            SpecularPower::Powf,
+        ),
+    )
+    .expect("renders")
+    .stats;
+    assert_eq!(
+        stats.simd,
+        SimdPath::Auto.resolve(),
+        "the stats name the path that ran"
+    );
 }
 
 /// Every lane path gives the baseline's image bit for bit, for every
@@ -153,14 +178,20 @@ fn every_lane_path_is_bit_identical() {
         .into_iter()
         .filter(|p| *p != SimdPath::Scalar && p.is_available())
         .collect();
-    assert!(paths.contains(&SimdPath::Baseline), "the baseline is always there");
+    assert!(
+        paths.contains(&SimdPath::Baseline),
+        "the baseline is always there"
+    );
     for shading in SHADINGS {
         for specular in [SpecularModel::Reflection, SpecularModel::HalfVector] {
             for power in [SpecularPower::Powf, SpecularPower::Fast] {
                 let o = options(shading, specular, power);
                 let base = bits(&frame(&s, &o, SimdPath::Baseline));
                 for &p in &paths {
-                    assert!(bits(&frame(&s, &o, p)) == base, "{p:?} {o:?} differs from the baseline");
+                    assert!(
+                        bits(&frame(&s, &o, p)) == base,
+                        "{p:?} {o:?} differs from the baseline"
+                    );
                 }
             }
         }
@@ -191,7 +222,10 @@ fn lanes_match_the_scalar_reference() {
                         .zip(&scalar.color)
                         .map(|(a, b)| (*a - *b).abs().max_element())
                         .fold(0.0f32, f32::max);
-                    assert!(worst <= POWF_LANES_TOL, "{o:?}: worst {worst:e} > {POWF_LANES_TOL:e}");
+                    assert!(
+                        worst <= POWF_LANES_TOL,
+                        "{o:?}: worst {worst:e} > {POWF_LANES_TOL:e}"
+                    );
                     let (a8, b8) = (lanes.to_rgba8(), scalar.to_rgba8());
                     let off = a8.iter().zip(&b8).filter(|(a, b)| a != b).count();
                     assert!(
@@ -200,7 +234,10 @@ fn lanes_match_the_scalar_reference() {
                     );
                     assert!(off * 1000 < a8.len(), "{o:?}: {off} bytes differ");
                 } else {
-                    assert!(bits(&lanes) == bits(&scalar), "{o:?}: lanes differ from the scalar path");
+                    assert!(
+                        bits(&lanes) == bits(&scalar),
+                        "{o:?}: lanes differ from the scalar path"
+                    );
                 }
             }
         }
@@ -211,7 +248,11 @@ fn lanes_match_the_scalar_reference() {
 /// exponent differs from the reference by far more than the tolerance.
 #[test]
 fn the_tolerance_detects_a_wrong_exponent() {
-    let o = options(Shading::Phong, SpecularModel::Reflection, SpecularPower::Powf);
+    let o = options(
+        Shading::Phong,
+        SpecularModel::Reflection,
+        SpecularPower::Powf,
+    );
     let a = frame(&scene(300.0), &o, SimdPath::Auto);
     let b = frame(&scene(301.0), &o, SimdPath::Scalar);
     let worst = a
@@ -220,7 +261,10 @@ fn the_tolerance_detects_a_wrong_exponent() {
         .zip(&b.color)
         .map(|(a, b)| (*a - *b).abs().max_element())
         .fold(0.0f32, f32::max);
-    assert!(worst > 100.0 * POWF_LANES_TOL, "n = 300 vs 301 differ by {worst:e}");
+    assert!(
+        worst > 100.0 * POWF_LANES_TOL,
+        "n = 300 vs 301 differ by {worst:e}"
+    );
 }
 
 #[test]
@@ -231,19 +275,34 @@ fn renderer_reuses_buffers_and_matches_render() {
             let o = RenderOptions {
                 threads,
                 supersample,
-                ..options(Shading::Phong, SpecularModel::HalfVector, SpecularPower::Powf)
+                ..options(
+                    Shading::Phong,
+                    SpecularModel::HalfVector,
+                    SpecularPower::Powf,
+                )
             };
             let once = render(&s, &o).expect("renders");
             let mut r = Renderer::new(&o).expect("a renderer");
             let mut f = r.render(&s, &o).expect("first frame");
-            assert!(f == once, "Renderer::render equals render ({threads:?}, ss {supersample})");
+            assert!(
+                f == once,
+                "Renderer::render equals render ({threads:?}, ss {supersample})"
+            );
             let ptr = f.color.as_ptr();
             r.render_into(&s, &o, &mut f).expect("second frame");
             assert!(f == once, "a second frame is the same image");
-            assert_eq!(f.color.as_ptr(), ptr, "the second frame reuses the allocation");
+            assert_eq!(
+                f.color.as_ptr(),
+                ptr,
+                "the second frame reuses the allocation"
+            );
             let mut rgba = vec![7u8; 160 * 120 * 4];
             let stats = r.render_rgba8(&s, &o, &mut rgba).expect("rgba8");
-            assert_eq!(rgba, once.to_rgba8(), "render_rgba8 = to_rgba8 of the frame");
+            assert_eq!(
+                rgba,
+                once.to_rgba8(),
+                "render_rgba8 = to_rgba8 of the frame"
+            );
             assert_eq!(stats.pixels_shaded, once.stats.pixels_shaded, "same count");
             // Twice into the same buffer: nothing of the first frame remains.
             r.render_rgba8(&s, &o, &mut rgba).expect("rgba8 again");
@@ -255,7 +314,11 @@ fn renderer_reuses_buffers_and_matches_render() {
 #[test]
 fn render_rgba8_checks_the_buffer_first() {
     let s = scene(40.0);
-    let o = options(Shading::Phong, SpecularModel::Reflection, SpecularPower::Powf);
+    let o = options(
+        Shading::Phong,
+        SpecularModel::Reflection,
+        SpecularPower::Powf,
+    );
     let mut r = Renderer::new(&o).expect("a renderer");
     let mut short = vec![9u8; 10];
     let e = r.render_rgba8(&s, &o, &mut short).expect_err("wrong size");

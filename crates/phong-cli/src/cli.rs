@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
+use phong_output::Destination;
 
 use crate::scene::{ShadingName, SpecularName};
 use crate::size::FrameSize;
@@ -69,6 +70,11 @@ pub enum Command {
     Info(InfoArgs),
 }
 
+/// The help of every `-o`: how outputs are written.
+const OUTPUT_HELP: &str = "Output PNG, or - for standard output (when it is not a terminal). A \
+    symbolic link is followed and the file it points to replaced whole (the link stays a link); \
+    a device or named pipe (/dev/null, a FIFO) is written directly";
+
 /// Options that shape every frame.
 #[derive(Debug, Clone, Args)]
 pub struct FrameArgs {
@@ -113,29 +119,32 @@ pub struct FrameArgs {
 pub struct RenderArgs {
     /// A scene file (.json) or a model (.obj); none: the built-in scene.
     pub input: Option<PathBuf>,
-    /// Output PNG.
-    #[arg(short, long, default_value = "render.png")]
-    pub output: PathBuf,
+    /// Output PNG; `-` is standard output. Symbolic links are followed, devices and named
+    /// pipes written directly.
+    #[arg(short, long, default_value = "render.png", value_name = "FILE", help = OUTPUT_HELP)]
+    pub output: Destination,
     /// Frame options.
     #[command(flatten)]
     pub frame: FrameArgs,
     /// Print triangles, pixels shaded and the time of each stage.
     #[arg(long)]
     pub stats: bool,
-    /// Write `{"triangles", "pixels_shaded", "times_ms": {"load", "setup", "raster", "encode"}}`.
+    /// Write `{"triangles", "pixels_shaded", "times_ms": {"load", "setup", "raster", "encode"}}`
+    /// (`-`: to standard output).
     #[arg(
         long,
         value_name = "FILE",
-        help = "Write {\"triangles\", \"pixels_shaded\", \"times_ms\": {\"load\", \"setup\", \"raster\", \"encode\"}} as JSON"
+        help = "Write {\"triangles\", \"pixels_shaded\", \"times_ms\": {\"load\", \"setup\", \"raster\", \"encode\"}} as JSON (- for standard output)"
     )]
-    pub stats_json: Option<PathBuf>,
+    pub stats_json: Option<Destination>,
     /// Run every stage N times after one warm-up run and report the medians.
     #[arg(long, default_value_t = 1, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=10_000))]
     pub repeat: u32,
     /// Also write the scene that was rendered as a scene file (for an OBJ: with the
-    /// automatic camera and lights), to render it on the llvmpipe harness.
+    /// automatic camera and lights), to render it on the llvmpipe harness (`-`: to standard
+    /// output, except for the built-in scene, whose bunny is written beside the file).
     #[arg(long, value_name = "FILE")]
-    pub save_scene: Option<PathBuf>,
+    pub save_scene: Option<Destination>,
 }
 
 /// `phong compare`.
@@ -143,9 +152,10 @@ pub struct RenderArgs {
 pub struct CompareArgs {
     /// A scene file or a model; none: a low-polygon sphere (icosphere level 1, 80 triangles).
     pub input: Option<PathBuf>,
-    /// Output PNG.
-    #[arg(short, long, default_value = "compare.png")]
-    pub output: PathBuf,
+    /// Output PNG; `-` is standard output. Symbolic links are followed, devices and named
+    /// pipes written directly.
+    #[arg(short, long, default_value = "compare.png", value_name = "FILE", help = OUTPUT_HELP)]
+    pub output: Destination,
     /// Frame options (`--size` is the size of each panel, default 320x320).
     #[command(flatten)]
     pub frame: FrameArgs,
@@ -160,9 +170,10 @@ pub struct CompareArgs {
 /// `phong materials`.
 #[derive(Debug, Clone, Args)]
 pub struct MaterialsArgs {
-    /// Output PNG.
-    #[arg(short, long, default_value = "materials.png")]
-    pub output: PathBuf,
+    /// Output PNG; `-` is standard output. Symbolic links are followed, devices and named
+    /// pipes written directly.
+    #[arg(short, long, default_value = "materials.png", value_name = "FILE", help = OUTPUT_HELP)]
+    pub output: Destination,
     /// Frame options (`--size` is the size of each sphere, default 160x160).
     #[command(flatten)]
     pub frame: FrameArgs,
@@ -174,9 +185,10 @@ pub struct MaterialsArgs {
 /// `phong shininess`.
 #[derive(Debug, Clone, Args)]
 pub struct ShininessArgs {
-    /// Output PNG.
-    #[arg(short, long, default_value = "shininess.png")]
-    pub output: PathBuf,
+    /// Output PNG; `-` is standard output. Symbolic links are followed, devices and named
+    /// pipes written directly.
+    #[arg(short, long, default_value = "shininess.png", value_name = "FILE", help = OUTPUT_HELP)]
+    pub output: Destination,
     /// Frame options (`--size` is the size of each sphere, default 240x240; `--material`
     /// replaces the white-highlight red plastic).
     #[command(flatten)]

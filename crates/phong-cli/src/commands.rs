@@ -7,6 +7,7 @@ use std::time::{Duration, Instant};
 use anyhow::{Context, Result, anyhow, bail};
 use glam::DVec3;
 use phong_lighting::{Material, SpecularModel, builtin_materials};
+use phong_output::{Destination, check_one_stdout};
 use phong_raster::{Frame, RenderOptions, Shading};
 
 use crate::cli::{
@@ -14,7 +15,6 @@ use crate::cli::{
     StudyArgs,
 };
 use crate::label::{Canvas, Panel, compose};
-use crate::output::{check_writable, write_atomic};
 use crate::progress::{Progress, interactive};
 use crate::scene::{
     CameraSpec, LightSpec, MeshSpec, NormalsName, ObjectSpec, SceneFile, ShadingName, SpecularName,
@@ -331,14 +331,26 @@ fn ms(d: Duration) -> f64 {
 
 /// `phong render`.
 fn render(a: &RenderArgs) -> Result<()> {
-    check_writable(&a.output)?;
-    if let Some(p) = &a.stats_json {
-        check_writable(p)?;
-    }
-    if let Some(p) = &a.save_scene {
-        check_writable(p)?;
-    }
+    let outputs: Vec<(&str, &Destination)> = [
+        ("-o", Some(&a.output)),
+        ("--stats-json", a.stats_json.as_ref()),
+        ("--save-scene", a.save_scene.as_ref()),
+    ]
+    .into_iter()
+    .filter_map(|(name, d)| Some((name, d?)))
+    .collect();
+    check_one_stdout(&outputs)?;
     let input = Input::from_arg(a.input.as_deref(), DEFAULT_SCENE);
+    if matches!(input, Input::Builtin(_)) && a.save_scene.as_ref().is_some_and(|d| d.is_stdout()) {
+        bail!(
+            "--save-scene -: the built-in scene names bunny.obj beside the scene file, which standard output does not have; give a file name"
+        );
+    }
+    for (_, d) in &outputs {
+        d.check_writable()?;
+    }
+    // With an output on standard output, every message goes to standard error.
+    let stdout_taken = outputs.iter().any(|(_, d)| d.is_stdout());
     let model_size = a.frame.size.unwrap_or(FrameSize {
         width: 640,
         height: 480,
@@ -381,7 +393,7 @@ fn render(a: &RenderArgs) -> Result<()> {
     bar.finish();
     let (loaded, frame, png, opts) = last.ok_or_else(|| anyhow!("nothing rendered"))?;
     warn_all(&loaded.warnings);
-    write_atomic(&a.output, &png)?;
+    a.output.write(&png)?;
     let report = StatsReport::from_runs(
         frame.stats.triangles as u64,
         frame.stats.pixels_shaded as u64,
@@ -391,16 +403,18 @@ fn render(a: &RenderArgs) -> Result<()> {
         save_scene(&loaded.file, &input, p)?;
     }
     if let Some(p) = &a.stats_json {
-        write_atomic(p, report.to_json().as_bytes())?;
+        p.write(report.to_json().as_bytes())?;
     }
-    if a.stats {
+    if a.stats && stdout_taken {
+        let _ = write!(std::io::stderr().lock(), "{}", report.to_text(times.len()));
+    } else if a.stats {
         print_out(&report.to_text(times.len()))?;
     }
     say(
         a.frame.quiet,
         &format!(
             "wrote {} ({}x{}, {}, {} triangles, {:.2} ms)",
-            a.output.display(),
+            a.output,
             opts.width,
             opts.height,
             a.frame.shading.unwrap_or(loaded.file.shading).as_str(),
@@ -412,18 +426,18 @@ fn render(a: &RenderArgs) -> Result<()> {
 }
 
 /// Writes the scene that was rendered, as a scene file.
-fn save_scene(file: &SceneFile, input: &Input, path: &Path) -> Result<()> {
+fn save_scene(file: &SceneFile, input: &Input, out: &Destination) -> Result<()> {
     let text = crate::scene_json::to_json(file);
-    if let Input::Builtin(_) = input {
+    if let (Input::Builtin(_), Some(path)) = (input, out.as_path()) {
         // The built-in scene names `bunny.obj` next to itself.
         let bunny = path
             .parent()
             .map_or_else(|| PathBuf::from("bunny.obj"), |d| d.join("bunny.obj"));
         if !bunny.exists() {
-            write_atomic(&bunny, DEFAULT_BUNNY.as_bytes())?;
+            Destination::file(bunny).write(DEFAULT_BUNNY.as_bytes())?;
         }
     }
-    write_atomic(path, text.as_bytes())?;
+    out.write(text.as_bytes())?;
     Ok(())
 }
 
@@ -471,17 +485,12 @@ fn check_figure(panels: usize, columns: usize, size: FrameSize) -> Result<()> {
     Ok(())
 }
 
-fn write_figure(canvas: &Canvas, output: &Path, quiet: bool) -> Result<()> {
+fn write_figure(canvas: &Canvas, output: &Destination, quiet: bool) -> Result<()> {
     let png = encode_png(canvas.width, canvas.height, &canvas.to_rgba8())?;
-    write_atomic(output, &png)?;
+    output.write(&png)?;
     say(
         quiet,
-        &format!(
-            "wrote {} ({}x{})",
-            output.display(),
-            canvas.width,
-            canvas.height
-        ),
+        &format!("wrote {} ({}x{})", output, canvas.width, canvas.height),
     );
     Ok(())
 }
@@ -493,7 +502,7 @@ fn compare(a: &CompareArgs) -> Result<()> {
             "--shading does not apply to `phong compare`: it shows flat, Gouraud and Phong shading side by side"
         );
     }
-    check_writable(&a.output)?;
+    a.output.check_writable()?;
     let input = Input::from_arg(a.input.as_deref(), COMPARE_SCENE);
     let default_panel = FrameSize {
         width: 320,
@@ -606,7 +615,7 @@ fn materials(a: &MaterialsArgs) -> Result<()> {
     if a.frame.material.is_some() {
         bail!("--material does not apply to `phong materials`: it shows every built-in material");
     }
-    check_writable(&a.output)?;
+    a.output.check_writable()?;
     let (size, opts) = figure_options(&a.frame, 160)?;
     // The lighting of the table's source, teapots.c: global ambient 0.2 and one white
     // directional light from (0, 3, 3).
@@ -673,7 +682,7 @@ const SHININESS_MATERIAL: Material = Material {
 
 /// `phong shininess`.
 fn shininess(a: &ShininessArgs) -> Result<()> {
-    check_writable(&a.output)?;
+    a.output.check_writable()?;
     let (size, opts) = figure_options(&a.frame, 240)?;
     let base = match &a.frame.material {
         Some(name) => crate::world::builtin(name).map_err(|m| anyhow!("--material: {m}"))?,
@@ -731,7 +740,11 @@ fn study(a: &StudyArgs) -> Result<()> {
     let report = phong_study::run(&config, &mut |line| spinner.set_message(line))
         .map_err(|e| anyhow!("study: {e}"))?;
     spinner.finish();
-    phong_study::write_outputs(&report, &a.out).map_err(|e| anyhow!("{}: {e}", a.out.display()))?;
+    phong_study::write_outputs(&report, &a.out).map_err(|e| match e {
+        // Names the file and the reason already.
+        phong_study::StudyError::Output(e) => anyhow::Error::new(e),
+        e => anyhow!("{}: {e}", a.out.display()),
+    })?;
     let names = phong_study::output_names(&report);
     say(
         a.quiet,

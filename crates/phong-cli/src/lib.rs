@@ -35,7 +35,6 @@ mod cli;
 mod commands;
 mod json;
 mod label;
-mod output;
 mod progress;
 mod scene;
 mod scene_json;
@@ -52,7 +51,7 @@ pub use label::{
     Canvas, DETAIL_COLOR, FIGURE_BACKGROUND, GAP, Panel, TITLE_COLOR, TextSize, compose, fit_text,
     text_width,
 };
-pub use output::{OutputError, check_writable, write_atomic};
+pub use phong_output::{Destination, OutputError};
 pub use scene::{
     CameraSpec, HARNESS_MAX_LIGHTS, LightSpec, MAX_GENERATED_TRIANGLES, MAX_UV_RINGS,
     MAX_UV_SEGMENTS, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, SceneError, SceneFile,

@@ -291,7 +291,10 @@ impl SceneFile {
         let text = std::fs::read(path).map_err(|e| SceneError {
             file: file.clone(),
             key: None,
-            message: crate::output::describe_io(&e, "cannot read the scene file"),
+            message: format!(
+                "cannot read the scene file: {}",
+                phong_output::describe_io(&e)
+            ),
         })?;
         let text = String::from_utf8(text).map_err(|e| SceneError {
             file: file.clone(),

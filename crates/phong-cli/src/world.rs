@@ -214,7 +214,7 @@ pub(crate) fn load_obj_file(path: &Path) -> Result<ObjModel, String> {
     }
     let name = path.display().to_string();
     let bytes = std::fs::read(path)
-        .map_err(|e| crate::output::describe_io(&e, &format!("{name}: cannot read")))?;
+        .map_err(|e| format!("{name}: cannot read: {}", phong_output::describe_io(&e)))?;
     let dir = path.parent().unwrap_or(Path::new(""));
     let mut libraries: Vec<(String, Vec<u8>)> = Vec::new();
     let mut model = phong_mtl::parse_obj(&bytes, &name, &ObjOptions::default(), |lib| {

@@ -126,6 +126,9 @@ pub enum StudyError {
         #[source]
         source: std::io::Error,
     },
+    /// An output file could not be written (the message names it and says why).
+    #[error(transparent)]
+    Output(#[from] phong_output::OutputError),
     /// plotters could not draw a plot.
     #[error("drawing plot {name}: {message}")]
     Plot {

@@ -242,12 +242,16 @@ fn outputs_are_written() {
     let r = report();
     let dir = std::env::temp_dir().join(format!("phong-study-quick-{}", std::process::id()));
     write_outputs(r, &dir).expect("outputs written");
+    let mut written: Vec<String> = std::fs::read_dir(&dir)
+        .expect("the folder")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    written.sort();
+    let mut expected = output_names(r);
+    expected.sort();
+    assert_eq!(written, expected, "the named files and no temporary file");
     for name in output_names(r) {
         let text = std::fs::read_to_string(dir.join(&name)).expect("file exists");
-        assert!(
-            !dir.join(format!("{name}.tmp")).exists(),
-            "temporary file renamed"
-        );
         if name.ends_with(".svg") {
             assert!(text.starts_with("<svg"), "{name} is an SVG");
             assert!(text.contains("phong"), "{name} has a legend");
@@ -260,6 +264,41 @@ fn outputs_are_written() {
             );
         }
     }
+    std::fs::remove_dir_all(&dir).expect("cleanup");
+}
+
+#[cfg(unix)]
+#[test]
+fn outputs_follow_links_and_name_the_file_they_cannot_write() {
+    use std::os::unix::fs::{PermissionsExt, symlink};
+    let r = report();
+    let dir = std::env::temp_dir().join(format!("phong-study-links-{}", std::process::id()));
+    let kept = dir.join("kept");
+    std::fs::create_dir_all(&kept).expect("folders");
+    symlink("kept/results.csv", dir.join("study.csv")).expect("a dangling link");
+    write_outputs(r, &dir).expect("outputs written");
+    assert!(
+        std::fs::symlink_metadata(dir.join("study.csv")).is_ok_and(|m| m.file_type().is_symlink()),
+        "study.csv is still a link"
+    );
+    let csv = std::fs::read_to_string(kept.join("results.csv")).expect("the link's target");
+    assert_eq!(csv.lines().count(), r.measurements.len() + 1, "CSV rows");
+
+    std::fs::set_permissions(dir.join("study.md"), std::fs::Permissions::from_mode(0o444))
+        .expect("chmod");
+    let e = write_outputs(r, &dir).expect_err("a read-only study.md");
+    assert!(
+        matches!(e, phong_study::StudyError::Output(_)),
+        "an output error: {e:?}"
+    );
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "{}: cannot write the output: the file is read-only",
+            dir.join("study.md").display()
+        ),
+        "the message names the file and the reason"
+    );
     std::fs::remove_dir_all(&dir).expect("cleanup");
 }
 

@@ -7,7 +7,7 @@ use crate::target::resolve;
 use crate::write::create_beside;
 use crate::{Destination, OutputError, Reason, Target};
 
-/// Checks that [`write`](crate::write) to `destination` can succeed, before any work:
+/// Checks that [`write()`](crate::write()) to `destination` can succeed, before any work:
 ///
 /// - [`Target::Replace`]: the path is not a folder, its folder exists, the file (if
 ///   any) is not read-only, and the folder accepts a new file: a probe file

@@ -69,7 +69,7 @@ impl Destination {
         crate::target::resolve(self).map(|r| r.target)
     }
 
-    /// Checks, before any work, that [`write`](Self::write) can succeed: see
+    /// Checks, before any work, that [`write()`](Self::write) can succeed: see
     /// [`check_writable`](crate::check_writable).
     ///
     /// # Errors
@@ -78,7 +78,7 @@ impl Destination {
         crate::check::check_writable(self)
     }
 
-    /// Writes `bytes` to this destination: see [`write`](crate::write).
+    /// Writes `bytes` to this destination: see [`write()`](crate::write()).
     ///
     /// # Errors
     /// An [`OutputError`] naming the path and the reason.

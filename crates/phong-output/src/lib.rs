@@ -2,7 +2,7 @@
 //! symbolic link is followed and its target replaced, a device or a named pipe is
 //! written directly, and `-` is standard output.
 //!
-//! Every file the `phong` workspace writes goes through [`write`] (or
+//! Every file the `phong` workspace writes goes through [`write()`] (or
 //! [`Destination::write`]), after [`check_writable`] has refused a bad destination
 //! before any work:
 //!

@@ -1,4 +1,4 @@
-//! [`write`]: the one routine that writes an output.
+//! [`write()`]: the one routine that writes an output.
 
 use std::fs;
 use std::io::{self, IsTerminal, Write};

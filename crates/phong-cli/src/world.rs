@@ -6,7 +6,8 @@
 //! - Built-in names: `phong_lighting::Material::named` (case-insensitive, `-`, `_` and
 //!   space alike).
 //! - `{"mtl", "name"}` and the OBJ's own `mtllib`/`usemtl`: `phong-mtl`'s reading of the
-//!   file, with `Ke` dropped (the format has no emission); `illum` 0 is the unlit colour
+//!   file with the policy `phong_mtl::MtlDefaults::SceneFormat` (missing `Ka`/`Kd`/`Ks`
+//!   are 0, `Ke` dropped: the format has no emission); `illum` 0 is the unlit colour
 //!   `Kd`, 1 drops the specular term, 3 and up are treated as 2.
 //! - No `material` key: the OBJ's own materials, run by run; faces before the first
 //!   `usemtl`, names no library defines, and generated meshes get the default grey
@@ -24,7 +25,7 @@ use std::path::{Path, PathBuf};
 use glam::{DVec3, Vec3};
 use phong_lighting::{Illum, Light, Material, closest_material_names};
 use phong_math::NormalWeighting;
-use phong_mtl::{ObjModel, ObjOptions, Strictness};
+use phong_mtl::{MtlDefaults, ObjModel, ObjOptions, Strictness};
 use phong_raster::{Camera, MaterialRun, Mesh, Scene, Transform};
 
 use crate::scene::{
@@ -183,7 +184,7 @@ impl ObjCache {
                     let name = path
                         .file_name()
                         .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-                    phong_mtl::parse_obj(text.as_bytes(), &name, &ObjOptions::default(), |lib| {
+                    phong_mtl::parse_obj(text.as_bytes(), &name, &obj_options(), |lib| {
                         Err(std::io::Error::new(
                             std::io::ErrorKind::NotFound,
                             lib.to_owned(),
@@ -202,9 +203,18 @@ impl ObjCache {
     }
 }
 
-/// Loads an OBJ with its material libraries, with a message naming the file (and the line,
-/// from `phong-mtl`). The materials follow the scene format's reading of MTL files (see
-/// [`mtl_material`]), not `phong-mtl`'s defaults.
+/// How the scene format reads OBJ files: `phong-mtl`'s defaults, except for the materials,
+/// which follow the format (see [`mtl_material`]).
+fn obj_options() -> ObjOptions {
+    ObjOptions {
+        mtl_defaults: MtlDefaults::SceneFormat,
+        ..ObjOptions::default()
+    }
+}
+
+/// Loads an OBJ with its material libraries (each read once), with a message naming the
+/// file (and the line, from `phong-mtl`). The materials follow the scene format's reading
+/// of MTL files ([`MtlDefaults::SceneFormat`], see [`mtl_material`]).
 pub(crate) fn load_obj_file(path: &Path) -> Result<ObjModel, String> {
     if !path.is_file() {
         return Err(format!(
@@ -216,33 +226,14 @@ pub(crate) fn load_obj_file(path: &Path) -> Result<ObjModel, String> {
     let bytes = std::fs::read(path)
         .map_err(|e| format!("{name}: cannot read: {}", phong_output::describe_io(&e)))?;
     let dir = path.parent().unwrap_or(Path::new(""));
-    let mut libraries: Vec<(String, Vec<u8>)> = Vec::new();
-    let mut model = phong_mtl::parse_obj(&bytes, &name, &ObjOptions::default(), |lib| {
-        let p = dir.join(lib);
-        let b = std::fs::read(&p)?;
-        libraries.push((p.display().to_string(), b.clone()));
-        Ok(b)
+    phong_mtl::parse_obj(&bytes, &name, &obj_options(), |lib| {
+        std::fs::read(dir.join(lib))
     })
-    .map_err(|e| e.to_string())?;
-    // The raw statements of every library, a later material of the same name winning.
-    let mut raw: HashMap<String, phong_mtl::MtlMaterial> = HashMap::new();
-    for (file, b) in &libraries {
-        if let Ok(lib) = phong_mtl::parse_mtl(b, file, Strictness::Lenient) {
-            for m in lib.materials {
-                raw.insert(m.name.clone(), m);
-            }
-        }
-    }
-    for (n, m) in &mut model.materials {
-        if let Some(r) = raw.get(n) {
-            *m = mtl_material(r).0;
-        }
-    }
-    Ok(model)
+    .map_err(|e| e.to_string())
 }
 
-/// An MTL material as the scene format reads it (the llvmpipe harness's choices, where the
-/// format doc is silent):
+/// An MTL material as the scene format reads it: [`MtlDefaults::SceneFormat`], the
+/// llvmpipe harness's choices where the format doc is silent:
 ///
 /// ```text
 /// ka, kd, ks ← Ka, Kd, Ks (RGB); a missing statement, or an `xyz`/`spectral` colour, → 0
@@ -250,36 +241,11 @@ pub(crate) fn load_obj_file(path: &Path) -> Result<ObjModel, String> {
 /// illum 0 → unlit Kd, 1 → no specular, 2 or missing → full Phong, 3 and up → 2
 /// ```
 ///
-/// This differs from `MtlMaterial::to_material`, which fills missing statements with the
-/// default grey and keeps `Ke`.
+/// `MtlMaterial::to_material` (`MtlDefaults::Grey`) fills missing statements with the
+/// default grey and keeps `Ke` instead. The notes are `phong-mtl`'s warnings.
 pub(crate) fn mtl_material(raw: &phong_mtl::MtlMaterial) -> (Material, Vec<String>) {
-    let mut notes = Vec::new();
-    let mut color = |c: &Option<phong_mtl::ColorSpec>, stmt: &str| match c {
-        None => Vec3::ZERO,
-        Some(phong_mtl::ColorSpec::Rgb(v)) => *v,
-        Some(_) => {
-            notes.push(format!(
-                "{}:{}: material {}: '{stmt}' in a non-RGB form is not supported; 0 used",
-                raw.file,
-                raw.line,
-                quote(&raw.name)
-            ));
-            Vec3::ZERO
-        }
-    };
-    let ka = color(&raw.ka, "Ka");
-    let kd = color(&raw.kd, "Kd");
-    let ks = color(&raw.ks, "Ks");
-    let illum = raw.illum.map_or(Illum::Specular, |n| Illum::from_mtl(n).0);
-    let m = Material {
-        ka,
-        kd,
-        ks,
-        ke: Vec3::ZERO,
-        shininess: raw.ns.unwrap_or(1.0).max(0.0),
-        illum,
-    };
-    (m, notes)
+    let (m, warnings) = raw.to_material_with(MtlDefaults::SceneFormat);
+    (m, warnings.iter().map(ToString::to_string).collect())
 }
 
 /// Builds the world of `file`. `material_override` replaces every object's material by
@@ -660,6 +626,41 @@ mod tests {
             "an XYZ colour is not read, as in the harness"
         );
         assert_eq!(notes.len(), 1, "and that is said");
+    }
+
+    #[test]
+    fn an_objs_own_materials_follow_the_scene_format_and_say_so() {
+        let dir = std::env::temp_dir().join(format!("phong-cli-world-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("scratch folder");
+        std::fs::write(
+            dir.join("m.obj"),
+            "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl x\nf 1 2 3\n",
+        )
+        .expect("OBJ");
+        std::fs::write(
+            dir.join("m.mtl"),
+            "newmtl x\nKd xyz 0.5 0.5 0.5\nKe 1 1 1\n",
+        )
+        .expect("MTL");
+        let model = load_obj_file(&dir.join("m.obj")).expect("loads");
+        let (name, m) = &model.materials[0];
+        assert_eq!(name, "x", "name");
+        assert_eq!(
+            (m.ka, m.kd, m.ks, m.ke),
+            (Vec3::ZERO, Vec3::ZERO, Vec3::ZERO, Vec3::ZERO),
+            "missing and XYZ colours are 0, Ke ignored"
+        );
+        let said: Vec<String> = model.warnings.iter().map(ToString::to_string).collect();
+        assert!(
+            said.iter()
+                .any(|w| w.contains("not read by the scene format")),
+            "the warning says what was done: {said:?}"
+        );
+        assert!(
+            !said.iter().any(|w| w.contains("converted")),
+            "and not what was not: {said:?}"
+        );
+        let _ = std::fs::remove_dir_all(&dir);
     }
 
     #[test]

@@ -59,6 +59,7 @@
 mod diagnostic;
 mod error;
 mod lexer;
+mod mtl_defaults;
 mod mtl_material;
 mod obj;
 mod parse_mtl;
@@ -66,6 +67,7 @@ mod to_material;
 
 pub use diagnostic::{Diagnostic, Severity, Strictness};
 pub use error::{MtlError, MtlErrors, ObjError};
+pub use mtl_defaults::MtlDefaults;
 pub use mtl_material::{
     Channel, ColorSpec, Dissolve, MapKind, MtlMaterial, ReflectionType, TextureMap, TextureOptions,
     UnknownStatement,

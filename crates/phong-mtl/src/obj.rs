@@ -38,7 +38,9 @@ use phong_math::NormalWeighting;
 
 use crate::lexer::{self, Token};
 use crate::parse_mtl::{Ctx, number};
-use crate::{Diagnostic, MtlError, MtlLibrary, ObjError, Severity, Strictness, parse_mtl};
+use crate::{
+    Diagnostic, MtlDefaults, MtlError, MtlLibrary, ObjError, Severity, Strictness, parse_mtl,
+};
 
 /// Where [`ObjModel::normals`] come from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -70,6 +72,9 @@ pub struct ObjOptions {
     pub strictness: Strictness,
     /// Where normals come from; default [`Normals::FromFile`].
     pub normals: Normals,
+    /// How the libraries' materials are read where they are silent (missing
+    /// statements, `Ke`, `xyz` colours); default [`MtlDefaults::Grey`].
+    pub mtl_defaults: MtlDefaults,
 }
 
 /// Triangles `first..first + count` use material `material`, an index into
@@ -108,7 +113,8 @@ pub struct ObjModel {
     pub smoothing_groups: Vec<u32>,
     /// Material runs covering all triangles in order.
     pub runs: Vec<MaterialRun>,
-    /// Every material of every `mtllib` file, in load order, with its name.
+    /// Every material of every `mtllib` file, in load order, with its name,
+    /// read with [`ObjOptions::mtl_defaults`].
     pub materials: Vec<(String, Material)>,
     /// Warnings from the OBJ file and its material libraries.
     pub warnings: Vec<Diagnostic>,
@@ -217,7 +223,7 @@ where
     let mut loaded: Vec<String> = Vec::new();
     let mut libraries: Vec<(String, MtlLibrary)> = Vec::new();
     for lib in &mtllibs {
-        for name in split_mtllib(&lib.text, &mut read_mtl) {
+        for name in split_mtllib(&lib.text, &loaded, &mut read_mtl) {
             if loaded.contains(&name.0) {
                 continue;
             }
@@ -268,7 +274,7 @@ where
     for (lib_index, (lib_name, lib)) in libraries.iter().enumerate() {
         warnings.extend(lib.warnings.iter().cloned());
         for m in &lib.materials {
-            let (material, conv) = m.to_material();
+            let (material, conv) = m.to_material_with(options.mtl_defaults);
             let index = u32::try_from(table.len()).unwrap_or(u32::MAX);
             if let Some(&(_, prev_lib)) = by_name.get(&m.name) {
                 if prev_lib != lib_index {
@@ -429,7 +435,12 @@ fn smoothing_group_normals(
 
 /// The names on an `mtllib` line with the bytes (or error) of each: the
 /// whole rest of the line if it names a file, else the blank-separated names.
-fn split_mtllib<R>(text: &str, read: &mut R) -> Vec<(String, io::Result<Vec<u8>>)>
+/// A name in `loaded` (or given twice) is not read again, nor returned.
+fn split_mtllib<R>(
+    text: &str,
+    loaded: &[String],
+    read: &mut R,
+) -> Vec<(String, io::Result<Vec<u8>>)>
 where
     R: FnMut(&str) -> io::Result<Vec<u8>>,
 {
@@ -452,17 +463,21 @@ where
         parts.push(cur);
     }
     if parts.len() > 1 && !text.contains('\\') {
+        if loaded.iter().any(|l| l == text) {
+            return Vec::new();
+        }
         if let Ok(bytes) = read(text) {
             return vec![(text.to_owned(), Ok(bytes))];
         }
     }
-    parts
-        .into_iter()
-        .map(|p| {
+    let mut out: Vec<(String, io::Result<Vec<u8>>)> = Vec::new();
+    for p in parts {
+        if !loaded.contains(&p) && !out.iter().any(|(q, _)| *q == p) {
             let r = read(&p);
-            (p, r)
-        })
-        .collect()
+            out.push((p, r));
+        }
+    }
+    out
 }
 
 /// A face corner after index resolution (0-based).

@@ -3,7 +3,7 @@
 use glam::{Mat3, Vec3};
 use phong_lighting::{Illum, Material};
 
-use crate::{ColorSpec, Diagnostic, MtlMaterial, Severity};
+use crate::{ColorSpec, Diagnostic, MtlDefaults, MtlMaterial, Severity};
 
 /// CIE 1931 XYZ → linear sRGB (D65 white), IEC 61966-2-1 as given by
 /// B. Lindbloom, "RGB/XYZ Matrices" (columns of the matrix).
@@ -31,29 +31,9 @@ pub fn xyz_to_linear_srgb(xyz: Vec3) -> Vec3 {
 }
 
 impl MtlMaterial {
-    /// The material for the local Phong model, and warnings about what it
-    /// leaves out.
-    ///
-    /// ```text
-    /// ka ← Ka   kd ← Kd   ks ← Ks   ke ← Ke   shininess ← Ns
-    /// illum 0 → Illum::Color     I = kd (no lighting)
-    /// illum 1 → Illum::Diffuse   I = ke + ka·Ia + Σ Il·kd·max(0, L·N)
-    /// illum 2 → Illum::Specular  I = ke + ka·Ia + Σ Il·(kd·max(0,L·N) + ks·max(0,R·V)ⁿ)
-    /// illum 3–10 → Illum::Specular, with a warning (ray tracing, which a
-    ///              local model cannot do; their local part is model 2)
-    /// ```
-    ///
-    /// A statement that is absent takes the value of
-    /// [`Material::default`] (ka 0.2, kd 0.8, ks 0, ke 0, Ns 1, illum 2).
-    /// A colour in the `xyz` form is converted with
-    /// [`xyz_to_linear_srgb`] (warning); a `spectral` colour cannot be read
-    /// here and takes the default (warning). Warnings are also given for
-    /// what the Phong model does not draw: texture maps, dissolve `d` < 1,
-    /// `Tr` strictly between 0 and 1, and a `Tf` other than 1 1 1. RGB values
-    /// are copied exactly; the parser has already rejected NaN and infinity
-    /// and (in lenient mode) clamped negatives, so the result is finite.
-    ///
-    /// Source: Wavefront *MTL material format*, "Illumination models".
+    /// The material for the local Phong model with this crate's defaults
+    /// ([`MtlDefaults::Grey`]), and warnings about what it leaves out: the same as
+    /// [`to_material_with`](Self::to_material_with)`(MtlDefaults::Grey)`.
     ///
     /// ```
     /// use phong_lighting::Illum;
@@ -67,7 +47,49 @@ impl MtlMaterial {
     /// # Ok::<(), phong_mtl::MtlErrors>(())
     /// ```
     pub fn to_material(&self) -> (Material, Vec<Diagnostic>) {
-        let d = Material::default();
+        self.to_material_with(MtlDefaults::Grey)
+    }
+
+    /// The material for the local Phong model, read with the policy `defaults`, and
+    /// warnings about what it leaves out.
+    ///
+    /// ```text
+    /// ka ← Ka   kd ← Kd   ks ← Ks   ke ← Ke   shininess ← Ns
+    /// illum 0 → Illum::Color     I = kd (no lighting)
+    /// illum 1 → Illum::Diffuse   I = ke + ka·Ia + Σ Il·kd·max(0, L·N)
+    /// illum 2 → Illum::Specular  I = ke + ka·Ia + Σ Il·(kd·max(0,L·N) + ks·max(0,R·V)ⁿ)
+    /// illum 3–10 → Illum::Specular, with a warning (ray tracing, which a
+    ///              local model cannot do; their local part is model 2)
+    /// ```
+    ///
+    /// A statement that is absent takes the value of `defaults`
+    /// ([`MtlDefaults::material`]: for [`MtlDefaults::Grey`] that of
+    /// [`Material::default`], ka 0.2, kd 0.8, ks 0, ke 0, Ns 1, illum 2; for
+    /// [`MtlDefaults::SceneFormat`] 0 colours, Ns 1, illum 2, and `Ke` is
+    /// ignored). A colour in the `xyz` form is converted with
+    /// [`xyz_to_linear_srgb`] (`Grey`) or not read (`SceneFormat`: 0), with a
+    /// warning; a `spectral` colour cannot be read here and takes the missing
+    /// value (warning). Warnings are also given for
+    /// what the Phong model does not draw: texture maps, dissolve `d` < 1,
+    /// `Tr` strictly between 0 and 1, and a `Tf` other than 1 1 1. RGB values
+    /// are copied exactly; the parser has already rejected NaN and infinity
+    /// and (in lenient mode) clamped negatives, so the result is finite.
+    ///
+    /// Source: Wavefront *MTL material format*, "Illumination models".
+    ///
+    /// ```
+    /// use phong_mtl::{MtlDefaults, parse_mtl, Strictness};
+    ///
+    /// let lib = parse_mtl(b"newmtl m\nKd xyz 0.5\n", "m.mtl", Strictness::Strict)?;
+    /// let (grey, warnings) = lib.materials[0].to_material_with(MtlDefaults::Grey);
+    /// assert!(grey.kd.x > 0.5 && warnings[0].message.contains("converted"));
+    /// let (scene, warnings) = lib.materials[0].to_material_with(MtlDefaults::SceneFormat);
+    /// assert_eq!(scene.kd, glam::Vec3::ZERO);
+    /// assert!(warnings[0].message.contains("not read"));
+    /// # Ok::<(), phong_mtl::MtlErrors>(())
+    /// ```
+    pub fn to_material_with(&self, defaults: MtlDefaults) -> (Material, Vec<Diagnostic>) {
+        let d = defaults.material();
         let mut warnings = Vec::new();
         let mut warn = |stmt: &str, msg: String| {
             warnings.push(Diagnostic::new(
@@ -82,6 +104,17 @@ impl MtlMaterial {
         let mut color = |spec: &Option<ColorSpec>, default: Vec3, stmt: &str| match spec {
             None => default,
             Some(ColorSpec::Rgb(v)) => *v,
+            Some(ColorSpec::Xyz(v)) if defaults == MtlDefaults::SceneFormat => {
+                warn(
+                    stmt,
+                    format!(
+                        "CIE XYZ {} {} {} is not read by the scene format (nor by the llvmpipe \
+                         harness); using {} {} {}",
+                        v.x, v.y, v.z, default.x, default.y, default.z
+                    ),
+                );
+                default
+            }
             Some(ColorSpec::Xyz(v)) => {
                 let rgb = xyz_to_linear_srgb(*v);
                 warn(
@@ -108,7 +141,11 @@ impl MtlMaterial {
         let ka = color(&self.ka, d.ka, "Ka");
         let kd = color(&self.kd, d.kd, "Kd");
         let ks = color(&self.ks, d.ks, "Ks");
-        let ke = color(&self.ke, d.ke, "Ke");
+        let ke = match defaults {
+            // The scene format has no emission.
+            MtlDefaults::SceneFormat => d.ke,
+            _ => color(&self.ke, d.ke, "Ke"),
+        };
         let tf_is_one = match &self.tf {
             None => true,
             Some(ColorSpec::Rgb(v) | ColorSpec::Xyz(v)) => *v == Vec3::ONE,
@@ -165,7 +202,10 @@ impl MtlMaterial {
             kd,
             ks,
             ke,
-            shininess: self.ns.unwrap_or(d.shininess),
+            shininess: match defaults {
+                MtlDefaults::SceneFormat => self.ns.unwrap_or(d.shininess).max(0.0),
+                _ => self.ns.unwrap_or(d.shininess),
+            },
             illum,
         };
         (material, warnings)

@@ -1,5 +1,5 @@
 //! Parsing speed: our MTL parser against tobj's `load_mtl_buf`, and our
-//! OBJ loader (validation pre-pass + tobj) against tobj alone.
+//! OBJ loader (one validating pass) against tobj.
 //!
 //! Inputs: the 29 OpenGL materials of `tests/data/opengl_materials.mtl`, the
 //! same file repeated 40 times with unique names (1160 materials, 140 KB),

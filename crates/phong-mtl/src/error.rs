@@ -95,8 +95,8 @@ pub enum ObjError {
         #[source]
         source: std::io::Error,
     },
-    /// The OBJ geometry loader (tobj) rejected text that this crate's
-    /// validation accepted, or disagreed with it. This is a bug in this crate.
+    /// The validated geometry could not be processed (computing normals met
+    /// an index out of range). This is a bug in this crate.
     #[error("{file}: geometry loader failed: {message}")]
     Geometry {
         /// The file name as given.

@@ -46,11 +46,11 @@
 //! fan-triangulated faces, file normals per corner (or computed ones,
 //! smooth or following the smoothing groups: [`Normals`]), smoothing groups
 //! per triangle, and runs of materials
-//! resolved through `mtllib`/`usemtl`. The geometry is loaded by tobj, after
-//! a pre-pass that validates the file (so bad input is an error naming file,
-//! line and column, never a panic) and records what tobj drops (`s`,
-//! `usemtl` order, per-corner normal indices); tobj's output is checked
-//! against the pre-pass.
+//! resolved through `mtllib`/`usemtl`. The geometry is read by one pass of
+//! this crate that validates the file (so bad input is an error naming file,
+//! line and column, never a panic) and keeps what tobj drops (`s`, `usemtl`
+//! order, per-corner normal indices); tobj is not a dependency, but the
+//! tests check every OBJ file of the project against it.
 //!
 //! # Feature flags
 //!

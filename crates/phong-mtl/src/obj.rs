@@ -1,20 +1,21 @@
-//! `.obj` scenes: geometry through tobj, materials through [`parse_mtl`].
+//! `.obj` scenes: geometry read by one pass of this crate, materials through
+//! [`parse_mtl`].
 //!
 //! # Design
 //!
-//! tobj 4.0.5 loads the geometry (fan triangulation, number parsing), but on
-//! its own it cannot be trusted with user files: it rejects files that are
-//! not UTF-8, `usemtl` followed by a tab and `\` line continuations, it
-//! drops smoothing groups (`s`), it reports errors without file or line,
+//! tobj 4.0.5 cannot be trusted with user files on its own: it rejects files
+//! that are not UTF-8, `usemtl` followed by a tab and `\` line continuations,
+//! it drops smoothing groups (`s`), it reports errors without file or line,
 //! and in multi-index mode it gives a corner without a normal the previous
-//! corner's normal. So a light pre-pass reads the OBJ lines first: it
+//! corner's normal. So this crate reads the OBJ lines itself, in one pass: it
 //! validates every statement and index (errors name file, line and column),
-//! resolves relative (negative) indices, and records what tobj drops:
-//! `mtllib`, `usemtl`, `s` and each corner's normal index. tobj then loads
-//! a normalised copy that holds only `v` and `f` lines with absolute
-//! indices (`single_index: false`, `triangulate: true`), and its output is
-//! checked against the pre-pass corner by corner; a mismatch is an
-//! [`ObjError::Geometry`], never a panic.
+//! parses the numbers (Rust's correctly rounded `f32` parsing, as tobj),
+//! resolves relative (negative) indices, records `mtllib`, `usemtl`, `s` and
+//! each corner's normal index, and triangulates. That pass is the parser at
+//! run time; tobj is not a dependency. tobj is the differential oracle of the
+//! tests instead: on every OBJ file of the project (and on generated ones) it
+//! reads the file, and a copy holding only our `v` and `f` lines, and must give
+//! the same triangles, positions bit for bit (`tests/tobj_oracle.rs`).
 //!
 //! Polygons with more than three vertices are split as a fan from their
 //! first vertex, `(v₀ vᵢ vᵢ₊₁)` for i = 1…n−2, as tobj does. That is right
@@ -145,8 +146,8 @@ pub fn load_obj(path: impl AsRef<Path>, options: &ObjOptions) -> Result<ObjModel
 /// material library named by `mtllib` (an [`io::ErrorKind::NotFound`] error
 /// becomes a warning, any other error an [`ObjError::Io`]).
 ///
-/// - Geometry: see the module documentation (validation pre-pass, tobj,
-///   fan triangulation). Faces with fewer than three vertices, `l` and `p`
+/// - Geometry: see the module documentation (one validating pass, fan
+///   triangulation). Faces with fewer than three vertices, `l` and `p`
 ///   elements are ignored with a warning; free-form geometry statements
 ///   (`curv`, `surf`, …) are ignored with a warning.
 /// - `mtllib a.mtl b.mtl` loads both; a name with blanks
@@ -334,9 +335,8 @@ where
         }
     }
 
-    // Geometry through tobj.
+    // Geometry: the pre-pass's own reading (tobj checks it in the tests).
     let triangles = triangulate(&corners, &faces);
-    check_with_tobj(file, &positions, &corners, &triangles)?;
 
     let tri_count = triangles.len();
     let mut tris = Vec::with_capacity(tri_count);
@@ -995,87 +995,4 @@ fn triangulate(corners: &[Corner], faces: &[Face]) -> Vec<(usize, [usize; 3])> {
         }
     }
     out
-}
-
-/// Loads the validated geometry through tobj and checks that it agrees with
-/// the pre-pass (same triangles, bit-identical positions).
-fn check_with_tobj(
-    file: &str,
-    positions: &[Vec3],
-    corners: &[Corner],
-    triangles: &[(usize, [usize; 3])],
-) -> Result<(), ObjError> {
-    use std::fmt::Write as _;
-    let fail = |message: String| ObjError::Geometry {
-        file: file.to_owned(),
-        message,
-    };
-    // Rebuild the faces as tobj would read them (one `f` per face).
-    let mut text = String::with_capacity(positions.len() * 24 + triangles.len() * 16);
-    for p in positions {
-        // `{:?}` of f32 prints the shortest string that parses back exactly.
-        let _ = writeln!(text, "v {:?} {:?} {:?}", p.x, p.y, p.z);
-    }
-    let mut last_face = usize::MAX;
-    for (fi, c) in triangles {
-        if *fi != last_face {
-            if last_face != usize::MAX {
-                text.push('\n');
-            }
-            text.push('f');
-            let _ = write!(text, " {} {}", corners[c[0]].v + 1, corners[c[1]].v + 1);
-            last_face = *fi;
-        }
-        let _ = write!(text, " {}", corners[c[2]].v + 1);
-    }
-    text.push('\n');
-    #[allow(
-        clippy::needless_update,
-        reason = "tobj's cargo features, which other crates may enable, add fields"
-    )]
-    let options = tobj::LoadOptions {
-        single_index: false,
-        triangulate: true,
-        ignore_points: true,
-        ignore_lines: true,
-        ..tobj::LoadOptions::default()
-    };
-    let result = std::panic::catch_unwind(|| {
-        tobj::load_obj_buf(&mut text.as_bytes(), &options, |_| {
-            Ok((Vec::new(), HashMap::new()))
-        })
-    })
-    .map_err(|_| fail("tobj panicked".to_owned()))?;
-    let (models, _) = result.map_err(|e| fail(format!("tobj: {e}")))?;
-    let mesh = match models.as_slice() {
-        [m] => &m.mesh,
-        _ => {
-            return Err(fail(format!(
-                "tobj returned {} models, expected 1",
-                models.len()
-            )));
-        }
-    };
-    if mesh.indices.len() != triangles.len() * 3 {
-        return Err(fail(format!(
-            "tobj returned {} triangles, expected {}",
-            mesh.indices.len() / 3,
-            triangles.len()
-        )));
-    }
-    for (k, (_, c)) in triangles.iter().enumerate() {
-        for j in 0..3 {
-            let local = mesh.indices[3 * k + j] as usize;
-            let got = mesh.positions.get(3 * local..3 * local + 3);
-            let want = positions[corners[c[j]].v as usize];
-            if got.map(|g| [g[0].to_bits(), g[1].to_bits(), g[2].to_bits()])
-                != Some(want.to_array().map(f32::to_bits))
-            {
-                return Err(fail(format!(
-                    "triangle {k} corner {j}: tobj position {got:?} differs from {want:?}"
-                )));
-            }
-        }
-    }
-    Ok(())
 }

@@ -2,6 +2,8 @@
 //! back exactly, our reading of well-formed files equals tobj's, and the
 //! XYZ conversion matches an f64 reference.
 
+mod common;
+
 use glam::{DVec3, Vec3};
 use phong_mtl::{
     ColorSpec, ObjError, ObjOptions, Strictness, parse_mtl, parse_obj, xyz_to_linear_srgb,
@@ -216,9 +218,12 @@ proptest! {
         for strictness in [Strictness::Strict, Strictness::Lenient] {
             let opts = ObjOptions { strictness, ..ObjOptions::default() };
             let result = parse_obj(text.as_bytes(), "soup.obj", &opts, tiny_mtl);
-            // tobj must agree with the validation pre-pass on every file it is given.
             prop_assert!(!matches!(result, Err(ObjError::Geometry { .. })), "{:?}", result.err());
             if let Ok(m) = result {
+                // tobj must agree with our reading of every file we accept.
+                if let Err(e) = common::normalised(&m) {
+                    return Err(TestCaseError::fail(e));
+                }
                 let n = m.positions.len() as u32;
                 prop_assert!(m.triangles.iter().flatten().all(|&i| i < n), "indices in range");
                 prop_assert!(m.positions.iter().all(|p| p.is_finite()), "finite positions");
@@ -251,6 +256,10 @@ proptest! {
             .flat_map(|f| (1..f.len() - 1).map(move |i| [f[0], f[i], f[i + 1]]))
             .collect();
         prop_assert_eq!(&m.triangles, &fan, "fan triangulation from the first vertex");
+        // tobj reads these files itself: the same triangles, positions bit for bit.
+        let verdict = common::original(text.as_bytes(), &m).map_err(TestCaseError::fail)?;
+        prop_assert_eq!(verdict, common::Verdict::Agrees, "tobj reads valid files");
+        common::normalised(&m).map_err(TestCaseError::fail)?;
     }
 
     #[test]

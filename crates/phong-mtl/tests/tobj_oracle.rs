@@ -1,0 +1,97 @@
+//! tobj checks our OBJ geometry on every OBJ file of the project: the shared data
+//! (`../shared/data` beside the workspace, present in CI; skipped with a note when
+//! absent), this crate's test data, the CLI's test data and built-in scenes. See
+//! `common/mod.rs` for the two checks.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use common::Verdict;
+use phong_mtl::{ObjOptions, Strictness, load_obj};
+
+fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(rd) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for e in rd.flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            walk(&p, out);
+        } else if p.extension().is_some_and(|e| e.eq_ignore_ascii_case("obj")) {
+            out.push(p);
+        }
+    }
+}
+
+#[test]
+fn tobj_agrees_with_our_geometry_on_every_obj_file() {
+    let here = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    let shared = here.join("../../../shared/data");
+    if shared.is_dir() {
+        walk(&shared, &mut files);
+    } else {
+        println!("note: ../shared/data not found beside the workspace; only the crates' files");
+    }
+    for d in [
+        "tests/data",
+        "../phong-cli/tests/data",
+        "../phong-cli/scenes",
+    ] {
+        walk(&here.join(d), &mut files);
+    }
+    files.sort();
+    assert!(files.len() >= 20, "{} OBJ files found", files.len());
+    let (mut accepted, mut agreed, mut skipped, mut refused) = (0, 0, Vec::new(), Vec::new());
+    let mut disagreements = Vec::new();
+    for path in &files {
+        let bytes = std::fs::read(path).expect("readable test file");
+        let name = match path.strip_prefix(&shared) {
+            Ok(rel) => format!("shared data: {}", rel.display()),
+            Err(_) => path
+                .strip_prefix(here)
+                .unwrap_or(path)
+                .display()
+                .to_string(),
+        };
+        for strictness in [Strictness::Lenient, Strictness::Strict] {
+            let opts = ObjOptions {
+                strictness,
+                ..ObjOptions::default()
+            };
+            let Ok(model) = load_obj(path, &opts) else {
+                continue;
+            };
+            if let Err(e) = common::normalised(&model) {
+                disagreements.push(format!("{name} ({strictness:?}): {e}"));
+            }
+            if strictness == Strictness::Strict {
+                continue;
+            }
+            accepted += 1;
+            match common::original(&bytes, &model) {
+                Ok(Verdict::Agrees) => agreed += 1,
+                Ok(Verdict::Skipped(why)) => skipped.push(format!("{name}: {why}")),
+                Ok(Verdict::TobjRefuses(why)) => refused.push(format!("{name}: {why}")),
+                Err(e) => disagreements.push(format!("{name}: {e}")),
+            }
+        }
+    }
+    println!(
+        "{} OBJ files, {accepted} loaded; tobj read {agreed} of them the same way, \
+         skipped {} (documented differences), could not read {}:",
+        files.len(),
+        skipped.len(),
+        refused.len()
+    );
+    for line in skipped.iter().chain(&refused) {
+        println!("  {line}");
+    }
+    assert!(disagreements.is_empty(), "{disagreements:#?}");
+    // tobj must really have read most of the files, or the oracle checks nothing.
+    assert!(
+        agreed * 3 >= accepted * 2,
+        "tobj read only {agreed} of {accepted} files"
+    );
+}

@@ -37,7 +37,8 @@ pub enum Command {
         phong render scene.json -o scene.png          # a scene file, its own resolution\n  \
         phong render model.obj --material jade --size 800x600\n  \
         phong render scene.json --shading gouraud --repeat 20 --stats-json t.json\n  \
-        phong render model.obj --save-scene model.json  # the scene used, for the llvmpipe harness")]
+        phong render model.obj --save-scene model.json  # the scene used, for the llvmpipe harness\n  \
+        phong render scene.json -o - | display -      # the PNG on standard output")]
     Render(RenderArgs),
     /// The lecture's figure: the same model flat, Gouraud and Phong shaded side by side, each
     /// panel labelled with its render time.

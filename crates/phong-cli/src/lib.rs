@@ -1,8 +1,10 @@
 //! The `phong` command line: scene files, OBJ models, the lecture's comparison figures and
 //! timings, on top of the `phong-*` crates.
 //!
-//! This crate is the only one of the workspace that touches arguments, files, PNG output
-//! and the terminal. Its library half holds the strict scene-file parser (the JSON format
+//! This crate is the only one of the workspace that touches arguments, input files, PNG
+//! output and the terminal; every file it writes goes through `phong-output` (regular
+//! files replaced whole, symbolic links followed, devices and pipes written directly, `-`
+//! for standard output), whose [`Destination`] and [`OutputError`] it re-exports. Its library half holds the strict scene-file parser (the JSON format
 //! of `docs/scene-format.md`, which the llvmpipe reference harness reads too), the image
 //! labelling and the stage timings, so tests and other tools can use them.
 //!

@@ -1,8 +1,10 @@
 //! The `phong` command line: scene files, OBJ models, the lecture's comparison figures and
 //! timings, on top of the `phong-*` crates.
 //!
-//! This crate is the only one of the workspace that touches arguments, files, PNG output
-//! and the terminal. Its library half holds the strict scene-file parser (the JSON format
+//! This crate is the only one of the workspace that touches arguments, input files, PNG
+//! output and the terminal; every file it writes goes through `phong-output` (regular
+//! files replaced whole, symbolic links followed, devices and pipes written directly, `-`
+//! for standard output), whose [`Destination`] and [`OutputError`] it re-exports. Its library half holds the strict scene-file parser (the JSON format
 //! of `docs/scene-format.md`, which the llvmpipe reference harness reads too), the image
 //! labelling and the stage timings, so tests and other tools can use them.
 //!
@@ -35,7 +37,6 @@ mod cli;
 mod commands;
 mod json;
 mod label;
-mod output;
 mod progress;
 mod scene;
 mod scene_json;
@@ -52,7 +53,7 @@ pub use label::{
     Canvas, DETAIL_COLOR, FIGURE_BACKGROUND, GAP, Panel, TITLE_COLOR, TextSize, compose, fit_text,
     text_width,
 };
-pub use output::{OutputError, check_writable, write_atomic};
+pub use phong_output::{Destination, OutputError};
 pub use scene::{
     CameraSpec, HARNESS_MAX_LIGHTS, LightSpec, MAX_GENERATED_TRIANGLES, MAX_UV_RINGS,
     MAX_UV_SEGMENTS, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, SceneError, SceneFile,

@@ -8,7 +8,7 @@ use anyhow::{Context, Result, anyhow, bail};
 use glam::DVec3;
 use phong_lighting::{Material, SpecularModel, builtin_materials};
 use phong_output::{Destination, check_one_stdout};
-use phong_raster::{Frame, RenderOptions, Shading};
+use phong_raster::{Frame, RenderOptions, Renderer, Shading};
 
 use crate::cli::{
     Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, PngSize, RenderArgs,
@@ -270,6 +270,31 @@ fn options(
     })
 }
 
+/// Renders into `rgba` (linear `round(255·I)` straight from the tiles, or the
+/// sRGB encoding of a float frame), with the renderer kept between calls.
+fn render_rgba(
+    renderer: &mut Option<Renderer>,
+    world: &World,
+    opts: &RenderOptions,
+    srgb: bool,
+    rgba: &mut Vec<u8>,
+    what: &str,
+) -> Result<phong_raster::RenderStats> {
+    let fail = |e: phong_raster::RenderError| anyhow!("{what}: {e}");
+    let r = match renderer {
+        Some(r) => r,
+        None => renderer.insert(Renderer::new(opts).map_err(fail)?),
+    };
+    if srgb {
+        let frame = r.render(&world.scene, opts).map_err(fail)?;
+        *rgba = frame.to_srgb8();
+        Ok(frame.stats)
+    } else {
+        rgba.resize(4 * opts.width as usize * opts.height as usize, 0);
+        r.render_rgba8(&world.scene, opts, rgba).map_err(fail)
+    }
+}
+
 fn render_frame(world: &World, opts: &RenderOptions, what: &str) -> Result<Frame> {
     phong_raster::render(&world.scene, opts).map_err(|e| anyhow!("{what}: {e}"))
 }
@@ -373,6 +398,9 @@ fn render(a: &RenderArgs) -> Result<()> {
     };
     let mut times = Vec::new();
     let mut last = None;
+    // One renderer and one RGBA8 buffer for every run: repeats allocate no image memory.
+    let mut renderer = None;
+    let mut rgba = Vec::new();
     for run in 0..runs {
         let t0 = Instant::now();
         let loaded = load(&input, &a.frame, model_size)?;
@@ -384,33 +412,35 @@ fn render(a: &RenderArgs) -> Result<()> {
             a.frame.specular.unwrap_or(loaded.file.specular),
             &a.frame,
         )?;
-        let frame = render_frame(&loaded.world, &opts, &loaded.file.file)?;
-        let t1 = Instant::now();
-        let png = encode_png(
-            frame.width,
-            frame.height,
-            &frame_rgba(&frame, a.frame.srgb),
-            a.frame.png,
+        let stats = render_rgba(
+            &mut renderer,
+            &loaded.world,
+            &opts,
+            a.frame.srgb,
+            &mut rgba,
+            &loaded.file.file,
         )?;
+        let t1 = Instant::now();
+        let png = encode_png(opts.width, opts.height, &rgba, a.frame.png)?;
         let encode = t1.elapsed();
         if run > 0 || runs == 1 {
             times.push(StageTimes {
                 load: load_time,
-                setup: frame.stats.setup,
-                raster: frame.stats.raster,
+                setup: stats.setup,
+                raster: stats.raster,
                 encode,
             });
         }
         bar.inc();
-        last = Some((loaded, frame, png, opts));
+        last = Some((loaded, stats, png, opts));
     }
     bar.finish();
-    let (loaded, frame, png, opts) = last.ok_or_else(|| anyhow!("nothing rendered"))?;
+    let (loaded, stats, png, opts) = last.ok_or_else(|| anyhow!("nothing rendered"))?;
     warn_all(&loaded.warnings);
     a.output.write(&png)?;
     let report = StatsReport::from_runs(
-        frame.stats.triangles as u64,
-        frame.stats.pixels_shaded as u64,
+        stats.triangles as u64,
+        stats.pixels_shaded as u64,
         &times,
     );
     if let Some(p) = &a.save_scene {
@@ -432,7 +462,7 @@ fn render(a: &RenderArgs) -> Result<()> {
             opts.width,
             opts.height,
             a.frame.shading.unwrap_or(loaded.file.shading).as_str(),
-            frame.stats.triangles,
+            stats.triangles,
             report.times_ms.setup + report.times_ms.raster
         ),
     );

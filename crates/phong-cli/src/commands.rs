@@ -438,11 +438,7 @@ fn render(a: &RenderArgs) -> Result<()> {
     let (loaded, stats, png, opts) = last.ok_or_else(|| anyhow!("nothing rendered"))?;
     warn_all(&loaded.warnings);
     a.output.write(&png)?;
-    let report = StatsReport::from_runs(
-        stats.triangles as u64,
-        stats.pixels_shaded as u64,
-        &times,
-    );
+    let report = StatsReport::from_runs(stats.triangles as u64, stats.pixels_shaded as u64, &times);
     if let Some(p) = &a.save_scene {
         save_scene(&loaded.file, &input, p)?;
     }

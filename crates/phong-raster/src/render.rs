@@ -27,7 +27,7 @@ use crate::options::{RenderOptions, Shading};
 use crate::raster::{Floats, Rgba8, Sink, render_band};
 use crate::scene::{Mesh, Scene};
 use crate::setup::{CHUNK_TRIS, Chunk, Payload, PhongAttrs, Source, TILE, Viewport, setup_chunk};
-use crate::shader::{Lighting, PixelShader, clamp01};
+use crate::shader::{Lighting, PixelShader, clamp01, light_points};
 use crate::simd::SimdPath;
 
 /// Most setup chunks per frame (a pixel's triangle id stores the chunk in 16 bits).
@@ -351,6 +351,8 @@ struct Prepared<'a> {
     materials: TriMaterials,
     /// Gouraud: (material, clamped colour per vertex) for each material used.
     vertex_colors: Vec<(u32, Vec<Vec3>)>,
+    /// Flat: the clamped colour of every face.
+    face_colors: Vec<Vec3>,
 }
 
 fn render_sized(
@@ -375,11 +377,12 @@ fn render_sized(
         eye: scene.camera.eye,
     };
     let shading = options.shading;
+    let simd = options.simd.resolve();
     let prepared = scene
         .meshes
         .iter()
         .enumerate()
-        .map(|(mi, mesh)| prepare(mi, mesh, &to_clip, shading, &lighting))
+        .map(|(mi, mesh)| prepare(mi, mesh, &to_clip, shading, &lighting, simd))
         .collect::<Result<Vec<_>, _>>()?;
 
     let vp = Viewport::new(iw, ih, options.cull_backfaces);
@@ -406,7 +409,7 @@ fn render_sized(
                 &vp,
                 e - s,
                 |i| tris[i].map(|k| prep.clip[k as usize]),
-                |i| payload(mesh, prep, s + i, shading, &lighting),
+                |i| payload(mesh, prep, s + i, shading),
             )
         })
         .collect();
@@ -417,7 +420,6 @@ fn render_sized(
     let shader = PixelShader { shading, lighting };
     let w = iw as usize;
     let band_len = w * TILE.unsigned_abs() as usize;
-    let simd = options.simd.resolve();
     let tiles = Tiles {
         chunks: &chunks,
         shader: &shader,
@@ -479,22 +481,11 @@ impl Tiles<'_, '_> {
 
 /// The shading payload of triangle `t` of mesh `mi` (called once per
 /// triangle that reaches the rasterizer).
-fn payload(
-    mesh: &Mesh,
-    prep: &Prepared<'_>,
-    t: usize,
-    shading: Shading,
-    lighting: &Lighting<'_>,
-) -> Source {
+fn payload(mesh: &Mesh, prep: &Prepared<'_>, t: usize, shading: Shading) -> Source {
     let idx = mesh.triangles[t].map(|i| i as usize);
     let material = prep.materials.get(t);
     match shading {
-        Shading::Flat => {
-            let [p0, p1, p2] = idx.map(|i| mesh.positions[i]);
-            let centroid = (p0 + p1 + p2) / 3.0;
-            let normal = phong_math::triangle_normal(p0, p1, p2).unwrap_or(Vec3::ZERO);
-            Source::Ready(Payload::Flat(lighting.lit(material, centroid, normal)))
-        }
+        Shading::Flat => Source::Ready(Payload::Flat(prep.face_colors[t])),
         Shading::Gouraud => {
             let colors = prep
                 .vertex_colors
@@ -529,6 +520,7 @@ fn prepare<'a>(
     to_clip: &Mat4,
     shading: Shading,
     lighting: &Lighting<'_>,
+    simd: SimdPath,
 ) -> Result<Prepared<'a>, RenderError> {
     let clip: Vec<Vec4> = mesh
         .positions
@@ -579,30 +571,82 @@ fn prepare<'a>(
                 }
                 mask
             });
-            let colors = mesh
-                .positions
-                .par_iter()
-                .zip(normals.par_iter())
-                .enumerate()
-                .with_min_len(1024)
-                .map(|(i, (&p, &n))| {
-                    if mask.as_ref().is_none_or(|k| k[i]) {
-                        let n = phong_math::normalize(n).unwrap_or(Vec3::ZERO);
-                        lighting.lit(m, p, n)
-                    } else {
-                        Vec3::ZERO
+            let mut colors = vec![Vec3::ZERO; mesh.positions.len()];
+            colors
+                .par_chunks_mut(LIGHT_CHUNK)
+                .zip(mesh.positions.par_chunks(LIGHT_CHUNK))
+                .zip(normals.par_chunks(LIGHT_CHUNK))
+                .for_each(|((out, p), n)| light_points(lighting, m, p, n, true, out, simd));
+            if let Some(mask) = &mask {
+                for (c, &used) in colors.iter_mut().zip(mask) {
+                    if !used {
+                        *c = Vec3::ZERO;
                     }
-                })
-                .collect();
+                }
+            }
             vertex_colors.push((m, colors));
         }
     }
+    let face_colors = if shading == Shading::Flat {
+        face_colors(mesh, &materials, lighting, simd)
+    } else {
+        Vec::new()
+    };
     Ok(Prepared {
         clip,
         normals,
         materials,
         vertex_colors,
+        face_colors,
     })
+}
+
+/// Points lit per parallel task of [`light_points`].
+const LIGHT_CHUNK: usize = 1024;
+
+/// Flat shading: the clamped colour of every face, lit once at its centroid
+/// with its face normal (zero for a degenerate face), in lanes.
+fn face_colors(
+    mesh: &Mesh,
+    materials: &TriMaterials,
+    lighting: &Lighting<'_>,
+    simd: SimdPath,
+) -> Vec<Vec3> {
+    let mut colors = vec![Vec3::ZERO; mesh.triangles.len()];
+    colors
+        .par_chunks_mut(LIGHT_CHUNK)
+        .enumerate()
+        .for_each(|(ci, out)| {
+            let first = ci * LIGHT_CHUNK;
+            let tris = &mesh.triangles[first..first + out.len()];
+            let mut centroids = Vec::with_capacity(tris.len());
+            let mut normals = Vec::with_capacity(tris.len());
+            for t in tris {
+                let [p0, p1, p2] = t.map(|i| mesh.positions[i as usize]);
+                centroids.push((p0 + p1 + p2) / 3.0);
+                normals.push(phong_math::triangle_normal(p0, p1, p2).unwrap_or(Vec3::ZERO));
+            }
+            // Runs of one material, each lit in lanes.
+            let mut a = 0;
+            while a < out.len() {
+                let m = materials.get(first + a);
+                let mut b = a + 1;
+                while b < out.len() && materials.get(first + b) == m {
+                    b += 1;
+                }
+                light_points(
+                    lighting,
+                    m,
+                    &centroids[a..b],
+                    &normals[a..b],
+                    false,
+                    &mut out[a..b],
+                    simd,
+                );
+                a = b;
+            }
+        });
+    colors
 }
 
 /// The material of every triangle from the runs (validated already).

@@ -18,8 +18,12 @@
 
 use glam::{Vec3, Vec4};
 use phong_lighting::{
-    LANES, LaneMask, Lanes, Light, Material, ShadeOptions, SurfacePoint, Vec3Lanes, shade,
+    LANES, LaneMask, Lanes, Light, Material, ShadeOptions, SurfaceLanes, SurfacePoint, Vec3Lanes,
+    shade, shade_lanes,
 };
+use pulp::{Simd, WithSimd};
+
+use crate::simd::{SimdPath, dispatch};
 
 use crate::options::Shading;
 use crate::setup::{Chunk, Payload, SetupTri};
@@ -117,6 +121,97 @@ pub(crate) fn clamp01_lanes(c: Vec3Lanes) -> Vec3Lanes {
         x: f(c.x),
         y: f(c.y),
         z: f(c.z),
+    }
+}
+
+/// `clamp(shade(material, pᵢ, nᵢ, unit(eye − pᵢ)))` for every point, into
+/// `out`: [`Lighting::lit`] of each, sixteen at a time through
+/// `shade_lanes` (one `lit` call each on [`SimdPath::Scalar`]). With
+/// `normalize`, each `nᵢ` first goes through `phong_math::normalize` (zero
+/// where it has no direction), as the per-vertex path does.
+///
+/// Used for the per-vertex colours of Gouraud shading and the per-face
+/// colours of flat shading, where the points are vertices or centroids.
+pub(crate) fn light_points(
+    lighting: &Lighting<'_>,
+    material: u32,
+    positions: &[Vec3],
+    normals: &[Vec3],
+    normalize: bool,
+    out: &mut [Vec3],
+    simd: SimdPath,
+) {
+    let unit_normal = |n: Vec3| {
+        if normalize {
+            phong_math::normalize(n).unwrap_or(Vec3::ZERO)
+        } else {
+            n
+        }
+    };
+    if simd == SimdPath::Scalar {
+        for ((o, &p), &n) in out.iter_mut().zip(positions).zip(normals) {
+            *o = lighting.lit(material, p, unit_normal(n));
+        }
+        return;
+    }
+    dispatch(
+        simd,
+        LightPoints {
+            lighting,
+            material,
+            positions,
+            normals,
+            unit_normal,
+            out,
+        },
+    );
+}
+
+/// [`light_points`] as one operation for [`dispatch`].
+struct LightPoints<'a, 'b, F> {
+    lighting: &'a Lighting<'b>,
+    material: u32,
+    positions: &'a [Vec3],
+    normals: &'a [Vec3],
+    unit_normal: F,
+    out: &'a mut [Vec3],
+}
+
+impl<F: Fn(Vec3) -> Vec3> WithSimd for LightPoints<'_, '_, F> {
+    type Output = ();
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, _simd: S) {
+        let l = self.lighting;
+        let m = &l.materials[self.material as usize];
+        let eye = Vec3Lanes::splat(l.eye);
+        let n = self
+            .out
+            .len()
+            .min(self.positions.len())
+            .min(self.normals.len());
+        let mut k = 0;
+        while k < n {
+            let count = (n - k).min(LANES);
+            let mut position = Vec3Lanes::ZERO;
+            let mut normal = Vec3Lanes::ZERO;
+            for i in 0..count {
+                position.set_lane(i, self.positions[k + i]);
+                normal.set_lane(i, (self.unit_normal)(self.normals[k + i]));
+            }
+            let active = LaneMask::first(count);
+            let points = SurfaceLanes {
+                position,
+                normal,
+                to_viewer: unit_lanes(eye - position, active),
+            };
+            let c = clamp01_lanes(shade_lanes(
+                m, l.ambient, l.lights, &points, active, &l.options,
+            ));
+            for (i, o) in self.out[k..k + count].iter_mut().enumerate() {
+                *o = c.lane(i);
+            }
+            k += count;
+        }
     }
 }
 

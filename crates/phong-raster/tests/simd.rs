@@ -214,8 +214,8 @@ fn lanes_match_the_scalar_reference() {
                 let o = options(shading, specular, power);
                 let lanes = frame(&s, &o, SimdPath::Auto);
                 let scalar = frame(&s, &o, SimdPath::Scalar);
-                let per_pixel = matches!(shading, Shading::Phong | Shading::PhongSlerp);
-                if power == SpecularPower::Powf && per_pixel {
+                // Flat and Gouraud light their faces and vertices in lanes too.
+                if power == SpecularPower::Powf {
                     let worst = lanes
                         .color
                         .iter()

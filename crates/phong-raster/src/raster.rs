@@ -69,6 +69,8 @@ pub(crate) trait Sink {
     }
     /// Pixels `i..i + n` get the background.
     fn fill_background(&mut self, i: usize, n: usize);
+    /// Pixels `i..i + n` get the clamped colour `c`.
+    fn fill_color(&mut self, i: usize, n: usize, c: Vec3);
 }
 
 /// A band of a float frame; `fresh` when it was allocated zeroed.
@@ -116,6 +118,10 @@ impl Sink for Floats<'_> {
     fn fill_background(&mut self, i: usize, n: usize) {
         self.pixels[i..i + n].fill(self.background);
     }
+    #[inline(always)]
+    fn fill_color(&mut self, i: usize, n: usize, c: Vec3) {
+        self.pixels[i..i + n].fill(c);
+    }
 }
 
 impl Sink for Rgba8<'_> {
@@ -131,6 +137,13 @@ impl Sink for Rgba8<'_> {
     fn fill_background(&mut self, i: usize, n: usize) {
         for px in self.bytes[4 * i..4 * (i + n)].chunks_exact_mut(4) {
             px.copy_from_slice(&self.background);
+        }
+    }
+    #[inline(always)]
+    fn fill_color(&mut self, i: usize, n: usize, c: Vec3) {
+        let word = [quantize(c.x), quantize(c.y), quantize(c.z), 255];
+        for px in self.bytes[4 * i..4 * (i + n)].chunks_exact_mut(4) {
+            px.copy_from_slice(&word);
         }
     }
     #[inline(always)]
@@ -345,6 +358,20 @@ fn band_tiles<const LANES_PATH: bool>(
                     reason = "< TILE"
                 )]
                 let px = |x: usize| x0 + x as i32;
+                match t.payload {
+                    Payload::Flat(c) => {
+                        band.fill_color(row + x, end - x, c);
+                        x = end;
+                        continue;
+                    }
+                    // Short runs (dense meshes) are cheaper four at a time.
+                    Payload::Gouraud(c) if LANES_PATH && end - x >= LANES / 2 => {
+                        gouraud_run(&mut band, t, c, (px(x), py), row + x, end - x);
+                        x = end;
+                        continue;
+                    }
+                    _ => {}
+                }
                 while x + 4 <= end {
                     for (i, c) in shader.shade4(chunk, t, px(x), py).into_iter().enumerate() {
                         band.set(row + x + i, c);
@@ -720,6 +747,41 @@ impl PhongQueue {
             out.set_lanes(&at, count, &c);
             k = end;
         }
+    }
+}
+
+/// Gouraud shading of the `n` pixels from (`x`, `y`) (band index `at`) of
+/// triangle `t` with corner colours `c`, sixteen at a time:
+/// `clamp(Σ βᵢcᵢ)` with the scalar path's operations in its order.
+#[inline(always)]
+fn gouraud_run(
+    band: &mut impl Sink,
+    t: &SetupTri,
+    c: [Vec3; 3],
+    (x, y): (i32, i32),
+    at: usize,
+    n: usize,
+) {
+    let mut s = 0;
+    while s < n {
+        let count = (n - s).min(LANES);
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_possible_wrap,
+            reason = "< TILE"
+        )]
+        let [b0, b1, b2] = barycentrics_lanes(t, x + s as i32, y);
+        let color = Vec3Lanes {
+            x: b0 * c[0].x + b1 * c[1].x + b2 * c[2].x,
+            y: b0 * c[0].y + b1 * c[1].y + b2 * c[2].y,
+            z: b0 * c[0].z + b1 * c[1].z + b2 * c[2].z,
+        };
+        let mut idx = [0usize; LANES];
+        for (i, k) in idx.iter_mut().enumerate() {
+            *k = at + s + i;
+        }
+        band.set_lanes(&idx, count, &clamp01_lanes(color));
+        s += count;
     }
 }
 

@@ -63,11 +63,18 @@ impl Lighting<'_> {
     }
 }
 
-/// Clamp to [0, 1] per channel, NaN mapped to 0.
+/// Clamp to [0, 1] per channel, NaN and −0 mapped to +0 (the same
+/// comparisons as [`clamp01_lanes`], so both give the same bits).
 #[inline]
 pub(crate) fn clamp01(c: Vec3) -> Vec3 {
-    let c = Vec3::select(c.cmpeq(c), c, Vec3::ZERO);
-    c.clamp(Vec3::ZERO, Vec3::ONE)
+    let f = |v: f32| {
+        if v > 0.0 {
+            if v < 1.0 { v } else { 1.0 }
+        } else {
+            0.0
+        }
+    };
+    Vec3::new(f(c.x), f(c.y), f(c.z))
 }
 
 /// `v/‖v‖` by one square root and one reciprocal where `‖v‖²` is far from

@@ -14,7 +14,7 @@ fn main() {
     let mut xs: Vec<f32> = (1..=100_000).map(|i| i as f32 / 100_001.0).collect();
     let mut x = 1.0f32;
     for _ in 0..(1 << 16) {
-        x = x.next_down();
+        x = f32::from_bits(x.to_bits() - 1); // the next float down (x > 0)
         xs.push(x);
     }
     println!("| n | max relative error (ε) | max absolute error (ε) | worst share of the bound |");

@@ -36,6 +36,7 @@ use core::ops::{Add, Div, Mul, Sub};
 use glam::Vec3;
 use phong_math::normalize;
 
+use crate::float::Real;
 use crate::{FLUSH_THRESHOLD, Illum, Light, Material, Power, ShadeOptions, SpecularModel};
 
 /// The number of surface points [`shade_lanes`] evaluates at once.
@@ -320,7 +321,7 @@ fn normalize_lanes(v: Vec3Lanes, active: LaneMask) -> (Vec3Lanes, LaneMask) {
     let l2 = v.dot(v);
     let fast = l2.test(|l2| (MIN_L2..=f32::MAX).contains(&l2));
     let near_unit = l2.test(|l2| (l2 - 1.0).abs() <= 6.0 * f32::EPSILON);
-    let s = l2.map(|l2| 1.0 / l2.sqrt());
+    let s = l2.map(|l2| 1.0 / Real::sqrt_(l2));
     let scaled = Vec3Lanes {
         x: v.x * s,
         y: v.y * s,
@@ -630,7 +631,7 @@ pub fn shade_lanes(
             let cos = if half {
                 let h = l + v;
                 let h2 = h.dot(h);
-                let s = (n_dot_l + n_dot_v) / h2.map(f32::sqrt);
+                let s = (n_dot_l + n_dot_v) / h2.map(Real::sqrt_);
                 Lanes::select(h2.test(|h2| h2 > f32::MIN_POSITIVE), s, Lanes::ZERO)
             } else {
                 n_dot_l * 2.0 * n_dot_v - l.dot(v)

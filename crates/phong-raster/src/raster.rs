@@ -203,13 +203,11 @@ const TILE_PIXELS: usize = (TILE * TILE) as usize;
 /// `width`, all +0 on entry), returning the number of pixels shaded.
 ///
 /// Every pixel of the band is written once: with its triangle's colour, or
-/// with `background` where no triangle covers it. Tiles that no triangle
-/// touches are left alone when the background is +0 (the band is already
-/// zero), so a sparse frame costs little more than its allocation.
-#[expect(
-    clippy::too_many_arguments,
-    reason = "the band's whole context, kept flat"
-)]
+/// with the sink's background where no triangle covers it. Tiles that no
+/// triangle touches are left alone when the sink already holds the
+/// background (a zeroed frame, a +0 background), so a sparse frame costs
+/// little more than its allocation. `simd` (resolved) picks the compiled
+/// body: `Scalar` the per-pixel reference, the others the lanes.
 pub(crate) fn render_band(
     chunks: &[Chunk],
     shader: &PixelShader<'_>,

@@ -21,7 +21,9 @@ use std::hint::black_box;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use glam::Vec3;
 use phong_lighting::{Light, Material};
-use phong_raster::{Camera, Mesh, RenderOptions, Scene, Shading, icosphere, render};
+use phong_raster::{
+    Camera, Mesh, RenderOptions, Renderer, Scene, Shading, SimdPath, icosphere, render,
+};
 
 include!("support/scene.rs");
 
@@ -58,5 +60,37 @@ fn bench(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench);
+/// The bunny at 1080p in each instruction-set path, through a reused
+/// `Renderer` into an RGBA8 buffer (no float frame): the ratio between
+/// `scalar` (one `shade` per pixel) and the lane paths is the gain of the
+/// wide shading.
+fn bench_simd(c: &mut Criterion) {
+    let scene = scene(bunny());
+    let mut group = c.benchmark_group("simd_bunny_1920x1080");
+    group.sample_size(10);
+    for shading in [Shading::Flat, Shading::Gouraud, Shading::Phong] {
+        for path in SimdPath::ALL.into_iter().filter(|p| p.is_available()) {
+            let options = RenderOptions {
+                width: 1920,
+                height: 1080,
+                shading,
+                simd: path,
+                ..RenderOptions::default()
+            };
+            let mut renderer = Renderer::new(&options).expect("a renderer");
+            let mut rgba = vec![0u8; 1920 * 1080 * 4];
+            let id = BenchmarkId::new(format!("{shading:?}").to_lowercase(), path.name());
+            group.bench_function(id, |b| {
+                b.iter(|| {
+                    renderer
+                        .render_rgba8(black_box(&scene), black_box(&options), &mut rgba)
+                        .expect("renders")
+                });
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench, bench_simd);
 criterion_main!(benches);

@@ -487,6 +487,25 @@ fn pow_integer(x: Lanes, mut e: u32) -> Lanes {
     Lanes(r)
 }
 
+/// A cosine below which the power is flushed to 0 for certain:
+/// `2^(−32/n)·(1 − 10⁻⁴)` for n ≥ 1 (`xⁿ < 2⁻³²·(1 − 10⁻⁴)ⁿ` there, below
+/// the threshold by more than any option's error), else 0 (no skipping);
+/// 0 for Schlick's rational lobe, which is not a power.
+#[inline(always)]
+fn power_floor(power: Power) -> f32 {
+    let n = match power {
+        Power::Powf(n) | Power::Fast(n) => n,
+        #[expect(clippy::cast_precision_loss, reason = "a bound, rounded down below")]
+        Power::Integer(e) => e as f32,
+        Power::Schlick(_) => return 0.0,
+    };
+    if n >= 1.0 {
+        exp2_poly(-32.0 / n) * (1.0 - 1e-4)
+    } else {
+        0.0
+    }
+}
+
 /// The power for one material, evaluated in every lane.
 #[inline(always)]
 fn eval_power(x: Lanes, power: Power) -> Lanes {
@@ -598,6 +617,7 @@ pub fn shade_lanes(
     };
     let base = m.ke + m.ka * ambient;
     let power = Power::new(m.shininess, options.power);
+    let floor = power_floor(power);
     let half = options.specular == SpecularModel::HalfVector;
     let n = points.normal;
     let v = points.to_viewer;
@@ -636,7 +656,11 @@ pub fn shade_lanes(
             } else {
                 n_dot_l * 2.0 * n_dot_v - l.dot(v)
             };
-            spec = accumulate(lit, spec, eval_power(cos, power), intensity);
+            // Below `floor` every option but Schlick's flushes the power to
+            // 0: skip the power when no lit lane reaches it (the shiny case).
+            if lit.and(cos.test(|c| c >= floor)).any() {
+                spec = accumulate(lit, spec, eval_power(cos, power), intensity);
+            }
         }
     }
     let ch = |c: fn(Vec3) -> f32, d: Lanes, s: Lanes| {
@@ -670,4 +694,53 @@ fn channel(base: f32, kd: f32, ks: Option<(f32, Lanes)>, d: Lanes, active: LaneM
     };
     let finite = total.map(|c| if c.is_nan() { 0.0 } else { c });
     Lanes::select(active, finite, Lanes::ZERO)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{SpecularPower, specular_power};
+
+    /// Every cosine below the skipping floor is flushed by every option it
+    /// applies to (scalar and lanes), and the floor is close to the first
+    /// cosine that is not (so the skip is worth it).
+    #[test]
+    fn below_the_floor_every_power_is_zero() {
+        for option in [
+            SpecularPower::Powf,
+            SpecularPower::Integer,
+            SpecularPower::Fast,
+        ] {
+            for n in [1.0f32, 2.0, 5.0, 16.0, 76.8, 500.0, 2000.0, 1e4] {
+                let floor = power_floor(Power::new(n, option));
+                assert!(floor > 0.0 && floor < 1.0, "{option:?} n {n}: floor {floor}");
+                // The largest floats below the floor, and a sweep down to 0.
+                let mut x = floor;
+                for k in 0..2000 {
+                    x = if k < 1000 {
+                        f32::from_bits(x.to_bits() - 1)
+                    } else {
+                        x * 0.99
+                    };
+                    assert_eq!(specular_power(x, n, option), 0.0, "{option:?} n {n} x {x}");
+                    let lanes = specular_power_lanes(Lanes::splat(x), n, option);
+                    assert_eq!(lanes.0[0], 0.0, "lanes {option:?} n {n} x {x}");
+                }
+                // Just above 2^(−32/n) the power is not flushed.
+                let above = floor / (1.0 - 1e-4) * (1.0 + 1e-4);
+                if above < 1.0 {
+                    assert!(
+                        specular_power(above, n, option) > 0.0,
+                        "{option:?} n {n}: {above} is above the flush"
+                    );
+                }
+            }
+        }
+        assert_eq!(power_floor(Power::new(0.5, SpecularPower::Powf)), 0.0, "n < 1: no floor");
+        assert_eq!(
+            power_floor(Power::new(50.0, SpecularPower::Schlick)),
+            0.0,
+            "Schlick is not flushed by a floor"
+        );
+    }
 }

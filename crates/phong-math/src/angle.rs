@@ -1,5 +1,19 @@
 //! `angle_between`: the angle between two directions, accurate near 0 and π.
 
+use crate::real::{Real, Vector};
+
+/// The body of `angle_between` for both precisions.
+#[inline(always)]
+pub(crate) fn angle_between<V: Vector>(a: V, b: V) -> V::S {
+    if !(a.is_finite() && b.is_finite()) {
+        return V::S::NAN;
+    }
+    match crate::wide::angle_between(a.wide(), b.wide(), V::EXACT_PRODUCTS) {
+        Some(theta) => V::S::from_f64(theta),
+        None => V::S::ZERO,
+    }
+}
+
 macro_rules! impl_angle {
     ($F:ident, $V:ident) => {
         /// Angle in radians, in `[0, π]`, between two vectors of any finite
@@ -29,13 +43,7 @@ macro_rules! impl_angle {
         /// constructed pairs).
         #[inline]
         pub fn angle_between(a: $V, b: $V) -> $F {
-            if !(a.is_finite() && b.is_finite()) {
-                return $F::NAN;
-            }
-            match $crate::wide::angle_between(a.wide(), b.wide(), <$V as Wide>::EXACT_PRODUCTS) {
-                Some(theta) => <$F as Real>::from_f64(theta),
-                None => 0.0,
-            }
+            $crate::angle::angle_between(a, b)
         }
     };
 }

@@ -7,7 +7,7 @@ use alloc::vec::Vec;
 use glam::DVec3;
 
 use crate::error::{IndexError, check_indices};
-use crate::real::Wide;
+use crate::real::{Real, Vector, Wide};
 use crate::wide;
 
 /// The `f64` kernel: new triangles and, for each vertex appended after the
@@ -97,6 +97,23 @@ pub(crate) fn split_creases_wide<T: Wide>(
     Ok((out, source))
 }
 
+/// The body of `split_creases` for both precisions: the output positions,
+/// triangles and sources of a `CreaseSplit`.
+#[expect(clippy::type_complexity, reason = "the three fields of `CreaseSplit`")]
+pub(crate) fn split_creases<V: Vector>(
+    positions: &[V],
+    triangles: &[[u32; 3]],
+    max_angle_rad: V::S,
+) -> Result<(Vec<V>, Vec<[u32; 3]>, Vec<u32>), IndexError> {
+    let (triangles, copies) = split_creases_wide(positions, triangles, max_angle_rad.to_f64())?;
+    let n = positions.len();
+    let mut out = Vec::with_capacity(n + copies.len());
+    out.extend_from_slice(positions);
+    out.extend(copies.iter().map(|&i| positions[i as usize]));
+    let source = (0..n as u32).chain(copies.iter().copied()).collect();
+    Ok((out, triangles, source))
+}
+
 /// Union–find with path halving and union by size.
 struct DisjointSets {
     parent: Vec<u32>,
@@ -184,15 +201,10 @@ macro_rules! impl_creases {
             triangles: &[[u32; 3]],
             max_angle_rad: $F,
         ) -> Result<CreaseSplit, IndexError> {
-            let (triangles, copies) =
-                $crate::creases::split_creases_wide(positions, triangles, max_angle_rad.to_f64())?;
-            let n = positions.len();
-            let mut out = Vec::with_capacity(n + copies.len());
-            out.extend_from_slice(positions);
-            out.extend(copies.iter().map(|&i| positions[i as usize]));
-            let source = (0..n as u32).chain(copies.iter().copied()).collect();
+            let (positions, triangles, source) =
+                $crate::creases::split_creases(positions, triangles, max_angle_rad)?;
             Ok(CreaseSplit {
-                positions: out,
+                positions,
                 triangles,
                 source,
             })

@@ -1,6 +1,145 @@
 //! Interpolation of unit normals: `slerp`, `nlerp` and their barycentric
 //! (three-normal) versions for Phong shading.
 
+use crate::normalize::normalize;
+use crate::real::{Real, Vector};
+
+/// The body of `slerp` for both precisions.
+#[inline(always)]
+pub(crate) fn slerp<V: Vector>(n0: V, n1: V, t: V::S) -> V {
+    let (a, b) = match (normalize(n0), normalize(n1)) {
+        (Some(a), Some(b)) => (a, b),
+        (Some(a), None) => return a,
+        (None, Some(b)) => return b,
+        (None, None) => return V::ZERO,
+    };
+    if t == V::S::ZERO || !t.is_finite() {
+        return a;
+    }
+    if t == V::S::ONE {
+        return b;
+    }
+    let (w, theta) = great_circle(a, b);
+    let (s, c) = ((t * theta).sin(), (t * theta).cos());
+    a * c + w * s
+}
+
+/// The unit tangent `ŵ` at `a` towards `b` and the angle `θ` between unit
+/// vectors `a` and `b` (`θ = 0`, `ŵ = 0` when they are equal).
+#[inline]
+fn great_circle<V: Vector>(a: V, b: V) -> (V, V::S) {
+    let c = a.dot(b);
+    // b⊥ = b − (a·b)a = v − (a·v)a for v = b ∓ a; the small v is exact.
+    let v = if c >= V::S::ZERO { b - a } else { b + a };
+    let p = v - a * a.dot(v);
+    match normalize(p) {
+        Some(w) => (w, p.dot(w).atan2(c)),
+        None if c >= V::S::ZERO => (V::ZERO, V::S::ZERO),
+        None => (antipodal_axis(a), V::S::PI),
+    }
+}
+
+/// Deterministic unit vector orthogonal to the unit vector `a`, with
+/// `antipodal_axis(−a) == antipodal_axis(a)`.
+#[inline]
+fn antipodal_axis<V: Vector>(a: V) -> V {
+    let [x, y, z] = a.abs().to_array();
+    let e = if x <= y && x <= z {
+        V::X
+    } else if y <= z {
+        V::Y
+    } else {
+        V::Z
+    };
+    let p = e - a * a.dot(e);
+    // |p|² = 1 − a_k² ≥ 2/3: always normalisable.
+    normalize(p).unwrap_or(e)
+}
+
+/// The body of `nlerp` for both precisions.
+#[inline(always)]
+pub(crate) fn nlerp<V: Vector>(n0: V, n1: V, t: V::S) -> V {
+    normalize(n0 * (V::S::ONE - t) + n1 * t).unwrap_or(V::ZERO)
+}
+
+/// The body of `barycentric_nlerp` for both precisions.
+#[inline(always)]
+pub(crate) fn barycentric_nlerp<V: Vector>(n: [V; 3], w: [V::S; 3]) -> V {
+    normalize(n[0] * w[0] + n[1] * w[1] + n[2] * w[2]).unwrap_or(V::ZERO)
+}
+
+/// The body of `barycentric_slerp` for both precisions.
+#[inline(always)]
+pub(crate) fn barycentric_slerp<V: Vector>(n: [V; 3], w: [V::S; 3]) -> V {
+    let zero = V::S::ZERO;
+    let mut a = [V::ZERO; 3];
+    let mut w = w;
+    for i in 0..3 {
+        match normalize(n[i]) {
+            Some(v) if w[i].is_finite() => a[i] = v,
+            _ => w[i] = zero,
+        }
+    }
+    // Vertices and edges: reduce to the exact one- and two-normal cases.
+    let nonzero = (w[0] != zero) as u8 + (w[1] != zero) as u8 + (w[2] != zero) as u8;
+    match nonzero {
+        0 => return V::ZERO,
+        1 => {
+            let i = if w[0] != zero {
+                0
+            } else if w[1] != zero {
+                1
+            } else {
+                2
+            };
+            return if w[i] > zero { a[i] } else { -a[i] };
+        }
+        2 => {
+            let (i, j) = if w[0] == zero {
+                (1, 2)
+            } else if w[1] == zero {
+                (0, 2)
+            } else {
+                (0, 1)
+            };
+            let sum = w[i] + w[j];
+            if sum == zero || !sum.is_finite() {
+                return V::ZERO;
+            }
+            return slerp(a[i], a[j], w[j] / sum);
+        }
+        _ => {}
+    }
+    let sum = w[0] + w[1] + w[2];
+    if sum == zero || !sum.is_finite() {
+        return V::ZERO;
+    }
+    let w = [w[0] / sum, w[1] / sum, w[2] / sum];
+    let Some(q) = normalize(a[0] * w[0] + a[1] * w[1] + a[2] * w[2]) else {
+        return V::ZERO;
+    };
+    let mut u = V::ZERO;
+    for i in 0..3 {
+        let (t, theta) = great_circle(q, a[i]);
+        u += t * (theta * w[i]);
+    }
+    let phi = u.length();
+    q * phi.cos() + u * sinc(phi)
+}
+
+/// `sin(x)/x`, accurate for every `x` (Taylor series below 2⁻⁵, where the
+/// series error is under 10⁻¹⁷ relative).
+#[inline]
+fn sinc<F: Real>(x: F) -> F {
+    let one = F::ONE;
+    let x2 = x * x;
+    if x2 < one / F::lit(1024.0) {
+        one - x2 / F::lit(6.0) * (one - x2 / F::lit(20.0) * (one - x2 / F::lit(42.0)))
+    } else {
+        x.sin() / x
+    }
+}
+
 macro_rules! impl_interpolate {
     ($F:ident, $V:ident) => {
         /// Spherical linear interpolation of two normals (the lecture's SLERP).
@@ -41,53 +180,7 @@ macro_rules! impl_interpolate {
         /// Property tests check both, `f32` against `f64`.
         #[inline]
         pub fn slerp(n0: $V, n1: $V, t: $F) -> $V {
-            let (a, b) = match (normalize(n0), normalize(n1)) {
-                (Some(a), Some(b)) => (a, b),
-                (Some(a), None) => return a,
-                (None, Some(b)) => return b,
-                (None, None) => return $V::ZERO,
-            };
-            if t == 0.0 || !t.is_finite() {
-                return a;
-            }
-            if t == 1.0 {
-                return b;
-            }
-            let (w, theta) = great_circle(a, b);
-            let (s, c) = (Real::sin(t * theta), Real::cos(t * theta));
-            a * c + w * s
-        }
-
-        /// The unit tangent `ŵ` at `a` towards `b` and the angle `θ` between
-        /// unit vectors `a` and `b` (`θ = 0`, `ŵ = 0` when they are equal).
-        #[inline]
-        fn great_circle(a: $V, b: $V) -> ($V, $F) {
-            let c = a.dot(b);
-            // b⊥ = b − (a·b)a = v − (a·v)a for v = b ∓ a; the small v is exact.
-            let v = if c >= 0.0 { b - a } else { b + a };
-            let p = v - a * a.dot(v);
-            match normalize(p) {
-                Some(w) => (w, Real::atan2(p.dot(w), c)),
-                None if c >= 0.0 => ($V::ZERO, 0.0),
-                None => (antipodal_axis(a), core::$F::consts::PI),
-            }
-        }
-
-        /// Deterministic unit vector orthogonal to the unit vector `a`, with
-        /// `antipodal_axis(−a) == antipodal_axis(a)`.
-        #[inline]
-        fn antipodal_axis(a: $V) -> $V {
-            let m = a.abs();
-            let e = if m.x <= m.y && m.x <= m.z {
-                $V::X
-            } else if m.y <= m.z {
-                $V::Y
-            } else {
-                $V::Z
-            };
-            let p = e - a * a.dot(e);
-            // |p|² = 1 − a_k² ≥ 2/3: always normalisable.
-            normalize(p).unwrap_or(e)
+            $crate::interpolate::slerp(n0, n1, t)
         }
 
         /// Normalised linear interpolation: `lerp` then renormalise.
@@ -111,7 +204,7 @@ macro_rules! impl_interpolate {
         /// cancellation (tested for normals up to 2π/3 apart).
         #[inline]
         pub fn nlerp(n0: $V, n1: $V, t: $F) -> $V {
-            normalize(n0 * (1.0 - t) + n1 * t).unwrap_or($V::ZERO)
+            $crate::interpolate::nlerp(n0, n1, t)
         }
 
         /// Normal at a point with barycentric weights `w` inside a triangle
@@ -131,7 +224,7 @@ macro_rules! impl_interpolate {
         /// away from cancellation.
         #[inline(always)]
         pub fn barycentric_nlerp(n: [$V; 3], w: [$F; 3]) -> $V {
-            normalize(n[0] * w[0] + n[1] * w[1] + n[2] * w[2]).unwrap_or($V::ZERO)
+            $crate::interpolate::barycentric_nlerp(n, w)
         }
 
         /// Normal at a point with barycentric weights `w` inside a triangle
@@ -175,71 +268,7 @@ macro_rules! impl_interpolate {
         /// the converged iteration.
         #[inline]
         pub fn barycentric_slerp(n: [$V; 3], w: [$F; 3]) -> $V {
-            let mut a = [$V::ZERO; 3];
-            let mut w = w;
-            for i in 0..3 {
-                match normalize(n[i]) {
-                    Some(v) if w[i].is_finite() => a[i] = v,
-                    _ => w[i] = 0.0,
-                }
-            }
-            // Vertices and edges: reduce to the exact one- and two-normal cases.
-            let nonzero = (w[0] != 0.0) as u8 + (w[1] != 0.0) as u8 + (w[2] != 0.0) as u8;
-            match nonzero {
-                0 => return $V::ZERO,
-                1 => {
-                    let i = if w[0] != 0.0 {
-                        0
-                    } else if w[1] != 0.0 {
-                        1
-                    } else {
-                        2
-                    };
-                    return if w[i] > 0.0 { a[i] } else { -a[i] };
-                }
-                2 => {
-                    let (i, j) = if w[0] == 0.0 {
-                        (1, 2)
-                    } else if w[1] == 0.0 {
-                        (0, 2)
-                    } else {
-                        (0, 1)
-                    };
-                    let sum = w[i] + w[j];
-                    if sum == 0.0 || !sum.is_finite() {
-                        return $V::ZERO;
-                    }
-                    return slerp(a[i], a[j], w[j] / sum);
-                }
-                _ => {}
-            }
-            let sum = w[0] + w[1] + w[2];
-            if sum == 0.0 || !sum.is_finite() {
-                return $V::ZERO;
-            }
-            let w = [w[0] / sum, w[1] / sum, w[2] / sum];
-            let Some(q) = normalize(a[0] * w[0] + a[1] * w[1] + a[2] * w[2]) else {
-                return $V::ZERO;
-            };
-            let mut u = $V::ZERO;
-            for i in 0..3 {
-                let (t, theta) = great_circle(q, a[i]);
-                u += t * (theta * w[i]);
-            }
-            let phi = u.length();
-            q * Real::cos(phi) + u * sinc(phi)
-        }
-
-        /// `sin(x)/x`, accurate for every `x` (Taylor series below 2⁻⁵,
-        /// where the series error is under 10⁻¹⁷ relative).
-        #[inline]
-        fn sinc(x: $F) -> $F {
-            let x2 = x * x;
-            if x2 < 1.0 / 1024.0 {
-                1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0))
-            } else {
-                Real::sin(x) / x
-            }
+            $crate::interpolate::barycentric_slerp(n, w)
         }
     };
 }

@@ -77,11 +77,11 @@ mod wide;
 pub use error::IndexError;
 pub use vertex_normals::NormalWeighting;
 
-/// Instantiates every precision-generic item for one scalar type.
+/// Instantiates every precision-generic item for one scalar type: the public
+/// functions with their docs, each forwarding to one generic body (over the
+/// private `real::Vector` and `real::Real` traits) in its module.
 macro_rules! precision {
     ($F:ident, $V:ident, $shared:vis) => {
-        #[allow(unused_imports, reason = "not every body uses every import")]
-        use $crate::real::{Real, Wide};
         use alloc::vec::Vec;
         use glam::$V;
         #[allow(unused_imports, reason = "re-exported from `f64` only")]

@@ -1,5 +1,41 @@
 //! `normalize`: a unit vector at any finite scale.
 
+use crate::real::{Real, Vector};
+
+/// The body of `normalize` for both precisions.
+#[inline(always)]
+pub(crate) fn normalize<V: Vector>(v: V) -> Option<V> {
+    // Below MIN_L2 the smaller squares may have lost bits to underflow.
+    let min_l2 = V::S::MIN_POSITIVE / V::S::EPSILON;
+    let l2 = v.dot(v);
+    if min_l2 <= l2 && l2 <= V::S::MAX {
+        // Every output of this function has |n·n − 1| ≤ 6ε (4.5 half-ulps
+        // per component, squared, plus the dot's own 3): idempotent.
+        if (l2 - V::S::ONE).abs() <= V::S::lit(6.0) * V::S::EPSILON {
+            return Some(v);
+        }
+        // One division and three products: ≤ 2ε still (tested), and
+        // about twice as fast as three divisions.
+        return Some(v * (V::S::ONE / l2.sqrt()));
+    }
+    normalize_rescaled(v)
+}
+
+#[cold]
+fn normalize_rescaled<V: Vector>(v: V) -> Option<V> {
+    if !v.is_finite() {
+        return None;
+    }
+    let [x, y, z] = v.to_array();
+    let m = x.abs().max(y.abs()).max(z.abs());
+    if m == V::S::ZERO {
+        return None;
+    }
+    let k = -m.exponent();
+    let w = v * V::S::exp2i(k / 2) * V::S::exp2i(k - k / 2);
+    Some(w / w.dot(w).sqrt())
+}
+
 macro_rules! impl_normalize {
     ($F:ident, $V:ident) => {
         /// The unit vector along `v`, at any finite scale; `None` for the zero
@@ -31,34 +67,7 @@ macro_rules! impl_normalize {
         /// 1.2ε (`docs/math-accuracy-and-speed.md`).
         #[inline]
         pub fn normalize(v: $V) -> Option<$V> {
-            // Below MIN_L2 the smaller squares may have lost bits to underflow.
-            const MIN_L2: $F = $F::MIN_POSITIVE / $F::EPSILON;
-            let l2 = v.dot(v);
-            if (MIN_L2..=$F::MAX).contains(&l2) {
-                // Every output of this function has |n·n − 1| ≤ 6ε (4.5 half-ulps
-                // per component, squared, plus the dot's own 3): idempotent.
-                if Real::abs(l2 - 1.0) <= 6.0 * $F::EPSILON {
-                    return Some(v);
-                }
-                // One division and three products: ≤ 2ε still (tested), and
-                // about twice as fast as three divisions.
-                return Some(v * (1.0 / Real::sqrt(l2)));
-            }
-            normalize_rescaled(v)
-        }
-
-        #[cold]
-        fn normalize_rescaled(v: $V) -> Option<$V> {
-            if !v.is_finite() {
-                return None;
-            }
-            let m = Real::abs(v.x).max(Real::abs(v.y)).max(Real::abs(v.z));
-            if m == 0.0 {
-                return None;
-            }
-            let k = -Real::exponent(m);
-            let w = v * <$F as Real>::exp2i(k / 2) * <$F as Real>::exp2i(k - k / 2);
-            Some(w / Real::sqrt(w.dot(w)))
+            $crate::normalize::normalize(v)
         }
     };
 }

@@ -5,8 +5,46 @@
 #[cfg(not(any(feature = "std", feature = "libm")))]
 compile_error!("phong-math needs the `std` feature (default) or the `libm` feature");
 
-/// Scalar operations used by the shared (macro-instantiated) bodies.
-pub(crate) trait Real: Copy {
+use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub};
+
+/// The scalar type of the shared bodies (`f32` or `f64`): arithmetic, the
+/// few constants they need, the functions taken from `std` or `libm`, and
+/// exact bit-level helpers written once over the type's layout.
+pub(crate) trait Real:
+    Copy
+    + PartialOrd
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// Zero.
+    const ZERO: Self;
+    /// One.
+    const ONE: Self;
+    /// Machine epsilon (2⁻²³ or 2⁻⁵²).
+    const EPSILON: Self;
+    /// Smallest positive normal number.
+    const MIN_POSITIVE: Self;
+    /// Largest finite number.
+    const MAX: Self;
+    /// π rounded to the type.
+    const PI: Self;
+    /// A quiet NaN.
+    const NAN: Self;
+    /// Stored mantissa bits (23 or 52).
+    const MANT: u32;
+    /// Exponent bits (8 or 11).
+    const EBITS: u32;
+    /// Exponent bias (127 or 1023).
+    const BIAS: i32;
+    /// A power of two that lifts every subnormal into the normal range.
+    const LIFT: i32;
+
+    /// A literal, rounded to the type (exact for every literal the shared
+    /// bodies use, and folded at compile time).
+    fn lit(x: f64) -> Self;
     /// Square root, correctly rounded (IEEE 754).
     fn sqrt(self) -> Self;
     /// Sine.
@@ -19,19 +57,67 @@ pub(crate) trait Real: Copy {
     /// and only compiled, when the target has a hardware FMA).
     #[cfg(target_feature = "fma")]
     fn fma(self, a: Self, b: Self) -> Self;
-    /// Absolute value (bit operation, exact).
-    fn abs(self) -> Self;
-    /// `2^k` for `k` in the normal exponent range of the type.
-    fn exp2i(k: i32) -> Self;
-    /// Unbiased binary exponent `e` with `2^e ≤ |self| < 2^(e+1)`, for finite
-    /// non-zero `self` (subnormals included).
-    fn exponent(self) -> i32;
-    /// `self · 2^k`, exact unless the result overflows or becomes subnormal.
-    fn ldexp(self, k: i32) -> Self;
+    /// Neither infinite nor NaN.
+    fn is_finite(self) -> bool;
+    /// The larger of two numbers (IEEE `maxNum`: a NaN operand is ignored).
+    fn max(self, other: Self) -> Self;
+    /// The bits of the number, zero-extended to 64.
+    fn to_bits64(self) -> u64;
+    /// The number with the given bits (the low `1 + EBITS + MANT` of `b`).
+    fn from_bits64(b: u64) -> Self;
     /// Widen to `f64` (exact).
     fn to_f64(self) -> f64;
     /// Round from `f64` to nearest.
     fn from_f64(x: f64) -> Self;
+
+    /// Absolute value (bit operation, exact).
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Self::from_bits64(self.to_bits64() & !(1u64 << (Self::MANT + Self::EBITS)))
+    }
+
+    /// `2^k` for `k` in the normal exponent range of the type.
+    #[inline(always)]
+    fn exp2i(k: i32) -> Self {
+        debug_assert!(
+            k > -Self::BIAS && k <= Self::BIAS,
+            "exp2i exponent out of range"
+        );
+        Self::from_bits64(((k + Self::BIAS) as u64) << Self::MANT)
+    }
+
+    /// Unbiased binary exponent `e` with `2^e ≤ |self| < 2^(e+1)`, for finite
+    /// non-zero `self` (subnormals included).
+    #[inline]
+    fn exponent(self) -> i32 {
+        let biased = ((self.to_bits64() >> Self::MANT) & ((1u64 << Self::EBITS) - 1)) as i32;
+        if biased == 0 {
+            // Subnormal: lift into the normal range first (exact).
+            (self * Self::exp2i(Self::LIFT)).exponent() - Self::LIFT
+        } else {
+            biased - Self::BIAS
+        }
+    }
+
+    /// `self · 2^k`, exact unless the result overflows or becomes subnormal.
+    #[inline]
+    fn ldexp(self, k: i32) -> Self {
+        // Split the factor so that every partial factor is a normal power
+        // of two; each multiplication is then exact unless the value itself
+        // leaves the normal range.
+        let step = Self::BIAS - 1;
+        let mut x = self;
+        let mut k = k;
+        while k > step {
+            x = x * Self::exp2i(step);
+            k -= step;
+        }
+        while k < -step {
+            x = x * Self::exp2i(-step);
+            k += step;
+        }
+        x * Self::exp2i(k)
+    }
 }
 
 /// A glam vector that can be widened to `DVec3` and rounded back.
@@ -42,6 +128,40 @@ pub(crate) trait Wide: Copy {
     fn wide(self) -> glam::DVec3;
     /// Round each component of `w` to nearest.
     fn narrow(w: glam::DVec3) -> Self;
+}
+
+/// The vector type of the shared bodies (`Vec3` or `DVec3`): the glam
+/// operations they use, forwarded to glam's inherent methods.
+pub(crate) trait Vector:
+    Wide
+    + PartialEq
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Self::S, Output = Self>
+    + Div<Self::S, Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+{
+    /// The scalar type.
+    type S: Real;
+    /// `(0, 0, 0)`.
+    const ZERO: Self;
+    /// `(1, 0, 0)`.
+    const X: Self;
+    /// `(0, 1, 0)`.
+    const Y: Self;
+    /// `(0, 0, 1)`.
+    const Z: Self;
+    /// The components `[x, y, z]`.
+    fn to_array(self) -> [Self::S; 3];
+    /// Dot product.
+    fn dot(self, other: Self) -> Self::S;
+    /// Euclidean length (glam's, no rescaling).
+    fn length(self) -> Self::S;
+    /// Component-wise absolute value.
+    fn abs(self) -> Self;
+    /// Every component finite.
+    fn is_finite(self) -> bool;
 }
 
 impl Wide for glam::Vec3 {
@@ -68,11 +188,61 @@ impl Wide for glam::DVec3 {
     }
 }
 
+macro_rules! impl_vector {
+    ($V:ident, $F:ident) => {
+        impl Vector for glam::$V {
+            type S = $F;
+            const ZERO: Self = glam::$V::ZERO;
+            const X: Self = glam::$V::X;
+            const Y: Self = glam::$V::Y;
+            const Z: Self = glam::$V::Z;
+            #[inline(always)]
+            fn to_array(self) -> [$F; 3] {
+                glam::$V::to_array(&self)
+            }
+            #[inline(always)]
+            fn dot(self, other: Self) -> $F {
+                glam::$V::dot(self, other)
+            }
+            #[inline(always)]
+            fn length(self) -> $F {
+                glam::$V::length(self)
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                glam::$V::abs(self)
+            }
+            #[inline(always)]
+            fn is_finite(self) -> bool {
+                glam::$V::is_finite(self)
+            }
+        }
+    };
+}
+
+impl_vector!(Vec3, f32);
+impl_vector!(DVec3, f64);
+
 macro_rules! impl_real {
     ($F:ident, $bits:ty, mant = $mant:expr, ebits = $ebits:expr, bias = $bias:expr,
      lift = $lift:expr, std = $std:ident, libm = [$sqrt:ident, $sin:ident, $cos:ident,
      $atan2:ident, $fma:ident]) => {
         impl Real for $F {
+            const ZERO: Self = 0.0;
+            const ONE: Self = 1.0;
+            const EPSILON: Self = $F::EPSILON;
+            const MIN_POSITIVE: Self = $F::MIN_POSITIVE;
+            const MAX: Self = $F::MAX;
+            const PI: Self = core::$F::consts::PI;
+            const NAN: Self = $F::NAN;
+            const MANT: u32 = $mant;
+            const EBITS: u32 = $ebits;
+            const BIAS: i32 = $bias;
+            const LIFT: i32 = $lift;
+            #[inline(always)]
+            fn lit(x: f64) -> Self {
+                x as $F
+            }
             #[inline(always)]
             fn sqrt(self) -> Self {
                 #[cfg(feature = "std")]
@@ -110,41 +280,20 @@ macro_rules! impl_real {
                 return libm::$fma(self, a, b);
             }
             #[inline(always)]
-            fn abs(self) -> Self {
-                $F::from_bits(self.to_bits() & !((1 as $bits) << ($mant + $ebits)))
+            fn is_finite(self) -> bool {
+                $F::is_finite(self)
             }
             #[inline(always)]
-            fn exp2i(k: i32) -> Self {
-                debug_assert!(k > -$bias && k <= $bias, "exp2i exponent out of range");
-                $F::from_bits(((k + $bias) as $bits) << $mant)
+            fn max(self, other: Self) -> Self {
+                $F::max(self, other)
             }
-            #[inline]
-            fn exponent(self) -> i32 {
-                let biased = ((self.to_bits() >> $mant) & (((1 as $bits) << $ebits) - 1)) as i32;
-                if biased == 0 {
-                    // Subnormal: lift into the normal range first (exact).
-                    (self * Self::exp2i($lift)).exponent() - $lift
-                } else {
-                    biased - $bias
-                }
+            #[inline(always)]
+            fn to_bits64(self) -> u64 {
+                u64::from($F::to_bits(self))
             }
-            #[inline]
-            fn ldexp(self, k: i32) -> Self {
-                // Split the factor so that every partial factor is a normal
-                // power of two; each multiplication is then exact unless the
-                // value itself leaves the normal range.
-                let step = $bias - 1;
-                let mut x = self;
-                let mut k = k;
-                while k > step {
-                    x *= Self::exp2i(step);
-                    k -= step;
-                }
-                while k < -step {
-                    x *= Self::exp2i(-step);
-                    k += step;
-                }
-                x * Self::exp2i(k)
+            #[inline(always)]
+            fn from_bits64(b: u64) -> Self {
+                $F::from_bits(b as $bits)
             }
             #[inline(always)]
             fn to_f64(self) -> f64 {

@@ -1,5 +1,31 @@
 //! `reflect`: the lecture's mirror direction R.
 
+use crate::real::{Real, Vector};
+
+/// The body of `reflect` for both precisions.
+#[inline(always)]
+pub(crate) fn reflect<V: Vector>(to_light: V, normal: V) -> V {
+    let r = normal * (V::S::lit(2.0) * to_light.dot(normal)) - to_light;
+    if r.is_finite() {
+        r
+    } else {
+        reflect_huge(to_light, normal)
+    }
+}
+
+/// `2(L·N)` overflowed for a huge finite `L`: evaluate at `L/4` (exact) and
+/// scale back, so that the result is finite (or ±∞ where a component of R
+/// itself exceeds `MAX`), never NaN.
+#[cold]
+fn reflect_huge<V: Vector>(to_light: V, normal: V) -> V {
+    let two = V::S::lit(2.0);
+    if !(to_light.is_finite() && normal.is_finite()) {
+        return normal * (two * to_light.dot(normal)) - to_light;
+    }
+    let l = to_light * V::S::lit(0.25);
+    (normal * (two * l.dot(normal)) - l) * V::S::lit(4.0)
+}
+
 macro_rules! impl_reflect {
     ($F:ident, $V:ident) => {
         /// Mirror direction of `to_light` about `normal` (the lecture's R).
@@ -26,24 +52,7 @@ macro_rules! impl_reflect {
         /// tolerance, checked by property tests.
         #[inline]
         pub fn reflect(to_light: $V, normal: $V) -> $V {
-            let r = normal * (2.0 * to_light.dot(normal)) - to_light;
-            if r.is_finite() {
-                r
-            } else {
-                reflect_huge(to_light, normal)
-            }
-        }
-
-        /// `2(L·N)` overflowed for a huge finite `L`: evaluate at `L/4`
-        /// (exact) and scale back, so that the result is finite (or ±∞
-        /// where a component of R itself exceeds `MAX`), never NaN.
-        #[cold]
-        fn reflect_huge(to_light: $V, normal: $V) -> $V {
-            if !(to_light.is_finite() && normal.is_finite()) {
-                return normal * (2.0 * to_light.dot(normal)) - to_light;
-            }
-            let l = to_light * 0.25;
-            (normal * (2.0 * l.dot(normal)) - l) * 4.0
+            $crate::reflect::reflect(to_light, normal)
         }
     };
 }

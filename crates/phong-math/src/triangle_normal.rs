@@ -1,5 +1,14 @@
 //! `triangle_normal`: the unit normal of one triangle.
 
+use crate::real::Wide;
+
+/// The body of `triangle_normal` for both precisions.
+#[inline(always)]
+pub(crate) fn triangle_normal<V: Wide>(v0: V, v1: V, v2: V) -> Option<V> {
+    crate::wide::triangle_normal([v0.wide(), v1.wide(), v2.wide()], V::EXACT_PRODUCTS)
+        .map(V::narrow)
+}
+
 macro_rules! impl_triangle_normal {
     ($F:ident, $V:ident) => {
         /// Unit normal of the counter-clockwise triangle `(v0, v1, v2)`;
@@ -41,11 +50,7 @@ macro_rules! impl_triangle_normal {
         /// rounding of the edges adds about ε·(longest edge / height).
         #[inline]
         pub fn triangle_normal(v0: $V, v1: $V, v2: $V) -> Option<$V> {
-            $crate::wide::triangle_normal(
-                [v0.wide(), v1.wide(), v2.wide()],
-                <$V as Wide>::EXACT_PRODUCTS,
-            )
-            .map(<$V as Wide>::narrow)
+            $crate::triangle_normal::triangle_normal(v0, v1, v2)
         }
     };
 }

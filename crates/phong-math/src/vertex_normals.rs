@@ -83,6 +83,16 @@ pub(crate) fn vertex_normals_wide<T: Wide>(
     Ok(acc.into_iter().map(finish).collect())
 }
 
+/// The body of `vertex_normals` for both precisions.
+pub(crate) fn vertex_normals<V: Wide>(
+    positions: &[V],
+    triangles: &[[u32; 3]],
+    weighting: NormalWeighting,
+) -> Result<Vec<V>, IndexError> {
+    let normals = vertex_normals_wide(positions, triangles, weighting)?;
+    Ok(normals.into_iter().map(V::narrow).collect())
+}
+
 fn finish(a: Acc) -> DVec3 {
     if a.faces == 0 {
         return DVec3::ZERO;
@@ -234,9 +244,7 @@ macro_rules! impl_vertex_normals {
             triangles: &[[u32; 3]],
             weighting: NormalWeighting,
         ) -> Result<Vec<$V>, IndexError> {
-            let normals =
-                $crate::vertex_normals::vertex_normals_wide(positions, triangles, weighting)?;
-            Ok(normals.into_iter().map(<$V as Wide>::narrow).collect())
+            $crate::vertex_normals::vertex_normals(positions, triangles, weighting)
         }
     };
 }

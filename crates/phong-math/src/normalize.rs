@@ -63,8 +63,9 @@ macro_rules! impl_normalize {
         /// is within 4ε of 1 (ε = `EPSILON`: 2⁻²³ for `f32`, 2⁻⁵² for `f64`;
         /// 2.25ε from the computation, up to 3.75ε for inputs returned
         /// unchanged). The tests check `f32` against the `f64` result for
-        /// random vectors from 10⁻³⁸ to 10³⁸; the worst measured error is
-        /// 1.2ε (`docs/math-accuracy-and-speed.md`).
+        /// random vectors from 10⁻³⁸ to `MAX`, and `f64` per component against
+        /// a double-double reference from subnormal to 2¹⁰²⁰; the worst
+        /// measured `f32` error is 1.2ε (`docs/math-accuracy-and-speed.md`).
         #[inline]
         pub fn normalize(v: $V) -> Option<$V> {
             $crate::normalize::normalize(v)

@@ -48,8 +48,10 @@ macro_rules! impl_reflect {
         /// # Error bound
         ///
         /// Each component within 3ε·|L| of the exact `2(L·N)N − L` for the
-        /// given `N` (ε = `EPSILON`); `R·N = L·N` and `|R| = |L|` to the same
-        /// tolerance, checked by property tests.
+        /// given `N` (ε = `EPSILON`), up to `|L| = MAX`; `R·N = L·N` and
+        /// `|R| = |L|` to the same tolerance plus `2η·|L|` for a normal with
+        /// `|N|² = 1 + η` (a rounded unit normal has `|η|` up to about 2ε),
+        /// checked by property tests.
         #[inline]
         pub fn reflect(to_light: $V, normal: $V) -> $V {
             $crate::reflect::reflect(to_light, normal)

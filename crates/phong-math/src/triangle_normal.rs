@@ -43,11 +43,13 @@ macro_rules! impl_triangle_normal {
         ///
         /// `f32`: each component within 1 ulp (of the component) of the exact
         /// normal of the given `f32` triangle, up to aspect ratios of 10⁸
-        /// (tests: slivers 1:10⁶, scales 10⁻³⁰ … 10³⁰, compared with the
-        /// `f64` result). `f64`: within 2ε per component (ε = 2⁻⁵²) whenever
-        /// the edge differences are exact (tests: integer planes at scales
-        /// 2^±900, a 1:10¹² sliver far from the origin); otherwise the
-        /// rounding of the edges adds about ε·(longest edge / height).
+        /// (tests: needles of aspect 10⁴ … 10⁸ and scales 2^±100 against an
+        /// exact integer reference, scales 10⁻³⁰ … 10³⁰ against the `f64`
+        /// result). `f64`: within 2ε per component (ε = 2⁻⁵²) whenever the
+        /// edge differences are exact (tests: random integer triangles whose
+        /// edge products need up to 82 bits, slivers up to about 1:10¹², at
+        /// scales 2^±900, against an exact reference); otherwise the rounding
+        /// of the edges adds about ε·(longest edge / height).
         #[inline]
         pub fn triangle_normal(v0: $V, v1: $V, v2: $V) -> Option<$V> {
             $crate::triangle_normal::triangle_normal(v0, v1, v2)

@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{max_abs_diff, unit_dvec3, unit_vec3};
+use common::{Dd, dd_unit, dpair_log_angle, max_abs_diff, max_dd_distance, unit_dvec3, unit_vec3};
 use phong_math::glam::{DVec3, Vec3};
 use phong_math::{angle_between, barycentric_nlerp, barycentric_slerp, nlerp, slerp};
 use proptest::prelude::*;
@@ -15,13 +15,20 @@ const LEN_F64: f64 = 4.0 * f64::EPSILON;
 fn angle_tol_f32(t_theta: f32) -> f32 {
     5.0 * f32::EPSILON + 2.0 * f32::EPSILON * t_theta.abs()
 }
+/// Documented `barycentric_nlerp` bound: 6ε per component away from
+/// cancellation.
+const BARYCENTRIC_NLERP_F32: f64 = 6.0 * f32::EPSILON as f64;
+const BARYCENTRIC_NLERP_F64: f64 = 6.0 * f64::EPSILON;
 /// Inputs closer than this to antipodal are excluded from the angle tests
 /// (the plane is determined only to ε/(π − θ) there; see the docs).
 const NEAR_PI: f32 = 1e-3;
 
 proptest! {
     #[test]
-    fn slerp_is_unit_with_constant_speed(a in unit_vec3(), b in unit_vec3(), t in -0.5f32..1.5) {
+    fn slerp_is_unit_with_constant_speed(pair in dpair_log_angle(1e-6), t in -0.5f32..1.5) {
+        // θ log-uniform from 10⁻⁶ to π: small angles, where the great-circle
+        // basis has to come from an exact difference, are as common as large.
+        let (a, b) = (pair.0.as_vec3(), pair.1.as_vec3());
         let theta = angle_between(a, b);
         let n = slerp(a, b, t);
         prop_assert!((n.length() - 1.0).abs() <= LEN_F32, "|n| = {}", n.length());
@@ -51,7 +58,7 @@ proptest! {
     }
 
     #[test]
-    fn slerp_f32_against_f64(a in unit_dvec3(), b in unit_dvec3(), t in 0.0f64..=1.0) {
+    fn slerp_f32_against_f64((a, b) in dpair_log_angle(1e-6), t in 0.0f64..=1.0) {
         let (af, bf) = (a.as_vec3(), b.as_vec3());
         let reference = phong_math::f64::slerp(af.as_dvec3(), bf.as_dvec3(), t);
         prop_assert!((reference.length() - 1.0).abs() <= LEN_F64, "f64 length");
@@ -76,6 +83,31 @@ proptest! {
         if angle_between(a, b) <= 2.0 * core::f32::consts::FRAC_PI_3 {
             prop_assert!(max_abs_diff(n.as_dvec3(), exact) <= 5.0 * f64::from(f32::EPSILON), "{n} vs {exact}");
         }
+    }
+
+    #[test]
+    fn barycentric_nlerp_within_6_ulp_inside(
+        c in unit_dvec3(),
+        spread in proptest::array::uniform3(proptest::array::uniform3(-0.4f64..0.4)),
+        w in proptest::array::uniform3(0.001f32..=1.0),
+    ) {
+        // Normals up to ~0.75 rad from a common centre and positive weights:
+        // the blend keeps at least cos(0.75)·Σw of its length (no cancellation),
+        // and every point is away from the vertices. The exact unit blend of
+        // the given f32 inputs is taken in double-double.
+        let n = spread.map(|d| (c + DVec3::from(d)).normalize().as_vec3());
+        let got = barycentric_nlerp(n, w).as_dvec3();
+        let blend: [Dd; 3] = core::array::from_fn(|k| {
+            (0..3).fold(Dd::from_f64(0.0), |acc, i| {
+                acc.add(Dd::product(f64::from(n[i][k]), f64::from(w[i])))
+            })
+        });
+        let exact = dd_unit(blend);
+        prop_assert!(max_dd_distance(got, exact) <= BARYCENTRIC_NLERP_F32, "{got} vs {exact:?}");
+        // f64: the same inputs, the same bound in units of f64::EPSILON.
+        let (nd, wd) = (n.map(|v| v.as_dvec3()), w.map(f64::from));
+        let got = phong_math::f64::barycentric_nlerp(nd, wd);
+        prop_assert!(max_dd_distance(got, exact) <= BARYCENTRIC_NLERP_F64, "f64 {got} vs {exact:?}");
     }
 
     #[test]

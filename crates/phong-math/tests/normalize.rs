@@ -2,7 +2,9 @@
 
 mod common;
 
-use common::{max_abs_diff, unit_dvec3, vec3_any_scale};
+use common::{
+    Dd, dd_unit, max_abs_diff, max_dd_distance, unit_dvec3, vec3_any_scale, vec3_full_range,
+};
 use phong_math::glam::{DVec3, Vec3};
 use phong_math::normalize;
 use proptest::prelude::*;
@@ -13,7 +15,7 @@ const BOUND_F64: f64 = 4.0 * f64::EPSILON;
 
 proptest! {
     #[test]
-    fn f32_matches_f64_at_every_scale(v in vec3_any_scale()) {
+    fn f32_matches_f64_at_every_scale(v in vec3_full_range()) {
         let n = normalize(v).expect("finite non-zero vector");
         let exact = v.as_dvec3().normalize();
         prop_assert!(max_abs_diff(n.as_dvec3(), exact) <= BOUND_F32, "{v} -> {n}");
@@ -29,6 +31,30 @@ proptest! {
         let s = if k >= 0 { 2f64.powi(-700) } else { 2f64.powi(700) };
         let m = phong_math::f64::normalize(v * s).expect("still representable");
         prop_assert!(max_abs_diff(m, n) <= BOUND_F64, "{m} vs {n}");
+    }
+
+    #[test]
+    fn f64_each_component_within_4_ulp(
+        c in proptest::array::uniform3(-1.0f64..=1.0),
+        e in proptest::array::uniform3(-30i32..=30),
+        k in -1040i32..=990,
+    ) {
+        // Components of unrelated magnitudes (up to 2³⁰ apart) and a scale
+        // from subnormal to 2¹⁰²⁰. The reference is v/|v| in double-double
+        // of v brought near 1 by a power of two (exact).
+        let v = DVec3::new(c[0] * 2f64.powi(e[0]), c[1] * 2f64.powi(e[1]), c[2] * 2f64.powi(e[2]));
+        let v = v * 2f64.powi(k / 2) * 2f64.powi(k - k / 2);
+        let m = v.abs().max_element();
+        if m == 0.0 {
+            // Every component underflowed (k near the bottom of its range).
+            prop_assert_eq!(phong_math::f64::normalize(v), None);
+            return Ok(());
+        }
+        let got = phong_math::f64::normalize(v).expect("finite non-zero vector");
+        let up = -m.log2().floor() as i32;
+        let w = v * 2f64.powi(up / 2) * 2f64.powi(up - up / 2);
+        let exact = dd_unit(w.to_array().map(Dd::from_f64));
+        prop_assert!(max_dd_distance(got, exact) <= BOUND_F64, "{v} -> {got} vs {exact:?}");
     }
 
     #[test]

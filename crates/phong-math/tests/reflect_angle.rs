@@ -2,13 +2,16 @@
 
 mod common;
 
-use common::{rotation, ulps_f32, unit_dvec3, unit_vec3, vec3_any_scale};
+use common::{
+    Dd, cross_i128, rotation, ulps_f32, unit_dvec3, unit_vec3, vec3_any_scale, vec3_full_range,
+};
 use phong_math::glam::{DVec3, Vec3};
 use phong_math::{angle_between, reflect};
 use proptest::prelude::*;
 
-/// `reflect` bound: 3ε·|L| per component; |R| and R·N get the same.
-const REFLECT: f32 = 4.0 * f32::EPSILON;
+/// The documented `reflect` bound: 3ε·|L| per component (ε = `f32::EPSILON`);
+/// |R| and R·N get the same. In `f64`: every comparison is made there.
+const REFLECT: f64 = 3.0 * f32::EPSILON as f64;
 /// The documented `angle_between` bound for `f32`: 1 ulp of the exact angle.
 const ANGLE_ULPS: f64 = 1.0;
 /// `f64` angles against the analytic value: relative 4ε (the test's own
@@ -30,16 +33,30 @@ proptest! {
     #[test]
     fn reflect_keeps_length_and_the_normal_component(l in vec3_any_scale(), n in unit_vec3()) {
         let r = reflect(l, n);
-        // |L| in f64: the f32 squares of a 1e-24 vector underflow.
-        let len = l.as_dvec3().length() as f32;
-        let rlen = r.as_dvec3().length() as f32;
-        prop_assert!((rlen - len).abs() <= REFLECT * len, "|R| = {rlen} vs {len}");
-        prop_assert!((r.dot(n) - l.dot(n)).abs() <= REFLECT * len, "R·N");
-        prop_assert!((reflect(r, n) - l).abs().max_element() <= 2.0 * REFLECT * len, "R(R(L)) = L");
+        // |L|, |R|, R·N and L·N in f64 (exact products of f32 values), so that
+        // only the rounding of R itself is measured (and the f32 squares of a
+        // 1e-24 vector would underflow).
+        let (ld, rd, nd) = (l.as_dvec3(), r.as_dvec3(), n.as_dvec3());
+        let len = ld.length();
+        // An f32 "unit" normal has |N|² = 1 + η, |η| ≤ 2⁻²¹: the exact
+        // 2(L·N)N − L then has R·N = L·N·(1 + 2η) and |R|² = |L|² + 4(L·N)²η,
+        // so both move by up to 2|L|·|η| before any rounding.
+        let eta = (nd.length_squared() - 1.0).abs();
+        let tol = REFLECT * len + 2.0 * eta * len;
+        prop_assert!((rd.length() - len).abs() <= tol, "|R| = {} vs {len}", rd.length());
+        prop_assert!((rd.dot(nd) - ld.dot(nd)).abs() <= tol, "R·N");
+        // Reflecting twice: two roundings of 3ε·|L| each, and the exact
+        // double reflection is L + 4η(1 + η)(L·N)N.
+        let back = reflect(r, n).as_dvec3();
+        let tol2 = 2.0 * REFLECT * len + 4.0 * eta * (1.0 + eta) * len;
+        prop_assert!((back - ld).abs().max_element() <= tol2, "R(R(L)) = L");
         // glam's reflect takes the incident direction d = −L: R = (−L).reflect(N),
-        // and L.reflect(N) = −R.
-        prop_assert!((r - (-l).reflect(n)).abs().max_element() <= REFLECT * len, "glam, incident");
-        prop_assert!((r + l.reflect(n)).abs().max_element() <= REFLECT * len, "glam, to_light");
+        // and L.reflect(N) = −R. glam rounds as we do (3ε·|L|), so the two
+        // results differ by at most the sum of the two bounds.
+        let incident = (-l).reflect(n).as_dvec3();
+        prop_assert!((rd - incident).abs().max_element() <= 2.0 * REFLECT * len, "glam, incident");
+        let wrong_way = l.reflect(n).as_dvec3();
+        prop_assert!((rd + wrong_way).abs().max_element() <= 2.0 * REFLECT * len, "glam, to_light");
     }
 
     #[test]
@@ -49,14 +66,42 @@ proptest! {
         let exact = phong_math::f64::reflect(l.as_dvec3(), n.as_dvec3());
         let got = reflect(l, n).as_dvec3();
         let len = l.as_dvec3().length();
-        prop_assert!((got - exact).abs().max_element() <= 3.0 * f64::from(f32::EPSILON) * len, "{got} vs {exact}");
+        prop_assert!((got - exact).abs().max_element() <= REFLECT * len, "{got} vs {exact}");
+    }
+
+    #[test]
+    fn reflect_up_to_f32_max(l in vec3_full_range(), n in unit_vec3()) {
+        // Up to |L| = MAX, where 2(L·N) overflows: finite and within 3ε·|L|
+        // wherever the exact component is representable, ±∞ (never NaN) only
+        // where it is not (|R| = |L| ≤ MAX, but a component of R may round up
+        // to MAX·(1 + ε/2) and beyond only if it is within 3ε·|L| of MAX).
+        let exact = phong_math::f64::reflect(l.as_dvec3(), n.as_dvec3());
+        let got = reflect(l, n);
+        let len = l.as_dvec3().length();
+        let max = f64::from(f32::MAX);
+        for (g, e) in got.to_array().into_iter().zip(exact.to_array()) {
+            prop_assert!(!g.is_nan(), "NaN for {l}");
+            if g.is_infinite() {
+                prop_assert!(e.abs() + REFLECT * len >= max && g.signum() as f64 == e.signum(), "{g} vs {e}");
+            } else {
+                prop_assert!((f64::from(g) - e).abs() <= REFLECT * len, "{g} vs {e} for {l}");
+            }
+        }
     }
 
     #[test]
     fn reflect_gives_equal_angles_of_incidence(l in unit_vec3(), n in unit_vec3()) {
         let r = reflect(l, n);
         let (in_angle, out_angle) = (angle_between(l, n), angle_between(r, n));
-        prop_assert!((in_angle - out_angle).abs() <= 1e-3f32.max(8.0 * f32::EPSILON / in_angle.sin().max(1e-3)), "{in_angle} vs {out_angle}");
+        // For the exact R of the given N the two angles differ only because
+        // |N| ≠ 1 (by η = | |N|² − 1 |, at most 2⁻²² here): that moves the angle by
+        // η·sin θ·cos θ ≤ η/2. R's rounding (3ε·|L| per component, |R| ≈ 1)
+        // moves it by at most |δR| ≤ 3√3·ε, and each angle_between is within
+        // 1 ulp of its exact angle.
+        let eta = (n.as_dvec3().length_squared() - 1.0).abs();
+        let ulp = |x: f32| f64::from(f32::from_bits(x.to_bits() + 1) - x);
+        let tol = 0.5 * eta + 3.0 * 3f64.sqrt() * f64::from(f32::EPSILON) + ulp(in_angle) + ulp(out_angle);
+        prop_assert!(f64::from((in_angle - out_angle).abs()) <= tol, "{in_angle} vs {out_angle} (tolerance {tol})");
     }
 
     #[test]
@@ -86,7 +131,7 @@ proptest! {
     }
 
     #[test]
-    fn f64_angle_is_accurate(e in -12.0f64..0.49, axes in 0usize..3, near_pi: bool, k in -280i32..300) {
+    fn f64_angle_is_accurate_for_exactly_known_angles(e in -12.0f64..0.49, axes in 0usize..3, near_pi: bool, k in -280i32..300) {
         // b = (±cos θ, sin θ, 0) rounded; its exact angle to +x is atan2(b.y, b.x)
         // (one correctly rounded libm call), whatever the rounding of b. The
         // scale 10^k keeps sin θ·10^k normal (k ≥ −280).
@@ -96,6 +141,50 @@ proptest! {
         let rot = |v: DVec3| match axes { 0 => v, 1 => DVec3::new(v.z, v.x, v.y), _ => DVec3::new(v.y, v.z, v.x) };
         let got = phong_math::f64::angle_between(rot(DVec3::X) * 3.0, rot(b) * 10f64.powi(k));
         prop_assert!((got - exact).abs() <= ANGLE_F64_REL * exact, "{got} vs {exact}");
+    }
+}
+
+/// The exact angle between two integer vectors, to about 1 ulp: `|a×b|²` and
+/// `a·b` are exact in `i128`, the square root is taken in double-double and
+/// the `atan2` of the rounded pair is corrected to first order, so what is
+/// left is the error of the library `atan2` (below 1 ulp).
+fn exact_angle_i128(a: [i64; 3], b: [i64; 3]) -> f64 {
+    let (a, b) = (a.map(i128::from), b.map(i128::from));
+    let c = cross_i128(a, b);
+    let s = Dd::from_i128(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
+    let d = Dd::from_i128(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+    let theta = s.0.atan2(d.0);
+    // dθ = (c·ds − s·dc)/(s² + c²) for the dropped low parts.
+    theta + (d.0 * s.1 - s.0 * d.1) / (s.0 * s.0 + d.0 * d.0)
+}
+
+/// The reference of [`exact_angle_i128`] is within 1 ulp (the library `atan2`).
+const ANGLE_F64_REFERENCE: f64 = f64::EPSILON;
+
+proptest! {
+    #[test]
+    fn f64_angle_is_accurate_where_products_are_inexact(
+        a in proptest::array::uniform3(-(1i64 << 30)..=(1i64 << 30)),
+        d in proptest::array::uniform3(-1024i64..=1024),
+        lift in 0u32..=20,
+        near_pi: bool,
+        k in proptest::array::uniform2(-900i32..=900),
+    ) {
+        // Components up to 2³⁰: their products need up to 60 bits, so a plain
+        // cross product rounds each term and loses everything to cancellation
+        // at small angles; the compensated (Dekker) one must not. b = ±a + d·2^lift
+        // sweeps the angle from ~10⁻¹² (|d| = 1, |a| = 2³⁰) to ~1 and near π.
+        let sign = if near_pi { -1 } else { 1 };
+        let b: [i64; 3] = core::array::from_fn(|i| sign * a[i] + (d[i] << lift));
+        let exact = exact_angle_i128(a, b);
+        let to_f64 = |v: [i64; 3], k: i32| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64) * 2f64.powi(k);
+        let got = phong_math::f64::angle_between(to_f64(a, k[0]), to_f64(b, k[1]));
+        if a == [0; 3] || b == [0; 3] {
+            prop_assert_eq!(got, 0.0, "a zero vector");
+        } else {
+            let tol = (ANGLE_F64_REL + ANGLE_F64_REFERENCE) * exact;
+            prop_assert!((got - exact).abs() <= tol, "{got} vs {exact}: {} ε", (got - exact).abs() / exact / f64::EPSILON);
+        }
     }
 }
 

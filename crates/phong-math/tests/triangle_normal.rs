@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{max_ulps_f32, point, reference_normal, rotation};
+use common::{exact_normal_i128, max_dd_distance, max_ulps_f32, point, reference_normal, rotation};
 use phong_math::glam::{DVec3, Vec3};
 use phong_math::triangle_normal;
 use proptest::prelude::*;
@@ -18,6 +18,62 @@ const ORTHO_F32: f64 = 2.0 * f32::EPSILON as f64;
 const ROTATION_F32: f64 = 1e-5;
 /// `f64` bound for exactly representable cases: 2ε per component.
 const EXACT_F64: f64 = 2.0 * f64::EPSILON;
+/// The largest aspect ratio (longest edge / height) for which the `f32`
+/// bound is documented.
+const MAX_ASPECT_F32: f64 = 1e8;
+
+/// Integer coordinates as a `DVec3` scaled by `2^k` (exact while they have
+/// at most 53 significant bits).
+fn dvec(v: [i64; 3], k: i32) -> DVec3 {
+    DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64) * 2f64.powi(k)
+}
+
+/// Aspect ratio of the integer triangle `v`: longest edge over the height
+/// on it (exact cross product, so no rounding decides thinness).
+fn aspect_i128(v: [[i64; 3]; 3]) -> f64 {
+    let e = |a: [i64; 3], b: [i64; 3]| [0, 1, 2].map(|k| (b[k] - a[k]) as f64);
+    let len2 = |e: [f64; 3]| e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+    let longest = [e(v[0], v[1]), e(v[1], v[2]), e(v[2], v[0])]
+        .map(len2)
+        .into_iter()
+        .fold(0.0, f64::max);
+    let n = common::cross_i128(
+        [0, 1, 2].map(|k| i128::from(v[1][k] - v[0][k])),
+        [0, 1, 2].map(|k| i128::from(v[2][k] - v[0][k])),
+    );
+    let area2 = n.map(|c| c as f64);
+    // height = |N| / longest; aspect = longest / height = longest² / |N|.
+    longest / len2(area2).sqrt()
+}
+
+/// A needle of aspect ratio about `10^log_aspect` with exact `f32`
+/// coordinates: `v0 = 0`, `v1 = 2^k·d` (the long edge along the integer
+/// direction `d`), `v2 = j·d + o` (a small offset `o` off the line), all scaled
+/// by `2^s`. Built without rejection: `k` follows from the wanted aspect.
+fn needle_f32() -> impl Strategy<Value = [[i64; 3]; 3]> {
+    (
+        proptest::array::uniform3(1i64..=1000),
+        proptest::array::uniform3(-3i64..=3),
+        0i64..=8,
+        4.0f64..=8.0,
+    )
+        .prop_map(|(d, o, j, log_aspect)| {
+            // Make o independent of d: nudge one component that breaks parallelism.
+            let o = if common::cross_i128(d.map(i128::from), o.map(i128::from)) == [0; 3] {
+                [o[0] + 1, o[1], o[2] - 1]
+            } else {
+                o
+            };
+            let dl = ((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) as f64).sqrt();
+            let ol = ((o[0] * o[0] + o[1] * o[1] + o[2] * o[2]) as f64).sqrt();
+            // aspect ≈ |v1|² / |v1 × o| ≥ 2^k·|d| / |o|: take the largest k that stays
+            // below the wanted aspect (and keeps 2^k·d exact in f32: k ≤ 30).
+            let k = ((10f64.powf(log_aspect) * ol / dl).log2().floor() as i64).clamp(0, 30);
+            let v1 = d.map(|c| c << k);
+            let v2 = [0, 1, 2].map(|i| j * d[i] + o[i]);
+            [[0; 3], v1, v2]
+        })
+}
 
 fn well_shaped(a: Vec3, b: Vec3, c: Vec3) -> bool {
     (b - a).cross(c - a).length() > 1e-2
@@ -88,6 +144,58 @@ proptest! {
         let n = phong_math::f64::triangle_normal(a * 2f64.powi(k), b * 2f64.powi(k), c * 2f64.powi(k))
             .expect("non-degenerate");
         prop_assert!((n - expected).abs().max_element() <= EXACT_F64, "{n} vs {expected}");
+    }
+}
+
+proptest! {
+    #[test]
+    fn f32_needles_up_to_aspect_1e8(v in needle_f32(), s in -100i32..=100) {
+        let aspect = aspect_i128(v);
+        let f = |p: [i64; 3]| dvec(p, s).as_vec3();
+        let n = triangle_normal(f(v[0]), f(v[1]), f(v[2])).expect("thin but not degenerate");
+        let exact = exact_normal_i128(v);
+        let exact = DVec3::new(exact[0].0, exact[1].0, exact[2].0);
+        if aspect <= MAX_ASPECT_F32 {
+            prop_assert!(max_ulps_f32(n, exact) <= ULPS_F32, "aspect {aspect:e}: {n} vs {exact}");
+        }
+    }
+
+    #[test]
+    fn f64_within_2_ulp_where_products_are_inexact(
+        v in proptest::array::uniform3(proptest::array::uniform3(-(1i64 << 40)..=(1i64 << 40))),
+        shift in proptest::array::uniform3(-(1i64 << 45)..=(1i64 << 45)),
+        k in -900i32..=900,
+    ) {
+        // Coordinates below 2⁴⁶: every edge difference is exact in f64, but
+        // the products of two edges need up to 82 bits, so only the
+        // compensated (Dekker) cross product can keep the bound.
+        let v = v.map(|p| [0, 1, 2].map(|i| p[i] + shift[i]));
+        let n = phong_math::f64::triangle_normal(dvec(v[0], k), dvec(v[1], k), dvec(v[2], k));
+        let exact = exact_normal_i128(v);
+        match n {
+            Some(n) => prop_assert!(max_dd_distance(n, exact) <= EXACT_F64, "{n} vs {exact:?}"),
+            None => prop_assert!(exact[0].0.is_nan(), "degenerate only if the exact area is 0"),
+        }
+    }
+
+    #[test]
+    fn f64_slivers_within_2_ulp(
+        v0 in proptest::array::uniform3(-(1i64 << 44)..=(1i64 << 44)),
+        d in proptest::array::uniform3(-(1i64 << 40)..=(1i64 << 40)),
+        h in proptest::array::uniform3(-16i64..=16),
+        k in -900i32..=900,
+    ) {
+        // v2 is near the midpoint of the edge v0–v1 of length up to 2⁴¹: aspect
+        // ratios up to ~10¹²; the cross product cancels almost completely.
+        let v1 = [0, 1, 2].map(|i| v0[i] + d[i]);
+        let v2 = [0, 1, 2].map(|i| v0[i] + d[i] / 2 + h[i]);
+        let v = [v0, v1, v2];
+        let n = phong_math::f64::triangle_normal(dvec(v0, k), dvec(v1, k), dvec(v2, k));
+        let exact = exact_normal_i128(v);
+        match n {
+            Some(n) => prop_assert!(max_dd_distance(n, exact) <= EXACT_F64, "{n} vs {exact:?}"),
+            None => prop_assert!(exact[0].0.is_nan(), "degenerate only if the exact area is 0"),
+        }
     }
 }
 

@@ -1,13 +1,33 @@
 //! Analytic truths of the lighting equation, for the f32 and the f64 path.
 
+/// `xⁿ` by binary exponentiation in double-double arithmetic (Dekker's exact
+/// product via `mul_add`): about 10⁻³⁰ relative for the exponents used here.
+fn pow_double_double(x: f64, mut n: u32) -> (f64, f64) {
+    let mul = |(ah, al): (f64, f64), (bh, bl): (f64, f64)| {
+        let p = ah * bh;
+        let e = ah.mul_add(bh, -p) + (ah * bl + al * bh);
+        let s = p + e;
+        (s, e - (s - p))
+    };
+    let (mut acc, mut base) = ((1.0, 0.0), (x, 0.0));
+    while n > 0 {
+        if n & 1 == 1 {
+            acc = mul(acc, base);
+        }
+        base = mul(base, base);
+        n >>= 1;
+    }
+    acc
+}
+
 /// One copy of the tests per precision.
 macro_rules! analytic_tests {
     ($module:ident, $path:path, $t:ident, $V:ident) => {
         mod $module {
             use glam::$V;
             use $path::{
-                Illum, Light, Material, ShadeOptions, SpecularModel, SpecularPower, SurfacePoint,
-                shade, shade_clamped, specular_power,
+                FLUSH_THRESHOLD, Illum, Light, Material, ShadeOptions, SpecularModel, SpecularPower,
+                SurfacePoint, shade, shade_clamped, specular_power,
             };
 
             const MODELS: [SpecularModel; 2] =
@@ -157,35 +177,98 @@ macro_rules! analytic_tests {
                 }
             }
 
+            /// The documented error of each option against the exact `xⁿ`,
+            /// relative (`docs/lighting.md`, `specular_power`). Schlick is a
+            /// different function: it is compared with its own closed form,
+            /// which it evaluates with four roundings.
+            fn power_bound(power: SpecularPower, n: f64) -> f64 {
+                let eps = $t::EPSILON as f64;
+                match power {
+                    SpecularPower::Powf => 2.0 * eps,
+                    SpecularPower::Integer if eps > 1e-10 => 2.0 * eps,
+                    SpecularPower::Integer => (4.0 + n) * eps,
+                    SpecularPower::Fast => 1e-5,
+                    SpecularPower::Schlick => 4.0 * eps,
+                }
+            }
+
+            /// The exact value of the option's function at `x`, in f64.
+            fn power_closed_form(x: f64, n: f64, power: SpecularPower) -> f64 {
+                match power {
+                    SpecularPower::Schlick => x / (n * (1.0 - x) + x),
+                    _ => x.powf(n),
+                }
+            }
+
+            /// Its slope at `x` (for the error carried in from a rounded cosine).
+            fn power_slope(x: f64, n: f64, power: SpecularPower) -> f64 {
+                match power {
+                    SpecularPower::Schlick => n / (n * (1.0 - x) + x).powi(2),
+                    _ => n * x.powf(n - 1.0),
+                }
+            }
+
             #[test]
             fn phong_and_blinn_agree_where_they_must() {
-                // L = V = N: both cosines are 1. L = N, V at 60°: R = N so R·V = cos 60°,
-                // H at 30° so N·H = cos 30°; the powers differ and the terms must too.
+                // L = V = N: both cosines are 1, both terms are ks·Il exactly.
                 for n in EXPONENTS {
                     let m = plastic(n);
                     let p = at_origin($V::Z, $V::Z);
                     for power in POWERS {
-                        let phong = shade(
-                            &m,
-                            IA,
-                            &[sun($V::Z, IL)],
-                            &p,
-                            &ShadeOptions {
-                                specular: SpecularModel::Reflection,
-                                power,
-                            },
-                        );
-                        let blinn = shade(
-                            &m,
-                            IA,
-                            &[sun($V::Z, IL)],
-                            &p,
-                            &ShadeOptions {
-                                specular: SpecularModel::HalfVector,
-                                power,
-                            },
-                        );
+                        let [phong, blinn] = MODELS.map(|specular| {
+                            shade(&m, IA, &[sun($V::Z, IL)], &p, &ShadeOptions { specular, power })
+                        });
                         assert_eq!(phong, blinn, "n {n} {power:?}");
+                        assert_eq!(phong, m.ka * IA + m.kd * IL + m.ks * IL, "n {n} {power:?}");
+                    }
+                }
+            }
+
+            #[test]
+            fn phong_and_blinn_differ_at_60_degrees_as_the_closed_form_says() {
+                // L = N = z, V at 60° from N in the xz-plane. Phong: R = 2(L·N)N − L = N
+                // exactly, so R·V = V.z = ½ exactly. Blinn: H = unit(L + V) is at 30°,
+                // N·H = (1 + V.z)/|L + V| = cos 30° = √3/2 (taken below from the rounded
+                // V.x, exactly in f64). Diffuse: kd·Il·(L·N) = kd·Il.
+                let v = $V::new((3.0 as $t).sqrt() / 2.0, 0.0, 0.5);
+                let vx = v.x as f64;
+                let cos_h = 1.5 / (vx * vx + 2.25).sqrt();
+                let p = at_origin($V::Z, v);
+                let eps = $t::EPSILON as f64;
+                for n in EXPONENTS {
+                    let m = plastic(n);
+                    let nf = n as f64;
+                    for power in POWERS {
+                        let [phong, blinn] = [(SpecularModel::Reflection, 0.5, 0.0), (SpecularModel::HalfVector, cos_h, 4.0 * eps)]
+                            .map(|(specular, cos, d_cos): (SpecularModel, f64, f64)| {
+                                let got = shade(&m, IA, &[sun($V::Z, IL)], &p, &ShadeOptions { specular, power });
+                                // The documented relative error of the option, the error
+                                // carried in from the computed cosine (H is normalised:
+                                // 4ε per component, and N·H = H.z), and the flush: a
+                                // term below FLUSH_THRESHOLD may come out as 0.
+                                let exact = power_closed_form(cos, nf, power);
+                                let tol = power_bound(power, nf) * exact
+                                    + power_slope(cos, nf, power) * d_cos
+                                    + FLUSH_THRESHOLD as f64;
+                                for c in 0..3 {
+                                    let ks_il = (m.ks[c] * IL[c]) as f64;
+                                    let rest = (m.ka[c] * IA[c] + m.kd[c] * IL[c]) as f64;
+                                    let expected = rest + ks_il * if exact < FLUSH_THRESHOLD as f64 { 0.0 } else { exact };
+                                    // The three-term sum rounds: EPS of a sum of values in [0, 1].
+                                    let err = (got[c] as f64 - expected).abs();
+                                    assert!(
+                                        err <= ks_il * tol + EPS as f64,
+                                        "n {n} {specular:?} {power:?} channel {c}: {} vs {expected}",
+                                        got[c]
+                                    );
+                                }
+                                (got, exact)
+                            });
+                        // Where either term survives the flush, the two models must differ
+                        // (½ⁿ against (√3/2)ⁿ, or Schlick's 1/(n + 1) against its value at √3/2).
+                        if n > 0.0 && blinn.1 >= 2.0 * FLUSH_THRESHOLD as f64 {
+                            assert!(blinn.0.x > phong.0.x, "n {n} {power:?}: Blinn {} vs Phong {}", blinn.0, phong.0);
+                        }
                     }
                 }
             }
@@ -272,15 +355,21 @@ macro_rules! analytic_tests {
                     "reference value {exact}"
                 );
                 let n: $t = 1e4;
+                // The option is judged against the exact power of the rounded input:
+                // x rounded to f32 moves xⁿ by up to n·|Δx| ≈ 6e-4, which is the
+                // input's error, not the option's. (x as $t)^10⁴ by squaring in
+                // double-double is exact to ~10⁻³⁰.
+                let xt = x as $t;
+                let (hi, lo) = super::pow_double_double(xt as f64, 10_000);
                 for power in [
                     SpecularPower::Powf,
                     SpecularPower::Integer,
                     SpecularPower::Fast,
                 ] {
-                    let got = specular_power(x as $t, n, power) as f64;
-                    // x rounded to the precision moves xⁿ by n·|Δx| ≤ 1e4·2⁻²⁴ ≈ 6e-4 in f32.
-                    let tol = 1e4 * ($t::EPSILON as f64) + 1e-6;
-                    assert!((got - exact).abs() <= tol, "{power:?}: {got} vs {exact}");
+                    let got = specular_power(xt, n, power) as f64;
+                    let err = ((got - hi) - lo).abs();
+                    let tol = power_bound(power, 1e4) * hi;
+                    assert!(err <= tol, "{power:?}: {got} vs {hi}: error {err:e} > {tol:e}");
                 }
             }
 

@@ -104,7 +104,8 @@ fn both_lights(lights: &[TestLight], position: Vec3) -> (Vec<Light>, Vec<p64::Li
     (l32, l64)
 }
 
-/// Tolerance of f32 against f64 for one channel.
+/// Tolerance of f32 against f64, per channel (the bound is stated per
+/// channel: each channel's own coefficients and intensities).
 ///
 /// Each cosine (L·N, R·V or N·H) is computed in f32 from inputs that are unit
 /// only to f32 rounding: a normalisation, two or three dot products and the
@@ -119,26 +120,71 @@ fn tolerance(
     position: Vec3,
     ia: Vec3,
     power: SpecularPower,
-) -> f32 {
+) -> Vec3 {
     let eps = f32::EPSILON;
-    let mut tol = 8.0 * eps * (m.ke + m.ka * ia).max_element();
+    let mut tol = 8.0 * eps * (m.ke + m.ka * ia);
     for l in lights {
         let geometry = match l.distance {
             None => 1.0,
             Some(d) => 1.0 + (position.length() + d as f32) / d as f32,
         };
         let d_cos = 8.0 * eps * geometry;
-        let il = to_f32(l.intensity).max_element();
+        let il = to_f32(l.intensity);
         let fast = if power == SpecularPower::Fast {
             1e-5
         } else {
             0.0
         };
         tol += il
-            * (m.kd.max_element() * (d_cos + 4.0 * eps)
-                + m.ks.max_element() * ((1.0 + m.shininess) * d_cos + fast + 4.0 * eps));
+            * (m.kd * (d_cos + 4.0 * eps)
+                + m.ks * ((1.0 + m.shininess) * d_cos + fast + 4.0 * eps));
     }
     2.0 * tol
+}
+
+/// Whether `got` is within `tol` of `reference` in every channel.
+fn within(got: Vec3, reference: DVec3, tol: Vec3) -> bool {
+    (to_f64(got) - reference).abs().cmple(to_f64(tol)).all()
+}
+
+/// A surface point near the highlight of one light, for shininess 100 … 10⁴:
+/// V is R rotated by δ with cos δ = s^(1/n), s log-uniform in [2⁻³⁰, 1], so the
+/// specular power (≈ s for Phong, larger for Blinn, whose N·H is cos(≈δ/2))
+/// is above the flush threshold: the (1 + n)·8ε part of the tolerance is the
+/// one exercised. L is kept at least 3° above the horizon. No rejection.
+#[derive(Debug, Clone, Copy)]
+struct Highlight {
+    normal: DVec3,
+    to_light: DVec3,
+    to_viewer: DVec3,
+    shininess: f64,
+}
+
+fn highlight() -> impl Strategy<Value = Highlight> {
+    (
+        unit_dvec3(),
+        0.05f64..=1.0,
+        0.0f64..std::f64::consts::TAU,
+        2.0f64..=4.0,
+        0.0f64..=30.0,
+        0.0f64..std::f64::consts::TAU,
+    )
+        .prop_map(|(normal, cos_l, phi_l, log_n, s_bits, phi_v)| {
+            let (u, w) = normal.any_orthonormal_pair();
+            let sin_l = (1.0 - cos_l * cos_l).sqrt();
+            let to_light = normal * cos_l + (u * phi_l.cos() + w * phi_l.sin()) * sin_l;
+            let r = normal * (2.0 * to_light.dot(normal)) - to_light;
+            let shininess = 10f64.powf(log_n);
+            let delta = 2f64.powf(-s_bits / shininess).min(1.0).acos();
+            let (a, b) = r.any_orthonormal_pair();
+            let to_viewer = r * delta.cos() + (a * phi_v.cos() + b * phi_v.sin()) * delta.sin();
+            Highlight {
+                normal,
+                to_light,
+                to_viewer,
+                shininess,
+            }
+        })
 }
 
 /// Whether any light is within `margin` of a discontinuity of the model in f64:
@@ -183,8 +229,35 @@ proptest! {
         let got = shade(&m32, ia32, &l32, &SurfacePoint { position: p32, normal: n32, to_viewer: v32 }, &options);
         let reference = p64::shade(&m64, to_f64(ia32), &l64, &point64, &options);
         let tol = tolerance(&m32, &lights, p32, ia32, POWERS[power]);
-        let err = (to_f64(got) - reference).abs().max_element();
-        prop_assert!(err <= f64::from(tol), "error {err:e} > {tol:e}: {got} vs {reference}");
+        prop_assert!(within(got, reference, tol), "error {} > {tol}: {got} vs {reference}", (to_f64(got) - reference).abs());
+    }
+
+    #[test]
+    fn f32_matches_the_f64_reference_near_the_highlight(
+        h in highlight(),
+        ks in rgb(),
+        intensity in rgb(),
+        distance in prop_oneof![Just(None), (1.0f64..10.0).prop_map(Some)],
+        model in 0usize..2,
+        power in 0usize..4,
+    ) {
+        let options = ShadeOptions { specular: MODELS[model], power: POWERS[power] };
+        let m32 = Material {
+            ka: Vec3::ZERO, kd: Vec3::ZERO, ks: to_f32(ks), ke: Vec3::ZERO,
+            shininess: h.shininess as f32, illum: Illum::Specular,
+        };
+        let m64 = p64::Material {
+            ka: DVec3::ZERO, kd: DVec3::ZERO, ks: to_f64(m32.ks), ke: DVec3::ZERO,
+            shininess: f64::from(m32.shininess), illum: Illum::Specular,
+        };
+        let lights = [TestLight { to_light: h.to_light, distance, intensity }];
+        let (n32, v32) = (to_f32(h.normal), to_f32(h.to_viewer));
+        let (l32, l64) = both_lights(&lights, Vec3::ZERO);
+        let point64 = p64::SurfacePoint { position: DVec3::ZERO, normal: to_f64(n32), to_viewer: to_f64(v32) };
+        let got = shade(&m32, Vec3::ZERO, &l32, &SurfacePoint { position: Vec3::ZERO, normal: n32, to_viewer: v32 }, &options);
+        let reference = p64::shade(&m64, DVec3::ZERO, &l64, &point64, &options);
+        let tol = tolerance(&m32, &lights, Vec3::ZERO, Vec3::ZERO, POWERS[power]);
+        prop_assert!(within(got, reference, tol), "n {}: error {} > {tol}: {got} vs {reference}", h.shininess, (to_f64(got) - reference).abs());
     }
 
     #[test]
@@ -334,7 +407,7 @@ proptest! {
         let tol = tolerance(&to_f32_material(&m), &lights, Vec3::ZERO, Vec3::splat(0.2), POWERS[power]);
         prop_assume!(!near_discontinuity(to_f64(p.normal), to_f64(p.to_viewer),
             &both_lights(&lights, Vec3::ZERO).1, DVec3::ZERO, 1e-4));
-        prop_assert!((i - j).abs().max_element() <= 2.0 * tol, "scale {s:e}: {i} vs {j}");
+        prop_assert!((i - j).abs().cmple(2.0 * tol).all(), "scale {s:e}: {i} vs {j}");
     }
 }
 

@@ -7,9 +7,12 @@
 
 use std::sync::OnceLock;
 
-use phong_lighting::SpecularPower;
-use phong_raster::Shading;
-use phong_study::{MeshSpec, StudyConfig, StudyReport, output_names, run, write_outputs};
+use glam::{DVec3, Vec3};
+use phong_lighting::{Illum, Light, Material, SpecularPower};
+use phong_raster::{Camera, Mesh, RenderOptions, Scene, Shading, render};
+use phong_study::{
+    MeshSpec, StudyConfig, StudyReport, output_names, run, study_scene, write_outputs,
+};
 
 /// The quick report, computed once for all tests of this file.
 fn report() -> &'static StudyReport {
@@ -106,7 +109,10 @@ fn orders_of_convergence_are_as_expected() {
     // n = 10: the highlight is wide, so 320..20,480 triangles are in the asymptotic regime.
     // Flat: order 1 (face normal off by O(h)). Gouraud, Phong: order 2.
     // Bands of ±0.3 (flat) and ±0.4 (smooth) leave room for pre-asymptotic terms;
-    // a wrong normal or a non-perspective-correct interpolation drops the order.
+    // a wrong normal drops the order. Affine (not perspective-correct)
+    // interpolation does not: on these small triangles its error is O(h²) as
+    // well and only raises the constant (by about 10 %, measured), so
+    // `phong_interpolation_is_perspective_correct` checks that directly.
     for (sh, lo, hi) in [
         (Shading::Flat, 0.7, 1.3),
         (Shading::Gouraud, 1.6, 2.4),
@@ -182,8 +188,24 @@ fn slerp_and_nlerp_phong_agree_closely() {
     }
 }
 
+/// `ks·ΣIl` of the study scene (`study_scene`: ks = 0.5, lights 0.7 and 0.25):
+/// the largest specular contribution, in intensity units.
+const KS_IL: f64 = 0.5 * (0.7 + 0.25);
+/// `specular_power`'s documented error of `Fast`: 1e-5 relative to xⁿ ≤ 1.
+const FAST_RELATIVE: f64 = 1e-5;
+/// `specular_power`'s documented distance of Schlick's function from xⁿ for
+/// n ≥ 1 (absolute, its limit as n → ∞).
+const SCHLICK_ABSOLUTE: f64 = 0.2036;
+/// f32 rendering noise between two renders that differ only in the power
+/// option: a few ulps of values below 1.
+const F32_NOISE: f64 = 1e-6;
+
 #[test]
 fn power_options_cost_error_as_documented() {
+    // Every option renders the same pixels, and |rmse(a) − rmse(b)| ≤ rmse(a − b)
+    // ≤ max |a − b| (the triangle inequality over the same pixel set), and
+    // |a − b| ≤ ks·Il·|p_a − p_b| per light: so each option's rmse is within
+    // its documented power error (times ks·ΣIl) of the exact power's rmse.
     let r = report();
     for n in [10.0, 500.0] {
         let exact = r
@@ -192,18 +214,166 @@ fn power_options_cost_error_as_documented() {
         let int = r
             .find(ICO(3), Shading::Phong, n, SpecularPower::Integer)
             .unwrap();
-        // Integer powers are exact powers for integer n: the same image up to f32 rounding.
+        // Integer powers are exact powers for integer n: ≤ 2 ulp, the same image
+        // up to f32 rounding.
         assert!(
-            (int.error.rmse - exact.error.rmse).abs() < 1e-4 * exact.error.rmse.max(1e-3),
+            (int.error.rmse - exact.error.rmse).abs() <= F32_NOISE,
             "n={n}: integer {:?} vs powf {:?}",
             int.error,
             exact.error
         );
-        for p in [SpecularPower::Fast, SpecularPower::Schlick] {
-            let m = r.find(ICO(3), Shading::Phong, n, p).unwrap();
-            assert!(m.error.rmse.is_finite(), "{p:?}");
+        let fast = r
+            .find(ICO(3), Shading::Phong, n, SpecularPower::Fast)
+            .unwrap();
+        let d = (fast.error.rmse - exact.error.rmse).abs();
+        assert!(
+            d <= FAST_RELATIVE * KS_IL + F32_NOISE,
+            "n={n}: Fast moves the rmse by {d:e}: {:?} vs {:?}",
+            fast.error,
+            exact.error
+        );
+        // Schlick is a different lobe: it moves the error by up to its
+        // documented distance, and (the reference uses xⁿ) it does add error.
+        let schlick = r
+            .find(ICO(3), Shading::Phong, n, SpecularPower::Schlick)
+            .unwrap();
+        let d = schlick.error.rmse - exact.error.rmse;
+        assert!(
+            d.abs() <= SCHLICK_ABSOLUTE * KS_IL,
+            "n={n}: Schlick moves the rmse by {d:e}"
+        );
+        assert!(
+            schlick.error.rmse > exact.error.rmse,
+            "n={n}: Schlick's wider lobe is further from the xⁿ reference: {:?} vs {:?}",
+            schlick.error,
+            exact.error
+        );
+    }
+}
+
+/// The unit direction of the ray through the centre of pixel `(x, y)`, the
+/// convention of `phong_raster::raycast_sphere`, written out in f64.
+fn pixel_ray(camera: &Camera, w: u32, h: u32, x: u32, y: u32) -> DVec3 {
+    let eye = camera.eye.as_dvec3();
+    let forward = (camera.target.as_dvec3() - eye).normalize();
+    let side = forward.cross(camera.up.as_dvec3()).normalize();
+    let up = side.cross(forward);
+    let t = (f64::from(camera.fovy_deg).to_radians() * 0.5).tan();
+    let (wf, hf) = (f64::from(w), f64::from(h));
+    let xi = (2.0 * (f64::from(x) + 0.5) / wf - 1.0) * t * wf / hf;
+    let eta = (1.0 - 2.0 * (f64::from(y) + 0.5) / hf) * t;
+    (forward + xi * side + eta * up).normalize()
+}
+
+/// Rendered against exact within this much (intensity units), a quarter of an
+/// 8-bit step: the rasterizer snaps vertices to a 1/256-pixel grid, which
+/// moves the interpolated normal by up to |∇n|·(1/512 px); at the far end of
+/// the quad n turns by ~0.03 per pixel, so the shade moves by ~1e-4, and f32
+/// rounding adds ~1e-6. Affine interpolation is off by 10⁻¹ there.
+const PERSPECTIVE_TOLERANCE: f64 = 0.25 / 255.0;
+
+#[test]
+fn phong_interpolation_is_perspective_correct() {
+    // A floor quad y = −0.5 receding from z = 2 to z = −5.5 (eye depth 2 to 9.5,
+    // inside the far plane at 10) in front of the
+    // study's camera, with four different vertex normals, lit by one
+    // directional light (diffuse only, so only the normal matters). Phong
+    // shading must give, at each pixel, the normal interpolated with the
+    // barycentrics of the *world* point the pixel's ray hits, as the test
+    // computes here in f64. Screen-space (affine) barycentrics differ from
+    // those by a large fraction of the quad on such a slanted plane.
+    let corners = [
+        Vec3::new(-3.0, -0.5, 2.0),
+        Vec3::new(3.0, -0.5, 2.0),
+        Vec3::new(3.0, -0.5, -5.5),
+        Vec3::new(-3.0, -0.5, -5.5),
+    ];
+    let normals = [
+        Vec3::new(0.6, 0.8, 0.0),
+        Vec3::new(-0.48, 0.8, 0.36),
+        Vec3::new(0.0, 0.6, -0.8),
+        Vec3::new(-0.36, 0.48, 0.8),
+    ];
+    let triangles = [[0u32, 1, 2], [0, 2, 3]];
+    let material = Material {
+        ka: Vec3::ZERO,
+        kd: Vec3::new(0.8, 0.6, 0.4),
+        ks: Vec3::ZERO,
+        ke: Vec3::ZERO,
+        shininess: 1.0,
+        illum: Illum::Diffuse,
+    };
+    let to_light = Vec3::new(0.3, 1.0, 0.2);
+    let scene = Scene {
+        meshes: vec![Mesh {
+            positions: corners.to_vec(),
+            normals: Some(normals.to_vec()),
+            triangles: triangles.to_vec(),
+            runs: Vec::new(),
+        }],
+        materials: vec![material],
+        lights: vec![Light::Directional {
+            to_light,
+            intensity: Vec3::ONE,
+        }],
+        ambient: Vec3::ZERO,
+        ..study_scene(1.0)
+    };
+    let (w, h) = (128, 128);
+    let options = RenderOptions {
+        width: w,
+        height: h,
+        shading: Shading::Phong,
+        ..RenderOptions::default()
+    };
+    let frame = render(&scene, &options).expect("a valid scene");
+    let l = to_light.as_dvec3().normalize();
+    let eye = scene.camera.eye.as_dvec3();
+    let (mut checked, mut worst) = (0, 0.0f64);
+    for y in 0..h {
+        for x in 0..w {
+            let d = pixel_ray(&scene.camera, w, h, x, y);
+            if d.y >= 0.0 {
+                continue;
+            }
+            let p = eye + d * ((-0.5 - eye.y) / d.y);
+            for tri in triangles {
+                let [a, b, c] = tri.map(|i| corners[i as usize].as_dvec3());
+                // Barycentrics in the plane y = −0.5 (the xz coordinates).
+                let area = |u: DVec3, v: DVec3, q: DVec3| {
+                    (v.x - u.x) * (q.z - u.z) - (q.x - u.x) * (v.z - u.z)
+                };
+                let full = area(a, b, c);
+                let wts = [
+                    area(p, b, c) / full,
+                    area(a, p, c) / full,
+                    area(a, b, p) / full,
+                ];
+                // Away from the edges (coverage there is the rasterizer's business).
+                if wts.iter().any(|&t| t < 1e-3) {
+                    continue;
+                }
+                let n = tri
+                    .iter()
+                    .zip(wts)
+                    .fold(DVec3::ZERO, |acc, (&i, t)| {
+                        acc + normals[i as usize].as_dvec3() * t
+                    })
+                    .normalize();
+                let expected = material.kd.as_dvec3() * n.dot(l).max(0.0);
+                let got = frame.color[(y * w + x) as usize].as_dvec3();
+                let err = (got - expected).abs().max_element();
+                worst = worst.max(err);
+                checked += 1;
+                assert!(
+                    err <= PERSPECTIVE_TOLERANCE,
+                    "pixel ({x}, {y}): {got} vs {expected} (world point {p})"
+                );
+            }
         }
     }
+    assert!(checked > 2_000, "the quad covers many pixels: {checked}");
+    eprintln!("perspective-correct Phong: {checked} pixels, worst {worst:e}");
 }
 
 #[test]

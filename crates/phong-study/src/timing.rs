@@ -74,14 +74,22 @@ impl RoundRobin {
     /// # Errors
     /// The first error returned by `run`, which stops the round (the samples of
     /// the round so far are kept).
-    pub(crate) fn round<E>(
+    pub(crate) fn round<E>(&mut self, run: impl FnMut(usize) -> Result<(), E>) -> Result<(), E> {
+        let origin = Instant::now();
+        self.round_with_clock(|| origin.elapsed(), run)
+    }
+
+    /// [`RoundRobin::round`] with the clock passed in: `now()` is the time
+    /// since any fixed origin (monotonic), read before and after each run.
+    fn round_with_clock<E>(
         &mut self,
+        mut now: impl FnMut() -> Duration,
         mut run: impl FnMut(usize) -> Result<(), E>,
     ) -> Result<(), E> {
         for (i, s) in self.samples.iter_mut().enumerate() {
-            let start = Instant::now();
+            let start = now();
             run(i)?;
-            s.push(start.elapsed());
+            s.push(now().saturating_sub(start));
         }
         Ok(())
     }
@@ -162,17 +170,39 @@ mod tests {
 
     #[test]
     fn slower_item_gets_larger_median() {
+        // A fake clock that each run advances by its item's cost, so the
+        // samples are exact and the test does not depend on the machine's load.
+        let clock = std::cell::Cell::new(Duration::ZERO);
+        let cost = |i: usize, round: u64| ms(if i == 0 { 1 + round } else { 20 + 10 * round });
         let mut rr = RoundRobin::new(2);
-        for _ in 0..3 {
-            rr.round::<()>(|i| {
-                std::thread::sleep(ms(if i == 0 { 1 } else { 20 }));
-                Ok(())
-            })
+        for round in 0..3 {
+            rr.round_with_clock::<()>(
+                || clock.get(),
+                |i| {
+                    clock.set(clock.get() + cost(i, round));
+                    Ok(())
+                },
+            )
             .unwrap();
         }
         let stats = rr.stats();
-        assert!(stats[1].median > stats[0].median, "{stats:?}");
-        assert!(stats[1].median >= ms(20), "sleep is a lower bound");
+        assert_eq!(stats[0].median, ms(2), "item 0: 1, 2, 3 ms");
+        assert_eq!(stats[1].median, ms(30), "item 1: 20, 30, 40 ms");
+        assert_eq!((stats[1].min, stats[1].max), (ms(20), ms(40)), "extremes");
+    }
+
+    #[test]
+    fn the_real_clock_measures_at_least_the_sleep() {
+        // `sleep` never returns early, so this holds however loaded the machine is.
+        let mut rr = RoundRobin::new(2);
+        rr.round::<()>(|i| {
+            std::thread::sleep(ms(if i == 0 { 1 } else { 5 }));
+            Ok(())
+        })
+        .unwrap();
+        let stats = rr.stats();
+        assert!(stats[0].min >= ms(1), "{stats:?}");
+        assert!(stats[1].min >= ms(5), "{stats:?}");
     }
 
     #[test]

@@ -195,13 +195,56 @@ fn zero_and_absurd_resolutions() {
 }
 
 #[test]
-fn frame_that_does_not_fit_in_memory_is_refused_before_rendering() {
-    // 16384² at 1 sample is within the renderer's side limit but over its pixel limit.
+fn frame_over_the_renderer_pixel_limit_is_refused_before_rendering() {
+    // 16384² at 1 sample is within the renderer's side limit but over its pixel
+    // limit (2²⁶): refused by the pixel check, before the memory budget is asked.
     fails(
         &["render", "--size", "16384x16384", "-o", "never.png"],
         1,
         &["16384x16384", "too large"],
     );
+}
+
+#[test]
+fn memory_budget_refuses_a_frame_within_the_pixel_limit() {
+    // The largest frame the pixel check lets through, 8192² (= 2²⁶ pixels) at one
+    // sample, needs 8192²·(32 + 8) B = 2.5 GiB. The CLI checks it against the
+    // memory the system reports as available (`memory_budget`), so on a machine
+    // with more than that free the binary cannot be driven onto this path;
+    // the check it calls is exercised here with explicit budgets instead.
+    use phong_cli::{FrameSize, SizeError};
+    let size = FrameSize {
+        width: 8192,
+        height: 8192,
+    };
+    let needed = size.bytes_needed(1);
+    assert_eq!(needed, (8192 * 8192) * 40, "the documented estimate");
+    let refused = size.check_memory(1, 2 << 30);
+    assert_eq!(
+        refused,
+        Err(SizeError::TooBig {
+            needed,
+            budget: 2 << 30
+        }),
+        "over a 2 GiB budget"
+    );
+    let message = refused.map_err(|e| e.to_string()).unwrap_err();
+    assert!(
+        message.contains("would need about 2.5 GiB") && message.contains("only 2.0 GiB"),
+        "{message}"
+    );
+    assert_eq!(size.check_memory(1, 3 << 30), Ok(()), "within a 3 GiB budget");
+    // Supersampling multiplies the samples, not the output pixels.
+    let small = FrameSize {
+        width: 4096,
+        height: 4096,
+    };
+    assert_eq!(
+        small.bytes_needed(2),
+        4096 * 4096 * (4 * 32 + 8),
+        "2× supersampling"
+    );
+    assert!(phong_cli::memory_budget() > 0, "a budget is always found");
 }
 
 #[test]

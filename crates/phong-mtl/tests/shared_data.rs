@@ -2,8 +2,9 @@
 //! workspace, present in CI): it loads or fails with a clear message, and
 //! where tobj 4.0.5 reads an `.mtl` file without failing, both parsers agree.
 //!
-//! The test is skipped (with a note) when the shared data is absent. It
-//! writes the table of `docs/mtl-files.md` to
+//! Outside CI the test is skipped (with a note) when the shared data is
+//! absent; in CI (`CI` set to `true` or `1`, as `.ci/run` does) a missing
+//! folder is a failure, since CI always has it. It writes the table of `docs/mtl-files.md` to
 //! `target/tmp/mtl-files-table.md`.
 
 use std::fmt::Write as _;
@@ -15,6 +16,11 @@ use phong_mtl::{ColorSpec, MapKind, MtlLibrary, ObjOptions, Strictness, load_obj
 fn shared_data() -> Option<PathBuf> {
     let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data");
     p.is_dir().then_some(p)
+}
+
+/// Whether the tests run in CI, where the shared data must be present.
+fn in_ci() -> bool {
+    std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
 }
 
 fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
@@ -190,6 +196,10 @@ fn cell(s: &str) -> String {
 #[test]
 fn every_shared_file_loads_or_fails_clearly() {
     let Some(root) = shared_data() else {
+        assert!(
+            !in_ci(),
+            "../shared/data not found beside the workspace, and CI always has it"
+        );
         println!("note: ../shared/data not found beside the workspace; skipped");
         return;
     };

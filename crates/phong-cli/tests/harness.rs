@@ -12,11 +12,12 @@ use std::process::Command;
 /// Two correct renderers differ by float rounding (f32 on both sides, in a different
 /// order): a value near a rounding boundary of `round(255·I)` lands one level apart.
 const CHANNEL_TOLERANCE: u8 = 1;
-/// Share of pixels allowed above the tolerance (0.05 %, 153 of 640×480): silhouette pixels
-/// whose sample lies exactly on an edge may differ in coverage. A misread scene changes
-/// tens of thousands (see `a_misread_scene_fails_the_comparison`). Measured on
-/// 2026-12-14: 0 pixels above 1/255 in all three scenes.
-const MAX_SHARE_OFF: f64 = 0.0005;
+/// The README's claim is "within 1/255": every channel of every pixel, so the scenes
+/// must have no pixel above `CHANNEL_TOLERANCE` at all (measured on 2026-12-14: none, in
+/// all six scenes; at most 0.16 % of the pixels differ by 1/255). A misread scene
+/// changes tens of thousands of pixels by more; `a_misread_scene_fails_the_comparison`
+/// requires at least `MISREAD_SHARE` of them, so that the comparison is known to see it.
+const MISREAD_SHARE: f64 = 0.01;
 
 fn data(rel: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -36,9 +37,17 @@ fn repo_scene(name: &str) -> (PathBuf, PathBuf) {
     )
 }
 
-/// Share of pixels differing by more than the tolerance, rendering `scene` (a harness
-/// example) with `extra` arguments.
-fn share_off(scene: &str, extra: &[&str]) -> f64 {
+/// How far our render is from llvmpipe's.
+#[derive(Debug, Clone, Copy)]
+struct Off {
+    /// Share of pixels differing by more than `CHANNEL_TOLERANCE` in some channel.
+    share: f64,
+    /// Largest channel difference of any pixel, in 1/255 units.
+    max: u8,
+}
+
+/// The difference rendering `scene` (a harness example) with `extra` arguments.
+fn share_off(scene: &str, extra: &[&str]) -> Off {
     share_off_files(
         scene,
         &data(&format!("{scene}.json")),
@@ -47,7 +56,7 @@ fn share_off(scene: &str, extra: &[&str]) -> f64 {
     )
 }
 
-fn share_off_files(scene: &str, json: &Path, reference: &Path, extra: &[&str]) -> f64 {
+fn share_off_files(scene: &str, json: &Path, reference: &Path, extra: &[&str]) -> Off {
     let tag: String = extra
         .concat()
         .chars()
@@ -90,29 +99,31 @@ fn share_off_files(scene: &str, json: &Path, reference: &Path, extra: &[&str]) -
     eprintln!(
         "{scene} {extra:?}: {off} pixels off by more than {CHANNEL_TOLERANCE}/255 ({share:.5}), max {max}"
     );
-    share
+    Off { share, max }
 }
 
 fn compare(scene: &str) {
-    let share = share_off(scene, &[]);
+    let off = share_off(scene, &[]);
     assert!(
-        share <= MAX_SHARE_OFF,
-        "{scene}: {share:.5} of the pixels differ by more than {CHANNEL_TOLERANCE}/255"
+        off.max <= CHANNEL_TOLERANCE,
+        "{scene}: a channel differs by {}/255 (> {CHANNEL_TOLERANCE}/255) on {:.5} of the pixels",
+        off.max,
+        off.share
     );
 }
 
 #[test]
 fn a_misread_scene_fails_the_comparison() {
     // The bunny scene asks for Blinn's half vector; (R·V)^n moves the highlights.
-    let share = share_off("bunny_phong_blinn", &["--specular", "reflection"]);
+    let share = share_off("bunny_phong_blinn", &["--specular", "reflection"]).share;
     assert!(
-        share > 20.0 * MAX_SHARE_OFF,
+        share > MISREAD_SHARE,
         "the comparison must see a different specular model: {share}"
     );
     // Gouraud read as Phong.
-    let share = share_off("icosphere_gouraud", &["--shading", "phong"]);
+    let share = share_off("icosphere_gouraud", &["--shading", "phong"]).share;
     assert!(
-        share > 20.0 * MAX_SHARE_OFF,
+        share > MISREAD_SHARE,
         "the comparison must see a different shading: {share}"
     );
 }
@@ -136,10 +147,12 @@ fn icosphere_gouraud_with_a_builtin_material() {
 fn repository_example_scenes() {
     for name in ["directional_flat", "multi_objects", "uvsphere_shiny"] {
         let (json, png) = repo_scene(name);
-        let share = share_off_files(name, &json, &png, &[]);
+        let off = share_off_files(name, &json, &png, &[]);
         assert!(
-            share <= MAX_SHARE_OFF,
-            "scenes/{name}.json: {share:.5} of the pixels differ"
+            off.max <= CHANNEL_TOLERANCE,
+            "scenes/{name}.json: a channel differs by {}/255 on {:.5} of the pixels",
+            off.max,
+            off.share
         );
     }
 }

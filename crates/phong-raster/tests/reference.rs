@@ -128,6 +128,144 @@ fn light_at_eye_case(specular: SpecularModel) {
     );
 }
 
+/// The textbook Phong equation for one surface point, written out naively in
+/// f64 with no code of `phong-lighting`: the independent judge of the
+/// reference's lighting (which uses `phong_lighting::f64::shade`, the same
+/// equation as the code the reference judges).
+///
+/// ```text
+/// I = clamp(ka·Ia + Σ Il·(kd·max(N·L, 0) + ks·max(S, 0)ⁿ), 0, 1)   (terms only if N·L > 0)
+/// S = R·V with R = 2(N·L)N − L (Phong) or N·H with H = (L + V)/|L + V| (Blinn)
+/// ```
+fn naive_phong(
+    m: &Material,
+    ia: DVec3,
+    lights: &[(DVec3, DVec3)],
+    n: DVec3,
+    v: DVec3,
+    specular: SpecularModel,
+) -> DVec3 {
+    let (ka, kd, ks) = (m.ka.as_dvec3(), m.kd.as_dvec3(), m.ks.as_dvec3());
+    let mut i = ka * ia;
+    for &(l, il) in lights {
+        let n_dot_l = n.x * l.x + n.y * l.y + n.z * l.z;
+        if n_dot_l <= 0.0 {
+            continue;
+        }
+        let s = match specular {
+            SpecularModel::Reflection => {
+                let r = n * (2.0 * n_dot_l) - l;
+                r.x * v.x + r.y * v.y + r.z * v.z
+            }
+            SpecularModel::HalfVector => {
+                let h = l + v;
+                (n.x * h.x + n.y * h.y + n.z * h.z) / (h.x * h.x + h.y * h.y + h.z * h.z).sqrt()
+            }
+        };
+        let spec = if s > 0.0 {
+            s.min(1.0).powf(f64::from(m.shininess))
+        } else {
+            0.0
+        };
+        i += il * (kd * n_dot_l + ks * spec);
+    }
+    i.clamp(DVec3::ZERO, DVec3::ONE)
+}
+
+fn naive_case(specular: SpecularModel) {
+    // A local viewer, an off-axis point light and a directional fill: no special
+    // geometry (the closed forms above need L = V).
+    let cam = oblique_camera();
+    let (w, h) = (53, 41);
+    let center = DVec3::new(0.3, 0.1, -0.2);
+    let radius = 1.5;
+    let material = Material {
+        ka: Vec3::new(0.3, 0.2, 0.1),
+        kd: Vec3::new(0.5, 0.25, 0.125),
+        ks: Vec3::new(0.25, 0.5, 0.375),
+        ke: Vec3::ZERO,
+        shininess: 23.0,
+        illum: Illum::Specular,
+    };
+    let ia = Vec3::new(0.5, 0.25, 1.0);
+    let lamp = Vec3::new(-3.0, 4.0, 2.5);
+    let sun = Vec3::new(1.0, -0.5, 2.0);
+    let (il_lamp, il_sun) = (Vec3::new(0.75, 1.0, 0.5), Vec3::new(0.2, 0.1, 0.3));
+    let sc = scene(
+        cam,
+        ia,
+        vec![
+            Light::Point {
+                position: lamp,
+                intensity: il_lamp,
+            },
+            Light::Directional {
+                to_light: sun,
+                intensity: il_sun,
+            },
+        ],
+    );
+    let sphere = AnalyticSphere {
+        center,
+        radius,
+        material,
+    };
+    let options = ReferenceOptions {
+        width: w,
+        height: h,
+        specular,
+    };
+    let img = raycast_sphere(&sc, &sphere, &options).expect("a valid camera");
+    let eye = cam.eye.as_dvec3();
+    let mut checked = 0;
+    for y in 0..h {
+        for x in 0..w {
+            let i = (y * w + x) as usize;
+            let d = pixel_ray(&cam, w, h, x, y);
+            // |eye + t·d − c|² = r²: t² + 2(d·oc)t + |oc|² − r² = 0, nearer root.
+            let oc = eye - center;
+            let (b, c) = (d.dot(oc), oc.dot(oc) - radius * radius);
+            let disc = b * b - c;
+            if disc <= 1e-6 {
+                continue; // a miss, or too close to the tangent to judge coverage
+            }
+            let t = -b - disc.sqrt();
+            let p = eye + d * t;
+            let n = (p - center) / radius;
+            let v = (eye - p).normalize();
+            let lights = [
+                ((lamp.as_dvec3() - p).normalize(), il_lamp.as_dvec3()),
+                (sun.as_dvec3().normalize(), il_sun.as_dvec3()),
+            ];
+            // The specular term switches on at N·L = 0 with its full value: a
+            // pixel within rounding of that edge may go either way.
+            if lights.iter().any(|(l, _)| n.dot(*l).abs() < 1e-9) {
+                continue;
+            }
+            assert!(img.covered[i], "pixel ({x}, {y}) is on the sphere");
+            let want = naive_phong(&material, ia.as_dvec3(), &lights, n, v, specular);
+            let err = (img.color[i] - want).abs().max_element();
+            assert!(
+                err <= EXACT_TOL,
+                "pixel ({x}, {y}): {} vs naive {want}",
+                img.color[i]
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 300, "the sphere is in view ({checked} pixels)");
+}
+
+#[test]
+fn general_scene_matches_a_naive_textbook_evaluation_reflection() {
+    naive_case(SpecularModel::Reflection);
+}
+
+#[test]
+fn general_scene_matches_a_naive_textbook_evaluation_half_vector() {
+    naive_case(SpecularModel::HalfVector);
+}
+
 #[test]
 fn light_at_the_eye_matches_the_closed_form_reflection() {
     light_at_eye_case(SpecularModel::Reflection);

@@ -233,7 +233,11 @@ fn memory_budget_refuses_a_frame_within_the_pixel_limit() {
         message.contains("would need about 2.5 GiB") && message.contains("only 2.0 GiB"),
         "{message}"
     );
-    assert_eq!(size.check_memory(1, 3 << 30), Ok(()), "within a 3 GiB budget");
+    assert_eq!(
+        size.check_memory(1, 3 << 30),
+        Ok(()),
+        "within a 3 GiB budget"
+    );
     // Supersampling multiplies the samples, not the output pixels.
     let small = FrameSize {
         width: 4096,

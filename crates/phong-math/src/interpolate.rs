@@ -253,7 +253,9 @@ macro_rules! impl_interpolate {
         /// iteration (or two chained slerps, which are not symmetric) were
         /// turned down as too slow per pixel.
         ///
-        /// Non-finite or zero normals get weight 0. Returns `ZERO` if no
+        /// Non-finite or zero normals, and non-finite weights, get weight 0.
+        /// A single weight left that is negative gives the opposite normal
+        /// (as [`barycentric_nlerp`] does). Returns `ZERO` if no
         /// weight is left, or if the weights sum to 0 or the blend `q`
         /// vanishes (the average is then undefined).
         ///

@@ -270,3 +270,76 @@ fn slerp_degenerate_inputs() {
         "unusable normal gets weight 0"
     );
 }
+
+#[test]
+fn f64_slerp_tiny_angles_in_a_general_direction() {
+    // Not axis-aligned, so that b − a, a·v, the tangent and the result all
+    // round. The documented bound is absolute, 4ε + 2ε·tθ: rounding the
+    // result's components alone moves its angle from a by ~ε, so no relative
+    // bound can hold at θ = 10⁻⁸ in a general direction (the axis-aligned
+    // `slerp_tiny_angle_has_no_cliff` can ask for one).
+    let a = DVec3::new(0.48, 0.6, 0.64);
+    let w = DVec3::new(0.8, -0.36, -0.2625).normalize();
+    let w = (w - a * a.dot(w)).normalize();
+    let eps = f64::EPSILON;
+    // angle_between, the judge, adds 4ε relative of its own.
+    let tol = |x: f64| 4.0 * eps + 2.0 * eps * x + 4.0 * eps * x;
+    for theta in [1e-8f64, 3e-7, 1e-5, 1e-3, 0.5, 3.0] {
+        let b = a * theta.cos() + w * theta.sin();
+        let exact = phong_math::f64::angle_between(a, b);
+        for t in [0.25, 0.5, 0.75] {
+            let n = phong_math::f64::slerp(a, b, t);
+            assert!((n.length() - 1.0).abs() <= LEN_F64, "length");
+            let got = phong_math::f64::angle_between(a, n);
+            assert!(
+                (got - t * exact).abs() <= tol(t * exact),
+                "θ = {theta}, t = {t}: {got} vs {}",
+                t * exact
+            );
+        }
+    }
+}
+
+#[test]
+fn slerp_antipodal_stays_on_a_great_circle_for_any_axis() {
+    // No zero component: the rotation axis e_k is not already orthogonal to a,
+    // so its projection p = e_k − (a·e_k)a must be taken for the path to stay
+    // on a great circle through a.
+    let a = Vec3::new(0.48, 0.6, 0.64);
+    let mid = slerp(a, -a, 0.5);
+    assert!(
+        (mid.length() - 1.0).abs() <= LEN_F32,
+        "unit midpoint: {mid}"
+    );
+    assert!(
+        mid.dot(a).abs() <= 4.0 * f32::EPSILON,
+        "the midpoint is orthogonal to a: {mid}"
+    );
+    for t in [0.2f32, 0.5, 0.9] {
+        let n = slerp(a, -a, t);
+        let got = angle_between(a, n);
+        assert!(
+            (got - t * core::f32::consts::PI).abs() <= angle_tol_f32(t * core::f32::consts::PI),
+            "t = {t}: {got}"
+        );
+    }
+}
+
+#[test]
+fn barycentric_slerp_drops_non_finite_weights_and_keeps_the_sign_of_one_weight() {
+    let n = [Vec3::X, Vec3::Y, Vec3::Z];
+    for bad in [f32::NAN, f32::INFINITY] {
+        assert_eq!(
+            barycentric_slerp(n, [1.0, bad, 1.0]),
+            slerp(Vec3::X, Vec3::Z, 0.5),
+            "a non-finite weight counts as 0 ({bad})"
+        );
+    }
+    // One weight left, negative: the blend −n̂ (as barycentric_nlerp gives).
+    assert_eq!(barycentric_slerp(n, [0.0, -2.0, 0.0]), -Vec3::Y, "negative");
+    assert_eq!(
+        barycentric_nlerp(n, [0.0, -2.0, 0.0]),
+        -Vec3::Y,
+        "nlerp agrees"
+    );
+}

@@ -343,3 +343,15 @@ fn barycentric_slerp_drops_non_finite_weights_and_keeps_the_sign_of_one_weight()
         "nlerp agrees"
     );
 }
+
+#[test]
+fn barycentric_slerp_of_equal_normals_is_that_normal() {
+    // All three tangents are zero, so the exp map is evaluated at |u| = 0
+    // (sinc(0) must be 1, not 0/0).
+    let n = Vec3::new(0.48, 0.6, 0.64);
+    let got = barycentric_slerp([n; 3], [0.2, 0.3, 0.5]);
+    assert!(
+        max_abs_diff(got.as_dvec3(), n.as_dvec3()) <= 2.0 * f64::from(f32::EPSILON),
+        "{got}"
+    );
+}

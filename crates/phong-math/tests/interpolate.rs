@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{max_abs_diff, unit_dvec3, unit_vec3};
+use common::{Dd, dd_unit, dpair_log_angle, max_abs_diff, max_dd_distance, unit_dvec3, unit_vec3};
 use phong_math::glam::{DVec3, Vec3};
 use phong_math::{angle_between, barycentric_nlerp, barycentric_slerp, nlerp, slerp};
 use proptest::prelude::*;
@@ -15,13 +15,20 @@ const LEN_F64: f64 = 4.0 * f64::EPSILON;
 fn angle_tol_f32(t_theta: f32) -> f32 {
     5.0 * f32::EPSILON + 2.0 * f32::EPSILON * t_theta.abs()
 }
+/// Documented `barycentric_nlerp` bound: 6ε per component away from
+/// cancellation.
+const BARYCENTRIC_NLERP_F32: f64 = 6.0 * f32::EPSILON as f64;
+const BARYCENTRIC_NLERP_F64: f64 = 6.0 * f64::EPSILON;
 /// Inputs closer than this to antipodal are excluded from the angle tests
 /// (the plane is determined only to ε/(π − θ) there; see the docs).
 const NEAR_PI: f32 = 1e-3;
 
 proptest! {
     #[test]
-    fn slerp_is_unit_with_constant_speed(a in unit_vec3(), b in unit_vec3(), t in -0.5f32..1.5) {
+    fn slerp_is_unit_with_constant_speed(pair in dpair_log_angle(1e-6), t in -0.5f32..1.5) {
+        // θ log-uniform from 10⁻⁶ to π: small angles, where the great-circle
+        // basis has to come from an exact difference, are as common as large.
+        let (a, b) = (pair.0.as_vec3(), pair.1.as_vec3());
         let theta = angle_between(a, b);
         let n = slerp(a, b, t);
         prop_assert!((n.length() - 1.0).abs() <= LEN_F32, "|n| = {}", n.length());
@@ -51,7 +58,7 @@ proptest! {
     }
 
     #[test]
-    fn slerp_f32_against_f64(a in unit_dvec3(), b in unit_dvec3(), t in 0.0f64..=1.0) {
+    fn slerp_f32_against_f64((a, b) in dpair_log_angle(1e-6), t in 0.0f64..=1.0) {
         let (af, bf) = (a.as_vec3(), b.as_vec3());
         let reference = phong_math::f64::slerp(af.as_dvec3(), bf.as_dvec3(), t);
         prop_assert!((reference.length() - 1.0).abs() <= LEN_F64, "f64 length");
@@ -76,6 +83,31 @@ proptest! {
         if angle_between(a, b) <= 2.0 * core::f32::consts::FRAC_PI_3 {
             prop_assert!(max_abs_diff(n.as_dvec3(), exact) <= 5.0 * f64::from(f32::EPSILON), "{n} vs {exact}");
         }
+    }
+
+    #[test]
+    fn barycentric_nlerp_within_6_ulp_inside(
+        c in unit_dvec3(),
+        spread in proptest::array::uniform3(proptest::array::uniform3(-0.4f64..0.4)),
+        w in proptest::array::uniform3(0.001f32..=1.0),
+    ) {
+        // Normals up to ~0.75 rad from a common centre and positive weights:
+        // the blend keeps at least cos(0.75)·Σw of its length (no cancellation),
+        // and every point is away from the vertices. The exact unit blend of
+        // the given f32 inputs is taken in double-double.
+        let n = spread.map(|d| (c + DVec3::from(d)).normalize().as_vec3());
+        let got = barycentric_nlerp(n, w).as_dvec3();
+        let blend: [Dd; 3] = core::array::from_fn(|k| {
+            (0..3).fold(Dd::from_f64(0.0), |acc, i| {
+                acc.add(Dd::product(f64::from(n[i][k]), f64::from(w[i])))
+            })
+        });
+        let exact = dd_unit(blend);
+        prop_assert!(max_dd_distance(got, exact) <= BARYCENTRIC_NLERP_F32, "{got} vs {exact:?}");
+        // f64: the same inputs, the same bound in units of f64::EPSILON.
+        let (nd, wd) = (n.map(|v| v.as_dvec3()), w.map(f64::from));
+        let got = phong_math::f64::barycentric_nlerp(nd, wd);
+        prop_assert!(max_dd_distance(got, exact) <= BARYCENTRIC_NLERP_F64, "f64 {got} vs {exact:?}");
     }
 
     #[test]
@@ -236,5 +268,90 @@ fn slerp_degenerate_inputs() {
         n,
         slerp(Vec3::X, Vec3::Y, 0.5),
         "unusable normal gets weight 0"
+    );
+}
+
+#[test]
+fn f64_slerp_tiny_angles_in_a_general_direction() {
+    // Not axis-aligned, so that b − a, a·v, the tangent and the result all
+    // round. The documented bound is absolute, 4ε + 2ε·tθ: rounding the
+    // result's components alone moves its angle from a by ~ε, so no relative
+    // bound can hold at θ = 10⁻⁸ in a general direction (the axis-aligned
+    // `slerp_tiny_angle_has_no_cliff` can ask for one).
+    let a = DVec3::new(0.48, 0.6, 0.64);
+    let w = DVec3::new(0.8, -0.36, -0.2625).normalize();
+    let w = (w - a * a.dot(w)).normalize();
+    let eps = f64::EPSILON;
+    // angle_between, the judge, adds 4ε relative of its own.
+    let tol = |x: f64| 4.0 * eps + 2.0 * eps * x + 4.0 * eps * x;
+    for theta in [1e-8f64, 3e-7, 1e-5, 1e-3, 0.5, 3.0] {
+        let b = a * theta.cos() + w * theta.sin();
+        let exact = phong_math::f64::angle_between(a, b);
+        for t in [0.25, 0.5, 0.75] {
+            let n = phong_math::f64::slerp(a, b, t);
+            assert!((n.length() - 1.0).abs() <= LEN_F64, "length");
+            let got = phong_math::f64::angle_between(a, n);
+            assert!(
+                (got - t * exact).abs() <= tol(t * exact),
+                "θ = {theta}, t = {t}: {got} vs {}",
+                t * exact
+            );
+        }
+    }
+}
+
+#[test]
+fn slerp_antipodal_stays_on_a_great_circle_for_any_axis() {
+    // No zero component: the rotation axis e_k is not already orthogonal to a,
+    // so its projection p = e_k − (a·e_k)a must be taken for the path to stay
+    // on a great circle through a.
+    let a = Vec3::new(0.48, 0.6, 0.64);
+    let mid = slerp(a, -a, 0.5);
+    assert!(
+        (mid.length() - 1.0).abs() <= LEN_F32,
+        "unit midpoint: {mid}"
+    );
+    assert!(
+        mid.dot(a).abs() <= 4.0 * f32::EPSILON,
+        "the midpoint is orthogonal to a: {mid}"
+    );
+    for t in [0.2f32, 0.5, 0.9] {
+        let n = slerp(a, -a, t);
+        let got = angle_between(a, n);
+        assert!(
+            (got - t * core::f32::consts::PI).abs() <= angle_tol_f32(t * core::f32::consts::PI),
+            "t = {t}: {got}"
+        );
+    }
+}
+
+#[test]
+fn barycentric_slerp_drops_non_finite_weights_and_keeps_the_sign_of_one_weight() {
+    let n = [Vec3::X, Vec3::Y, Vec3::Z];
+    for bad in [f32::NAN, f32::INFINITY] {
+        assert_eq!(
+            barycentric_slerp(n, [1.0, bad, 1.0]),
+            slerp(Vec3::X, Vec3::Z, 0.5),
+            "a non-finite weight counts as 0 ({bad})"
+        );
+    }
+    // One weight left, negative: the blend −n̂ (as barycentric_nlerp gives).
+    assert_eq!(barycentric_slerp(n, [0.0, -2.0, 0.0]), -Vec3::Y, "negative");
+    assert_eq!(
+        barycentric_nlerp(n, [0.0, -2.0, 0.0]),
+        -Vec3::Y,
+        "nlerp agrees"
+    );
+}
+
+#[test]
+fn barycentric_slerp_of_equal_normals_is_that_normal() {
+    // All three tangents are zero, so the exp map is evaluated at |u| = 0
+    // (sinc(0) must be 1, not 0/0).
+    let n = Vec3::new(0.48, 0.6, 0.64);
+    let got = barycentric_slerp([n; 3], [0.2, 0.3, 0.5]);
+    assert!(
+        max_abs_diff(got.as_dvec3(), n.as_dvec3()) <= 2.0 * f64::from(f32::EPSILON),
+        "{got}"
     );
 }

@@ -713,7 +713,10 @@ mod tests {
         ] {
             for n in [1.0f32, 2.0, 5.0, 16.0, 76.8, 500.0, 2000.0, 1e4] {
                 let floor = power_floor(Power::new(n, option));
-                assert!(floor > 0.0 && floor < 1.0, "{option:?} n {n}: floor {floor}");
+                assert!(
+                    floor > 0.0 && floor < 1.0,
+                    "{option:?} n {n}: floor {floor}"
+                );
                 // The largest floats below the floor, and a sweep down to 0.
                 let mut x = floor;
                 for k in 0..2000 {
@@ -736,7 +739,11 @@ mod tests {
                 }
             }
         }
-        assert_eq!(power_floor(Power::new(0.5, SpecularPower::Powf)), 0.0, "n < 1: no floor");
+        assert_eq!(
+            power_floor(Power::new(0.5, SpecularPower::Powf)),
+            0.0,
+            "n < 1: no floor"
+        );
         assert_eq!(
             power_floor(Power::new(50.0, SpecularPower::Schlick)),
             0.0,

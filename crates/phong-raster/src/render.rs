@@ -133,7 +133,8 @@ impl Renderer {
     }
 
     /// Renders one frame into `frame`, reusing its colour allocation when it
-    /// is large enough. On error `frame` is left as it was.
+    /// is large enough. On error `frame` is left as it was (every check runs
+    /// before the buffer is touched).
     ///
     /// # Errors
     /// As [`render`].
@@ -144,6 +145,7 @@ impl Renderer {
         frame: &mut Frame,
     ) -> Result<(), RenderError> {
         let (iw, ih) = check_size(options)?;
+        let checked = check(scene, options)?;
         let mut color = std::mem::take(&mut frame.color);
         let samples = &mut self.samples;
         let run = |color: &mut Vec<Vec3>, samples: &mut Vec<Vec3>| {
@@ -154,9 +156,15 @@ impl Renderer {
                 } else {
                     color.resize(iw as usize * ih as usize, Vec3::ZERO);
                 }
-                render_sized(scene, options, iw, ih, Target::Float { color, fresh })
+                render_sized(
+                    scene,
+                    options,
+                    (iw, ih),
+                    &checked,
+                    Target::Float { color, fresh },
+                )
             } else {
-                let stats = render_samples(scene, options, iw, ih, samples)?;
+                let stats = render_samples(scene, options, (iw, ih), &checked, samples)?;
                 downsample_into(
                     samples,
                     options.width,
@@ -196,7 +204,8 @@ impl Renderer {
     ///
     /// # Errors
     /// As [`render`], and [`RenderError::BufferSize`] when `rgba` has the
-    /// wrong length (checked first; `rgba` is then untouched).
+    /// wrong length. Every check runs before `rgba` is touched: on error it
+    /// is unchanged.
     pub fn render_rgba8(
         &mut self,
         scene: &Scene,
@@ -211,12 +220,13 @@ impl Renderer {
                 actual: rgba.len(),
             });
         }
+        let checked = check(scene, options)?;
         let samples = &mut self.samples;
         let run = |rgba: &mut [u8], samples: &mut Vec<Vec3>| {
             if options.supersample == 1 {
-                render_sized(scene, options, iw, ih, Target::Rgba8(rgba))
+                render_sized(scene, options, (iw, ih), &checked, Target::Rgba8(rgba))
             } else {
-                let stats = render_samples(scene, options, iw, ih, samples)?;
+                let stats = render_samples(scene, options, (iw, ih), &checked, samples)?;
                 let mut color = Vec::new();
                 downsample_into(
                     samples,
@@ -266,8 +276,8 @@ fn pool_for(
 fn render_samples(
     scene: &Scene,
     options: &RenderOptions,
-    iw: u32,
-    ih: u32,
+    (iw, ih): (u32, u32),
+    checked: &Checked,
     samples: &mut Vec<Vec3>,
 ) -> Result<RenderStats, RenderError> {
     let n = iw as usize * ih as usize;
@@ -280,8 +290,8 @@ fn render_samples(
     render_sized(
         scene,
         options,
-        iw,
-        ih,
+        (iw, ih),
+        checked,
         Target::Float {
             color: samples,
             fresh,
@@ -355,17 +365,30 @@ struct Prepared<'a> {
     face_colors: Vec<Vec3>,
 }
 
-fn render_sized(
-    scene: &Scene,
-    options: &RenderOptions,
-    iw: u32,
-    ih: u32,
-    target: Target<'_>,
-) -> Result<RenderStats, RenderError> {
+/// A scene and options that passed every check, with the camera matrix and
+/// the time the frame started (validation counts as setup).
+struct Checked {
+    to_clip: Mat4,
+    start: Instant,
+}
+
+/// Every check that can refuse a frame, done before any buffer is touched.
+fn check(scene: &Scene, options: &RenderOptions) -> Result<Checked, RenderError> {
     let start = Instant::now();
     let aspect = f64::from(options.width) / f64::from(options.height);
     let to_clip = world_to_clip(&scene.camera, aspect)?;
     validate(scene)?;
+    Ok(Checked { to_clip, start })
+}
+
+fn render_sized(
+    scene: &Scene,
+    options: &RenderOptions,
+    (iw, ih): (u32, u32),
+    checked: &Checked,
+    target: Target<'_>,
+) -> Result<RenderStats, RenderError> {
+    let (to_clip, start) = (checked.to_clip, checked.start);
     let lighting = Lighting {
         materials: &scene.materials,
         ambient: scene.ambient,

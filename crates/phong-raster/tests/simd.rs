@@ -365,3 +365,36 @@ proptest! {
         prop_assert!(worst <= POWF_LANES_TOL, "worst {:e}", worst);
     }
 }
+
+/// A frame that cannot be rendered leaves the caller's buffers as they were.
+#[test]
+fn a_refused_frame_touches_no_buffer() {
+    let good = scene(40.0);
+    let o = options(
+        Shading::Phong,
+        SpecularModel::Reflection,
+        SpecularPower::Powf,
+    );
+    let mut r = Renderer::new(&o).expect("a renderer");
+    let mut frame = r.render(&good, &o).expect("first frame");
+    let before = frame.clone();
+    let mut bad = good.clone();
+    bad.lights[0] = Light::Point {
+        position: Vec3::new(f32::NAN, 0.0, 0.0),
+        intensity: Vec3::ONE,
+    };
+    let larger = RenderOptions {
+        width: 320,
+        height: 240,
+        ..o
+    };
+    assert!(
+        r.render_into(&bad, &larger, &mut frame).is_err(),
+        "NaN light refused"
+    );
+    assert!(frame == before, "the frame is unchanged");
+    assert_eq!(frame.color.len(), 160 * 120, "and keeps its size");
+    let mut rgba = vec![3u8; 160 * 120 * 4];
+    assert!(r.render_rgba8(&bad, &o, &mut rgba).is_err(), "refused");
+    assert!(rgba.iter().all(|&b| b == 3), "the RGBA buffer is untouched");
+}

@@ -16,11 +16,20 @@
 //!    depth test `z < depth` (`GL_LESS`, depth cleared to 1, the far plane) and
 //!    on success records the depth and the triangle's id.
 //! 2. **Shading.** Every pixel with an id is shaded once, with that
-//!    triangle's perspective-correct barycentrics (runs of four pixels of one
-//!    triangle in a row are interpolated together, four lanes of f32, with
-//!    the scalar path's operations in the same order: bit-identical); the
-//!    others get the background. The frame is allocated zeroed, so with the default +0
-//!    background, uncovered tiles are never written at all.
+//!    triangle's perspective-correct barycentrics; the others get the
+//!    background. Flat runs are filled with one colour; Gouraud runs of
+//!    eight or more pixels are interpolated sixteen at a time, shorter ones
+//!    four at a time; Phong pixels are interpolated run by run into a
+//!    per-tile queue ([`PhongQueue`], structure of arrays) and lit sixteen at
+//!    a time by `phong_lighting::shade_lanes`, so the lanes stay full however
+//!    small the triangles are. Every lane performs the scalar path's
+//!    operations in its order. The colours go to a [`Sink`]: a float frame
+//!    (allocated zeroed, so with the default +0 background uncovered tiles
+//!    are never written at all) or 8-bit RGBA words.
+//!
+//! The whole band loop is `#[inline(always)]` down to the lighting and is
+//! compiled once per instruction set (`simd.rs`); `SimdPath::Scalar` runs
+//! the round-one code (one `shade` per pixel), the reference of the tests.
 //!
 //! For opaque triangles under `GL_LESS` the colour that survives in a forward
 //! renderer is the colour of the triangle that wins the depth test, so

@@ -54,7 +54,15 @@ proptest! {
     fn slerp_normalises_its_inputs(a in unit_vec3(), b in unit_vec3(), t in 0.0f32..=1.0, s in -20i32..20) {
         let k = 10f32.powi(s);
         let (x, y) = (slerp(a * k, b / k, t), slerp(a, b, t));
-        prop_assert!(max_abs_diff(x.as_dvec3(), y.as_dvec3()) <= 8.0 * f64::from(f32::EPSILON), "{x} vs {y}");
+        // Normalising the scaled inputs rounds them (≤ 4ε each, 8ε for the
+        // two), and that tilts the plane of the great circle by up to 8ε/sin θ:
+        // the point at angle tθ then moves by 8ε·sin(tθ)/sin θ on top of the
+        // 8ε, which matters near antipodal pairs (found by a proptest seed at
+        // π − θ = 0.0087, now in the regression file).
+        let theta = f64::from(angle_between(a, b));
+        let tilt = (f64::from(t) * theta).sin().abs() / theta.sin().max(1e-30);
+        let tol = 8.0 * f64::from(f32::EPSILON) * (1.0 + tilt);
+        prop_assert!(max_abs_diff(x.as_dvec3(), y.as_dvec3()) <= tol, "{x} vs {y}");
     }
 
     #[test]

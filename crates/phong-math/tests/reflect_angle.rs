@@ -168,7 +168,7 @@ proptest! {
         d in proptest::array::uniform3(-1024i64..=1024),
         lift in 0u32..=20,
         near_pi: bool,
-        k in proptest::array::uniform2(-900i32..=900),
+        k in proptest::array::uniform2(-1074i32..=900),
     ) {
         // Components up to 2³⁰: their products need up to 60 bits, so a plain
         // cross product rounds each term and loses everything to cancellation
@@ -177,7 +177,10 @@ proptest! {
         let sign = if near_pi { -1 } else { 1 };
         let b: [i64; 3] = core::array::from_fn(|i| sign * a[i] + (d[i] << lift));
         let exact = exact_angle_i128(a, b);
-        let to_f64 = |v: [i64; 3], k: i32| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64) * 2f64.powi(k);
+        // 2^k in two normal halves: exact down to subnormal results (k ≥ −1074).
+        let to_f64 = |v: [i64; 3], k: i32| {
+            DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64) * 2f64.powi(k / 2) * 2f64.powi(k - k / 2)
+        };
         let got = phong_math::f64::angle_between(to_f64(a, k[0]), to_f64(b, k[1]));
         if a == [0; 3] || b == [0; 3] {
             prop_assert_eq!(got, 0.0, "a zero vector");

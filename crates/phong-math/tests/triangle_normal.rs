@@ -23,9 +23,10 @@ const EXACT_F64: f64 = 2.0 * f64::EPSILON;
 const MAX_ASPECT_F32: f64 = 1e8;
 
 /// Integer coordinates as a `DVec3` scaled by `2^k` (exact while they have
-/// at most 53 significant bits).
+/// at most 53 significant bits and `k ≥ −1074`, subnormal results included:
+/// the factor is applied in two halves, each a normal power of two).
 fn dvec(v: [i64; 3], k: i32) -> DVec3 {
-    DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64) * 2f64.powi(k)
+    DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64) * 2f64.powi(k / 2) * 2f64.powi(k - k / 2)
 }
 
 /// Aspect ratio of the integer triangle `v`: longest edge over the height
@@ -164,11 +165,13 @@ proptest! {
     fn f64_within_2_ulp_where_products_are_inexact(
         v in proptest::array::uniform3(proptest::array::uniform3(-(1i64 << 40)..=(1i64 << 40))),
         shift in proptest::array::uniform3(-(1i64 << 45)..=(1i64 << 45)),
-        k in -900i32..=900,
+        k in -1074i32..=900,
     ) {
         // Coordinates below 2⁴⁶: every edge difference is exact in f64, but
         // the products of two edges need up to 82 bits, so only the
-        // compensated (Dekker) cross product can keep the bound.
+        // compensated (Dekker) cross product can keep the bound. Scales from
+        // 2⁻¹⁰⁷⁴ (subnormal coordinates, exact) to 2⁹⁰⁰: the power-of-two
+        // rescaling must bring every edge into range without losing a bit.
         let v = v.map(|p| [0, 1, 2].map(|i| p[i] + shift[i]));
         let n = phong_math::f64::triangle_normal(dvec(v[0], k), dvec(v[1], k), dvec(v[2], k));
         let exact = exact_normal_i128(v);
@@ -183,7 +186,7 @@ proptest! {
         v0 in proptest::array::uniform3(-(1i64 << 44)..=(1i64 << 44)),
         d in proptest::array::uniform3(-(1i64 << 40)..=(1i64 << 40)),
         h in proptest::array::uniform3(-16i64..=16),
-        k in -900i32..=900,
+        k in -1074i32..=900,
     ) {
         // v2 is near the midpoint of the edge v0–v1 of length up to 2⁴¹: aspect
         // ratios up to ~10¹²; the cross product cancels almost completely.

@@ -354,5 +354,24 @@ mod tests {
             "ldexp underflows to zero"
         );
         assert_eq!(Real::abs(-0.0f32).to_bits(), 0, "abs clears the sign");
+        // Factors beyond one normal power of two: split into several steps.
+        let tiny = f64::MIN_POSITIVE * f64::EPSILON; // 2⁻¹⁰⁷⁴
+        assert_eq!(Real::ldexp(tiny, 2000), 2f64.powi(926), "up by 2000");
+        assert_eq!(Real::ldexp(3.0 * tiny, 3000), f64::INFINITY, "overflows");
+        assert_eq!(
+            Real::ldexp(2f64.powi(1000), -2000),
+            2f64.powi(-500) * 2f64.powi(-500),
+            "down by 2000"
+        );
+        assert_eq!(
+            Real::ldexp(1.5e-45f32, 250),
+            2f32.powi(101),
+            "f32 up by 250"
+        );
+        assert_eq!(
+            Real::ldexp(3.0f32, -140),
+            3.0 * 2f32.powi(-70) * 2f32.powi(-70),
+            "f32 to a subnormal"
+        );
     }
 }

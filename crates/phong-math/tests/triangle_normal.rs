@@ -322,3 +322,70 @@ fn degenerate_and_non_finite_give_none() {
         "f64 collinear"
     );
 }
+
+/// An isosceles integer triangle: base `m ± d`, apex `m + s·(d × w)`, so the
+/// two legs have exactly equal lengths (a tie for the longest-edge rule when
+/// the legs are longer than the base), in a random corner order. The
+/// coordinates reach 2⁴⁵, so that in `f64` the edge products are inexact and
+/// the cross product's rounding depends on the vertex it is taken at.
+fn isosceles() -> impl Strategy<Value = [[i64; 3]; 3]> {
+    (
+        proptest::array::uniform3(-(1i64 << 40)..=(1i64 << 40)),
+        proptest::array::uniform3(-(1i64 << 20)..=(1i64 << 20)),
+        proptest::array::uniform3(-(1i64 << 20)..=(1i64 << 20)),
+        1i64..=16,
+        0usize..6,
+    )
+        .prop_map(|(m, d, w, s, order)| {
+            let d = if d == [0; 3] { [1, 2, 3] } else { d };
+            let e = common::cross_i128(d.map(i128::from), w.map(i128::from));
+            // w parallel to d: any integer vector orthogonal to d instead.
+            let e = if e == [0; 3] {
+                [-(d[1] as i128), d[0] as i128, 0]
+            } else {
+                e
+            };
+            let e = if e == [0; 3] {
+                [0, -(d[2] as i128), d[1] as i128]
+            } else {
+                e
+            };
+            let e = e.map(|c| c as i64);
+            let base0 = [0, 1, 2].map(|i| m[i] - d[i]);
+            let base1 = [0, 1, 2].map(|i| m[i] + d[i]);
+            let apex = [0, 1, 2].map(|i| m[i] + s * e[i]);
+            let v = [base0, base1, apex];
+            let perm = [
+                [0, 1, 2],
+                [1, 2, 0],
+                [2, 0, 1],
+                [0, 2, 1],
+                [2, 1, 0],
+                [1, 0, 2],
+            ][order];
+            perm.map(|i| v[i])
+        })
+}
+
+proptest! {
+    #[test]
+    fn ties_between_edges_keep_winding_and_corner_order_exact(v in isosceles()) {
+        // Two equal edges: the origin is chosen by the tie rule, which must
+        // pick the same vertex for every corner order and for the reverse
+        // winding, so that the normals are exactly equal or opposite.
+        let g = |p: [i64; 3]| dvec(p, 0);
+        let (a, b, c) = (g(v[0]), g(v[1]), g(v[2]));
+        let n = phong_math::f64::triangle_normal(a, b, c);
+        prop_assert_eq!(phong_math::f64::triangle_normal(b, c, a), n, "corner rotation");
+        prop_assert_eq!(phong_math::f64::triangle_normal(c, a, b), n, "corner rotation");
+        prop_assert_eq!(phong_math::f64::triangle_normal(a, c, b), n.map(|n| -n), "reversed winding");
+        let exact = exact_normal_i128(v);
+        prop_assert!(max_dd_distance(n.expect("area"), exact) <= EXACT_F64, "{n:?} vs {exact:?}");
+        // f32: the rounded coordinates are no longer isosceles, but corner order
+        // and winding must still not matter.
+        let (a, b, c) = (a.as_vec3(), b.as_vec3(), c.as_vec3());
+        let n = triangle_normal(a, b, c);
+        prop_assert_eq!(triangle_normal(b, c, a), n, "f32 corner rotation");
+        prop_assert_eq!(triangle_normal(a, c, b), n.map(|n| -n), "f32 reversed winding");
+    }
+}

@@ -140,37 +140,6 @@ fn sinc<F: Real>(x: F) -> F {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::sinc;
-
-    #[test]
-    fn sinc_is_accurate_on_both_sides_of_the_series_threshold() {
-        // The series is used below x² = 2⁻¹⁰ (x = 2⁻⁵ = 0.03125), sin(x)/x
-        // above. Reference: f64 sin(x)/x (within 1.5 ulp of f64); the
-        // tolerance is 4 ulp of the type (both sides' rounding).
-        for x in [
-            1e-20f64, 1e-8, 1e-4, 0.01, 0.03, 0.031_25, 0.031_3, 0.1, 0.5, 1.0, 2.0, 3.0,
-        ] {
-            let want = x.sin() / x;
-            let got = sinc(x);
-            assert!(
-                (got - want).abs() <= 4.0 * f64::EPSILON * want,
-                "f64 sinc({x}) = {got}, sin(x)/x = {want}"
-            );
-            let xf = x as f32;
-            let want = f64::from(xf).sin() / f64::from(xf);
-            let got = f64::from(sinc(xf));
-            assert!(
-                (got - want).abs() <= 4.0 * f64::from(f32::EPSILON) * want,
-                "f32 sinc({xf}) = {got}, sin(x)/x = {want}"
-            );
-        }
-        assert_eq!(sinc(0.0f64), 1.0, "sinc(0) = 1, not 0/0");
-        assert_eq!(sinc(0.0f32), 1.0, "sinc(0) = 1, not 0/0 (f32)");
-    }
-}
-
 macro_rules! impl_interpolate {
     ($F:ident, $V:ident) => {
         /// Spherical linear interpolation of two normals (the lecture's SLERP).
@@ -306,3 +275,34 @@ macro_rules! impl_interpolate {
     };
 }
 pub(crate) use impl_interpolate;
+
+#[cfg(test)]
+mod tests {
+    use super::sinc;
+
+    #[test]
+    fn sinc_is_accurate_on_both_sides_of_the_series_threshold() {
+        // The series is used below x² = 2⁻¹⁰ (x = 2⁻⁵ = 0.03125), sin(x)/x
+        // above. Reference: f64 sin(x)/x (within 1.5 ulp of f64); the
+        // tolerance is 4 ulp of the type (both sides' rounding).
+        for x in [
+            1e-20f64, 1e-8, 1e-4, 0.01, 0.03, 0.031_25, 0.031_3, 0.1, 0.5, 1.0, 2.0, 3.0,
+        ] {
+            let want = x.sin() / x;
+            let got = sinc(x);
+            assert!(
+                (got - want).abs() <= 4.0 * f64::EPSILON * want,
+                "f64 sinc({x}) = {got}, sin(x)/x = {want}"
+            );
+            let xf = x as f32;
+            let want = f64::from(xf).sin() / f64::from(xf);
+            let got = f64::from(sinc(xf));
+            assert!(
+                (got - want).abs() <= 4.0 * f64::from(f32::EPSILON) * want,
+                "f32 sinc({xf}) = {got}, sin(x)/x = {want}"
+            );
+        }
+        assert_eq!(sinc(0.0f64), 1.0, "sinc(0) = 1, not 0/0");
+        assert_eq!(sinc(0.0f32), 1.0, "sinc(0) = 1, not 0/0 (f32)");
+    }
+}

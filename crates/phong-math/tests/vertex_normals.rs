@@ -331,3 +331,66 @@ fn extreme_scales_keep_every_weighting() {
         }
     }
 }
+
+#[test]
+fn faces_far_below_the_mesh_extent_fall_back_to_uniform_weights() {
+    // A huge triangle (2⁶⁰⁰) and a tiny one (2⁻³⁰⁰) in one f64 mesh: in units of
+    // the mesh's extent the tiny face's area (2⁻¹⁸⁰⁰) and Max weight underflow
+    // to 0, so its vertices use uniform weights: its own face normal, −y.
+    let (big, tiny) = (2f64.powi(600), 2f64.powi(-300));
+    let positions = [
+        DVec3::new(big, 0.0, 0.0),
+        DVec3::new(0.0, big, 0.0),
+        DVec3::new(big, big, 0.0),
+        DVec3::ZERO,
+        DVec3::new(tiny, 0.0, 0.0),
+        DVec3::new(0.0, 0.0, tiny),
+    ];
+    let triangles = [[0, 2, 1], [3, 4, 5]];
+    for weighting in [
+        NormalWeighting::Area,
+        NormalWeighting::Max,
+        NormalWeighting::Angle,
+    ] {
+        let n = phong_math::f64::vertex_normals(&positions, &triangles, weighting).expect("valid");
+        for (i, expected) in [
+            (0, DVec3::Z),
+            (3, -DVec3::Y),
+            (4, -DVec3::Y),
+            (5, -DVec3::Y),
+        ] {
+            assert!(
+                (n[i] - expected).abs().max_element() <= 4.0 * f64::EPSILON,
+                "{weighting:?} vertex {i}: {}",
+                n[i]
+            );
+        }
+    }
+}
+
+#[test]
+fn cancellation_threshold_is_16_epsilon_times_the_weights() {
+    // Two faces sharing the vertices 0 and 1, folded back onto each other:
+    // normals +z and (0, z, −1)/√(1 + z²), so the uniform sum at a shared vertex
+    // has length ≈ z against Σw = 2 faces: ZERO when z ≤ 16ε·2 = 7.1e-15.
+    let normal_at_shared = |z: f64| {
+        let positions = [DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::new(0.0, 1.0, z)];
+        let n = phong_math::f64::vertex_normals(
+            &positions,
+            &[[0, 1, 2], [0, 3, 1]],
+            NormalWeighting::Uniform,
+        )
+        .expect("valid");
+        n[0]
+    };
+    assert_eq!(
+        normal_at_shared(4e-15),
+        DVec3::ZERO,
+        "below the threshold: cancelled"
+    );
+    let n = normal_at_shared(1e-13);
+    assert!(
+        (n - DVec3::Y).abs().max_element() <= 1e-2,
+        "above it: the direction of the remainder, +y: {n}"
+    );
+}

@@ -3,15 +3,34 @@
 use glam::DVec3;
 use serde_json::{Value, json};
 
-use crate::scene::{LightSpec, MaterialSpec, MeshSpec, NormalsName, SceneFile};
+use crate::{LightSpec, MaterialSpec, MeshSpec, SceneFile};
 
 fn v3(v: DVec3) -> Value {
     json!([v.x, v.y, v.z])
 }
 
-/// The scene as JSON text in the scene format, every key written out. Paths are written as
-/// they were given (OBJ models rendered directly: absolute).
-pub fn to_json(file: &SceneFile) -> String {
+/// The scene as JSON text in the scene format, every key written out, ending in a newline.
+///
+/// Paths are written as they were given ([`MeshSpec::Obj::written`](MeshSpec::Obj), so
+/// the text is to be saved beside the original scene for them to resolve). Numbers are
+/// written in the shortest form that reads back to the same `f64`, so
+/// [`SceneFile::parse`] of the text gives back `file` (its `file` and `base_dir` aside)
+/// and the same image.
+///
+/// ```
+/// # fn main() -> Result<(), phong_scene::SceneError> {
+/// let text = r#"{"resolution": [32, 24],
+///   "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "up": [0, 1, 0],
+///              "fovy_deg": 45, "near": 0.1, "far": 100},
+///   "objects": [{"mesh": {"generator": "icosphere", "level": 1}, "material": "jade"}]}"#;
+/// let file = phong_scene::SceneFile::parse(text, "s.json", "".as_ref())?;
+/// let saved = phong_scene::save(&file);
+/// assert!(saved.contains("\"shading\": \"phong\""), "defaults are written out");
+/// assert_eq!(phong_scene::SceneFile::parse(&saved, "s.json", "".as_ref())?, file);
+/// # Ok(())
+/// # }
+/// ```
+pub fn save(file: &SceneFile) -> String {
     let c = &file.camera;
     let lights: Vec<Value> = file
         .lights
@@ -53,11 +72,7 @@ pub fn to_json(file: &SceneFile) -> String {
                 "transform".into(),
                 json!({"scale": t.scale, "rotate_deg": v3(t.rotate_deg), "translate": v3(t.translate)}),
             );
-            let normals = match o.normals {
-                NormalsName::Computed => "computed",
-                NormalsName::File => "file",
-            };
-            obj.insert("normals".into(), json!(normals));
+            obj.insert("normals".into(), json!(o.normals.as_str()));
             Value::Object(obj)
         })
         .collect();
@@ -84,10 +99,10 @@ mod tests {
 
     #[test]
     fn written_scene_parses_back_to_the_same() {
-        let text = include_str!("../scenes/default.json");
-        let a = SceneFile::parse(text, "a.json", Path::new("d")).expect("built-in scene parses");
+        let text = include_str!("../../../scenes/multi_objects.json");
+        let a = SceneFile::parse(text, "a.json", Path::new("d")).expect("example scene parses");
         let b =
-            SceneFile::parse(&to_json(&a), "a.json", Path::new("d")).expect("written scene parses");
+            SceneFile::parse(&save(&a), "a.json", Path::new("d")).expect("written scene parses");
         assert_eq!(a, b, "round trip keeps every value");
     }
 }

@@ -1,4 +1,4 @@
-//! From a checked [`SceneFile`] to the renderer's [`Scene`]: files loaded, materials
+//! From a checked [`SceneFile`] to the renderer's [`Scene`]: files read, materials
 //! resolved, meshes transformed to world space.
 //!
 //! The choices below are the llvmpipe harness's, so one file renders the same on both:
@@ -18,103 +18,40 @@
 //!   corner without a `vn` (or with a zero one) gets the computed normal of its `v`.
 //!   Generators: the exact sphere normal.
 //! - Transform `p' = T + Rz·Ry·Rx·(s·p)`, applied in f64 (`phong_raster::Transform`).
+//!
+//! Files are read through the caller's resolver (a path → bytes function), never
+//! directly, so a scene builds without a file system; each is asked for once.
 
 use std::collections::HashMap;
+use std::io;
 use std::path::{Path, PathBuf};
 
-use glam::{DVec3, Vec3};
-use phong_lighting::{Illum, Light, Material, closest_material_names};
+use glam::Vec3;
+use phong_lighting::{Illum, Material, closest_material_names};
 use phong_math::NormalWeighting;
 use phong_mtl::{MtlDefaults, ObjModel, ObjOptions, Strictness};
-use phong_raster::{Camera, MaterialRun, Mesh, Scene, Transform};
+use phong_raster::{MaterialRun, Mesh, Scene, Transform};
 
-use crate::scene::{
-    CameraSpec, LightSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, SceneError, SceneFile,
-    quote,
-};
+use crate::error::{ErrorKind, SceneError, describe_io};
+use crate::json::quoted as quote;
+use crate::{LoadedScene, MaterialSpec, MeshSpec, NormalsName, ObjectReport, ObjectSpec, SceneFile};
 
-/// What one object of the scene turned into, for `phong info` and messages.
-#[derive(Clone, Debug)]
-pub struct ObjectReport {
-    /// `objects[2]`.
-    pub key: String,
-    /// The mesh's short name.
-    pub label: String,
-    /// Vertices after splitting for `file` normals.
-    pub vertices: usize,
-    /// Triangles.
-    pub triangles: usize,
-    /// Normals used (`computed` or `file`).
-    pub normals: NormalsName,
-    /// The materials of the object, with the name they go by and where they come from.
-    pub materials: Vec<(String, Material)>,
+fn err(file: &SceneFile, kind: ErrorKind, key: &str, message: impl Into<String>) -> SceneError {
+    SceneError::new(kind, &file.file, key, message)
 }
 
-/// A scene ready to render, with what was loaded.
-#[derive(Clone, Debug)]
-pub struct World {
-    /// The renderer's scene.
-    pub scene: Scene,
-    /// One report per object.
-    pub objects: Vec<ObjectReport>,
-    /// Warnings from the files (missing libraries, unknown `usemtl`, ...), one line each.
-    pub warnings: Vec<String>,
-}
-
-/// Loaded OBJ files, so an OBJ used by several objects is read once, and OBJ text
-/// compiled into the binary (the built-in scenes) under a path of its own.
-#[derive(Debug, Default)]
-pub struct ObjCache {
-    models: HashMap<PathBuf, ObjModel>,
-    embedded: HashMap<PathBuf, &'static str>,
-}
-
-impl World {
-    /// Total triangles.
-    pub fn triangles(&self) -> usize {
-        self.scene.meshes.iter().map(|m| m.triangles.len()).sum()
-    }
-
-    /// Centre and radius of a sphere around every vertex (centre of the bounding box,
-    /// radius to the farthest vertex); `None` without finite vertices.
-    pub fn bounding_sphere(&self) -> Option<(DVec3, f64)> {
-        let points = || {
-            self.scene
-                .meshes
-                .iter()
-                .flat_map(|m| m.positions.iter())
-                .filter(|p| p.is_finite())
-        };
-        let mut lo = DVec3::splat(f64::INFINITY);
-        let mut hi = DVec3::splat(f64::NEG_INFINITY);
-        for p in points() {
-            lo = lo.min(p.as_dvec3());
-            hi = hi.max(p.as_dvec3());
-        }
-        if !lo.is_finite() {
-            return None;
-        }
-        let centre = 0.5 * (lo + hi);
-        let radius = points()
-            .map(|p| (p.as_dvec3() - centre).length())
-            .fold(0.0, f64::max);
-        Some((centre, radius))
-    }
-}
-
-fn err(file: &SceneFile, key: &str, message: impl Into<String>) -> SceneError {
-    SceneError {
-        file: file.file.clone(),
-        key: Some(key.to_owned()),
-        message: message.into(),
-    }
-}
-
-/// The built-in material `name`, or an error suggesting the closest names.
+/// The built-in material `name` (`phong_lighting::Material::named`: case-insensitive,
+/// `-`, `_` and space alike), or a message suggesting the closest names.
+///
+/// ```
+/// assert!(phong_scene::builtin_material("Polished-Bronze").is_ok());
+/// let e = phong_scene::builtin_material("rubyy").unwrap_err();
+/// assert!(e.contains("did you mean \"ruby\"?"), "{e}");
+/// ```
 ///
 /// # Errors
-/// The message names the key and lists up to three close names.
-pub(crate) fn builtin(name: &str) -> Result<Material, String> {
+/// An unknown name; the message lists up to three close names.
+pub fn builtin_material(name: &str) -> Result<Material, String> {
     Material::named(name).ok_or_else(|| {
         let near = closest_material_names(name, 3);
         let quoted: Vec<String> = near.iter().map(|n| quote(n)).collect();
@@ -130,77 +67,12 @@ pub(crate) fn builtin(name: &str) -> Result<Material, String> {
     })
 }
 
-fn to_vec3(v: DVec3) -> Vec3 {
-    v.as_vec3()
-}
-
-/// The renderer's camera for a scene camera.
-pub(crate) fn camera(c: &CameraSpec) -> Camera {
-    Camera {
-        eye: to_vec3(c.eye),
-        target: to_vec3(c.target),
-        up: to_vec3(c.up),
-        fovy_deg: c.fovy_deg as f32,
-        near: c.near as f32,
-        far: c.far as f32,
-    }
-}
-
-/// The renderer's light for a scene light.
-pub(crate) fn light(l: &LightSpec) -> Light {
-    match *l {
-        LightSpec::Point {
-            position,
-            intensity,
-        } => Light::Point {
-            position: to_vec3(position),
-            intensity: to_vec3(intensity),
-        },
-        LightSpec::Directional {
-            to_light,
-            intensity,
-        } => Light::Directional {
-            to_light: to_vec3(to_light),
-            intensity: to_vec3(intensity),
-        },
-    }
-}
-
-impl ObjCache {
-    /// Makes `text` the content of the OBJ file `path` (which need not exist); it names no
-    /// material library.
-    pub fn embed(&mut self, path: PathBuf, text: &'static str) {
-        self.embedded.insert(path, text);
-    }
-
-    fn exists(&self, path: &Path) -> bool {
-        self.embedded.contains_key(path) || path.is_file()
-    }
-
-    fn load(&mut self, path: &Path, file: &SceneFile, key: &str) -> Result<&ObjModel, SceneError> {
-        if !self.models.contains_key(path) {
-            let model = match self.embedded.get(path) {
-                Some(text) => {
-                    let name = path
-                        .file_name()
-                        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-                    phong_mtl::parse_obj(text.as_bytes(), &name, &obj_options(), |lib| {
-                        Err(std::io::Error::new(
-                            std::io::ErrorKind::NotFound,
-                            lib.to_owned(),
-                        ))
-                    })
-                    .map_err(|e| e.to_string())
-                }
-                None => load_obj_file(path),
-            }
-            .map_err(|m| err(file, key, m))?;
-            self.models.insert(path.to_path_buf(), model);
-        }
-        self.models
-            .get(path)
-            .ok_or_else(|| err(file, key, "internal: OBJ cache"))
-    }
+/// Whether a resolver's error means "there is no such file" (a folder is not a file).
+fn is_missing(e: &io::Error) -> bool {
+    matches!(
+        e.kind(),
+        io::ErrorKind::NotFound | io::ErrorKind::IsADirectory
+    )
 }
 
 /// How the scene format reads OBJ files: `phong-mtl`'s defaults, except for the materials,
@@ -210,26 +82,6 @@ fn obj_options() -> ObjOptions {
         mtl_defaults: MtlDefaults::SceneFormat,
         ..ObjOptions::default()
     }
-}
-
-/// Loads an OBJ with its material libraries (each read once), with a message naming the
-/// file (and the line, from `phong-mtl`). The materials follow the scene format's reading
-/// of MTL files ([`MtlDefaults::SceneFormat`], see [`mtl_material`]).
-pub(crate) fn load_obj_file(path: &Path) -> Result<ObjModel, String> {
-    if !path.is_file() {
-        return Err(format!(
-            "OBJ file {} not found",
-            quote(&path.display().to_string())
-        ));
-    }
-    let name = path.display().to_string();
-    let bytes = std::fs::read(path)
-        .map_err(|e| format!("{name}: cannot read: {}", phong_output::describe_io(&e)))?;
-    let dir = path.parent().unwrap_or(Path::new(""));
-    phong_mtl::parse_obj(&bytes, &name, &obj_options(), |lib| {
-        std::fs::read(dir.join(lib))
-    })
-    .map_err(|e| e.to_string())
 }
 
 /// An MTL material as the scene format reads it: [`MtlDefaults::SceneFormat`], the
@@ -248,40 +100,98 @@ pub(crate) fn mtl_material(raw: &phong_mtl::MtlMaterial) -> (Material, Vec<Strin
     (m, warnings.iter().map(ToString::to_string).collect())
 }
 
-/// Builds the world of `file`. `material_override` replaces every object's material by
-/// a built-in one (the CLI's `--material`).
-///
-/// # Errors
-/// Missing or malformed OBJ and MTL files, unknown material names; each names the scene
-/// file and the key.
-pub fn build_world(
-    file: &SceneFile,
-    material_override: Option<&str>,
-    cache: &mut ObjCache,
-) -> Result<World, SceneError> {
-    let override_material = material_override
-        .map(|name| {
-            builtin(name).map_err(|m| SceneError {
-                file: "--material".into(),
-                key: None,
-                message: m,
+/// The files of one build: the resolver, and the OBJ models already read (an OBJ used by
+/// several objects is read once).
+struct Files<R> {
+    read: R,
+    models: HashMap<PathBuf, ObjModel>,
+}
+
+impl<R: FnMut(&Path) -> io::Result<Vec<u8>>> Files<R> {
+    /// The OBJ model at `path` (written as `written` in the scene), read with its material
+    /// libraries (a `mtllib` is resolved against the OBJ's folder); the message names the
+    /// file (and the line, from `phong-mtl`).
+    fn obj(&mut self, path: &Path, written: &str) -> Result<&ObjModel, (ErrorKind, String)> {
+        if !self.models.contains_key(path) {
+            let name = path.display().to_string();
+            let bytes = (self.read)(path).map_err(|e| {
+                if is_missing(&e) {
+                    (
+                        ErrorKind::Asset,
+                        format!(
+                            "OBJ file {} not found (paths are relative to the scene file)",
+                            quote(written)
+                        ),
+                    )
+                } else {
+                    (
+                        ErrorKind::Asset,
+                        format!("{name}: cannot read: {}", describe_io(&e)),
+                    )
+                }
+            })?;
+            let dir = path.parent().unwrap_or(Path::new(""));
+            let read = &mut self.read;
+            let model = phong_mtl::parse_obj(&bytes, &name, &obj_options(), |lib| {
+                read(&dir.join(lib))
             })
-        })
-        .transpose()?;
+            .map_err(|e| (ErrorKind::Asset, e.to_string()))?;
+            self.models.insert(path.to_path_buf(), model);
+        }
+        self.models
+            .get(path)
+            .ok_or((ErrorKind::Asset, "internal: OBJ cache".to_owned()))
+    }
+
+    /// The MTL library at `path` (written as `written`).
+    fn mtl(
+        &mut self,
+        path: &Path,
+        written: &str,
+    ) -> Result<phong_mtl::MtlLibrary, String> {
+        let name = path.display().to_string();
+        let bytes = (self.read)(path).map_err(|e| {
+            if is_missing(&e) {
+                format!(
+                    "MTL file {} not found (paths are relative to the scene file)",
+                    quote(written)
+                )
+            } else {
+                // The wording of `phong_mtl::load_mtl`.
+                format!("{name}: cannot read: {e}")
+            }
+        })?;
+        phong_mtl::parse_mtl(&bytes, &name, Strictness::default()).map_err(|e| e.to_string())
+    }
+}
+
+/// [`SceneFile::build`].
+pub(crate) fn build<R>(
+    file: SceneFile,
+    override_material: Option<Material>,
+    read: R,
+) -> Result<LoadedScene, SceneError>
+where
+    R: FnMut(&Path) -> io::Result<Vec<u8>>,
+{
+    let mut files = Files {
+        read,
+        models: HashMap::new(),
+    };
     let mut scene = Scene {
-        camera: camera(&file.camera),
-        background: to_vec3(file.background),
-        ambient: to_vec3(file.ambient),
-        lights: file.lights.iter().map(light).collect(),
+        camera: file.camera.to_camera(),
+        background: file.background.as_vec3(),
+        ambient: file.ambient.as_vec3(),
+        lights: file.lights.iter().map(|l| l.to_light()).collect(),
         materials: Vec::new(),
         meshes: Vec::new(),
     };
     let mut objects = Vec::new();
-    let mut warnings = Vec::new();
+    let mut warnings = file.notes();
     for object in &file.objects {
-        let (mesh, materials, mut notes) = object_mesh(file, object, override_material, cache)?;
+        let (mut mesh, materials, mut notes) =
+            object_mesh(&file, object, override_material, &mut files)?;
         let first = u32::try_from(scene.materials.len()).unwrap_or(u32::MAX);
-        let mut mesh = mesh;
         if mesh.runs.is_empty() && !mesh.triangles.is_empty() {
             // An empty list means material 0 *of the scene*: make this object's own explicit.
             let count = u32::try_from(mesh.triangles.len()).unwrap_or(u32::MAX);
@@ -314,8 +224,11 @@ pub fn build_world(
         scene.meshes.push(mesh);
         warnings.append(&mut notes);
     }
-    Ok(World {
+    let options = file.render_options();
+    Ok(LoadedScene {
+        file,
         scene,
+        options,
         objects,
         warnings,
     })
@@ -323,11 +236,11 @@ pub fn build_world(
 
 type ObjectParts = (Mesh, Vec<(String, Material)>, Vec<String>);
 
-fn object_mesh(
+fn object_mesh<R: FnMut(&Path) -> io::Result<Vec<u8>>>(
     file: &SceneFile,
     object: &ObjectSpec,
     override_material: Option<Material>,
-    cache: &mut ObjCache,
+    files: &mut Files<R>,
 ) -> Result<ObjectParts, SceneError> {
     let key = &object.key;
     let mut notes = Vec::new();
@@ -336,7 +249,14 @@ fn object_mesh(
         (Some(m), _) => Some(("--material".to_owned(), m)),
         (None, None) => None,
         (None, Some(MaterialSpec::Builtin(name))) => {
-            let m = builtin(name).map_err(|msg| err(file, &format!("{key}.material"), msg))?;
+            let m = builtin_material(name).map_err(|msg| {
+                err(
+                    file,
+                    ErrorKind::UnknownMaterial,
+                    &format!("{key}.material"),
+                    msg,
+                )
+            })?;
             Some((format!("built-in {}", quote(&name.to_lowercase())), m))
         }
         (
@@ -350,9 +270,9 @@ fn object_mesh(
         ) => Some((
             "inline".to_owned(),
             Material {
-                ka: to_vec3(*ka),
-                kd: to_vec3(*kd),
-                ks: to_vec3(*ks),
+                ka: ka.as_vec3(),
+                kd: kd.as_vec3(),
+                ks: ks.as_vec3(),
                 ke: Vec3::ZERO,
                 shininess: *shininess as f32,
                 illum: Illum::Specular,
@@ -367,23 +287,15 @@ fn object_mesh(
             }),
         ) => {
             let mkey = format!("{key}.material.mtl");
-            if !path.is_file() {
-                return Err(err(
-                    file,
-                    &mkey,
-                    format!(
-                        "MTL file {} not found (paths are relative to the scene file)",
-                        quote(written)
-                    ),
-                ));
-            }
-            let lib = phong_mtl::load_mtl(path, Strictness::default())
-                .map_err(|e| err(file, &mkey, e.to_string()))?;
+            let lib = files
+                .mtl(path, written)
+                .map_err(|m| err(file, ErrorKind::Asset, &mkey, m))?;
             notes.extend(lib.warnings.iter().map(ToString::to_string));
             let Some(mtl) = lib.get(name) else {
                 let names: Vec<String> = lib.materials.iter().map(|m| quote(&m.name)).collect();
                 return Err(err(
                     file,
+                    ErrorKind::Asset,
                     &format!("{key}.material.name"),
                     format!(
                         "no material {} in {} (it has: {})",
@@ -399,6 +311,7 @@ fn object_mesh(
         }
     };
 
+    let grey = || ("default grey".to_owned(), Material::DEFAULT);
     let (mut mesh, materials) = match &object.mesh {
         MeshSpec::Icosphere { level } => {
             let mut m = phong_raster::icosphere(*level);
@@ -406,10 +319,7 @@ fn object_mesh(
                 m.normals = None;
             }
             m.runs.clear();
-            (
-                m,
-                vec![material.unwrap_or_else(|| ("default grey".to_owned(), Material::DEFAULT))],
-            )
+            (m, vec![material.unwrap_or_else(grey)])
         }
         MeshSpec::UvSphere { rings, segments } => {
             let mut m = phong_raster::uv_sphere(*rings, *segments);
@@ -417,24 +327,13 @@ fn object_mesh(
                 m.normals = None;
             }
             m.runs.clear();
-            (
-                m,
-                vec![material.unwrap_or_else(|| ("default grey".to_owned(), Material::DEFAULT))],
-            )
+            (m, vec![material.unwrap_or_else(grey)])
         }
         MeshSpec::Obj { path, written } => {
             let pkey = format!("{key}.mesh.path");
-            if !cache.exists(path) {
-                return Err(err(
-                    file,
-                    &pkey,
-                    format!(
-                        "OBJ file {} not found (paths are relative to the scene file)",
-                        quote(written)
-                    ),
-                ));
-            }
-            let model = cache.load(path, file, &pkey)?;
+            let model = files
+                .obj(path, written)
+                .map_err(|(kind, m)| err(file, kind, &pkey, m))?;
             notes.extend(model.warnings.iter().map(ToString::to_string));
             let missing = corners_without_normals(model);
             if object.normals == NormalsName::File && missing > 0 {
@@ -571,7 +470,17 @@ fn split_file_normals(model: &ObjModel, runs: Vec<MaterialRun>) -> Mesh {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::DVec3;
+    use phong_lighting::Material;
     use phong_mtl::parse_mtl;
+
+    /// A resolver with no files.
+    fn none(path: &Path) -> io::Result<Vec<u8>> {
+        Err(io::Error::new(
+            io::ErrorKind::NotFound,
+            path.display().to_string(),
+        ))
+    }
 
     fn scene(objects: &str) -> SceneFile {
         let text = format!(
@@ -642,7 +551,11 @@ mod tests {
             "newmtl x\nKd xyz 0.5 0.5 0.5\nKe 1 1 1\n",
         )
         .expect("MTL");
-        let model = load_obj_file(&dir.join("m.obj")).expect("loads");
+        let mut files = Files {
+            read: crate::read_file,
+            models: HashMap::new(),
+        };
+        let model = files.obj(&dir.join("m.obj"), "m.obj").expect("loads");
         let (name, m) = &model.materials[0];
         assert_eq!(name, "x", "name");
         assert_eq!(
@@ -670,7 +583,7 @@ mod tests {
                 {"mesh": {"generator": "uv-sphere", "rings": 3, "segments": 4}, "material": "jade"},
                 {"mesh": {"generator": "icosphere", "level": 0}}]"#,
         );
-        let w = build_world(&f, None, &mut ObjCache::default()).expect("builds");
+        let w = f.clone().build(None, none).expect("builds");
         let material_of = |mesh: usize| {
             let run = w.scene.meshes[mesh].runs[0];
             w.scene.materials[run.material as usize]
@@ -707,7 +620,7 @@ mod tests {
             r#"[{"mesh": {"generator": "icosphere", "level": 1}, "normals": "file",
                  "transform": {"scale": 2, "rotate_deg": [0, 90, 0], "translate": [1, 0, 0]}}]"#,
         );
-        let w = build_world(&f, None, &mut ObjCache::default()).expect("builds");
+        let w = f.clone().build(None, none).expect("builds");
         let m = &w.scene.meshes[0];
         let normals = m.normals.as_ref().expect("file normals");
         // Exact sphere normals: (p − T)/s after the transform, to f32 rounding.
@@ -721,16 +634,16 @@ mod tests {
     #[test]
     fn material_override_and_unknown_names() {
         let f = scene(r#"[{"mesh": {"generator": "icosphere", "level": 0}, "material": "ruby"}]"#);
-        let w = build_world(&f, Some("Polished_Gold"), &mut ObjCache::default()).expect("builds");
+        let w = f.clone().build(builtin_material("Polished_Gold").ok(), none).expect("builds");
         assert_eq!(
             Some(w.scene.materials[0]),
             Material::named("polished gold"),
             "--material wins"
         );
-        let e = build_world(&f, Some("gld"), &mut ObjCache::default()).expect_err("unknown name");
-        assert!(e.to_string().contains("did you mean \"gold\""), "{e}");
+        let e = builtin_material("gld").expect_err("unknown name");
+        assert!(e.contains("did you mean \"gold\""), "{e}");
         let f = scene(r#"[{"mesh": {"generator": "icosphere", "level": 0}, "material": "rubyy"}]"#);
-        let e = build_world(&f, None, &mut ObjCache::default()).expect_err("unknown name");
+        let e = f.clone().build(None, none).expect_err("unknown name");
         assert_eq!(
             e.to_string(),
             "t.json: key 'objects[0].material': unknown built-in material \"rubyy\"; did you mean \"ruby\"? \
@@ -745,10 +658,17 @@ mod tests {
 
     #[test]
     fn file_normals_split_on_v_vn_pairs_and_fall_back_to_computed() {
-        let mut cache = ObjCache::default();
-        cache.embed(PathBuf::from("q.obj"), SPLIT_OBJ);
+        let mut asked = Vec::new();
+        let mut serve = |p: &Path| {
+            asked.push(p.to_path_buf());
+            if p == Path::new("q.obj") {
+                Ok(SPLIT_OBJ.as_bytes().to_vec())
+            } else {
+                none(p)
+            }
+        };
         let f = scene(r#"[{"mesh": {"path": "q.obj"}, "normals": "file"}]"#);
-        let w = build_world(&f, None, &mut cache).expect("builds");
+        let w = f.build(None, &mut serve).expect("builds");
         let m = &w.scene.meshes[0];
         // Corners: (1,vn1) (2,vn1) (3,vn1) | (2,-) (4,-) (3,-): 6 distinct (v, vn) pairs.
         assert_eq!(m.positions.len(), 6, "split on (v, vn)");
@@ -766,7 +686,7 @@ mod tests {
             w.warnings
         );
         let f = scene(r#"[{"mesh": {"path": "q.obj"}}]"#);
-        let w = build_world(&f, None, &mut cache).expect("builds");
+        let w = f.build(None, &mut serve).expect("builds");
         assert_eq!(
             w.scene.meshes[0].positions.len(),
             4,
@@ -777,6 +697,13 @@ mod tests {
             "no note without file normals: {:?}",
             w.warnings
         );
+        let f = scene(r#"[{"mesh": {"path": "q.obj"}}, {"mesh": {"path": "q.obj"}}]"#);
+        f.build(None, &mut serve).expect("builds");
+        assert_eq!(
+            asked,
+            [Path::new("q.obj"); 3],
+            "one read per build (three builds), however many objects use the OBJ"
+        );
     }
 
     #[test]
@@ -784,7 +711,7 @@ mod tests {
         let f = scene(
             r#"[{"mesh": {"generator": "icosphere", "level": 2}, "transform": {"scale": 3, "translate": [1, 2, 3]}}]"#,
         );
-        let w = build_world(&f, None, &mut ObjCache::default()).expect("builds");
+        let w = f.clone().build(None, none).expect("builds");
         let (c, r) = w.bounding_sphere().expect("vertices");
         // The bounding box of an icosphere is symmetric: centre T, radius 3 (f32 positions).
         const TOL: f64 = 1e-5;

@@ -1,4 +1,4 @@
-//! The scene file (JSON) and its strict parser.
+//! The strict checks that turn a JSON tree into a [`SceneFile`].
 //!
 //! The format is `docs/scene-format.md`; the same file renders on the llvmpipe harness, so
 //! every choice here matches it: which keys exist, which are required, which values are
@@ -8,331 +8,21 @@
 //! s.json: key 'objects[1].transform.scale': expected a finite number, got the string "0.5"
 //! ```
 //!
-//! Parsing only checks the file itself. Whether the OBJ and MTL files it names exist and
+//! Checking looks at the file itself only. Whether the OBJ and MTL files it names exist and
 //! whether a built-in material name is known is checked when the scene is built (the key is
 //! kept in [`ObjectSpec::key`] so those messages name it too).
 
-use std::fmt;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use glam::DVec3;
 
-use crate::json::{Json, quoted};
-use crate::size::{FrameSize, SizeError};
-
-/// At most this many triangles from one icosphere (level 10 has 20 971 520).
-///
-/// Bigger spheres would take gigabytes before the first pixel; the llvmpipe harness has no
-/// limit, but nobody can render such a scene there either.
-pub const MAX_GENERATED_TRIANGLES: u64 = 1 << 25;
-
-/// Most latitude bands of a `uv-sphere` (the generator's limit).
-pub const MAX_UV_RINGS: u32 = 2048;
-/// Most vertices per ring of a `uv-sphere` (the generator's limit).
-pub const MAX_UV_SEGMENTS: u32 = 4096;
-
-/// The llvmpipe harness draws at most this many lights (`GL_MAX_LIGHTS`); this renderer
-/// takes any number and only warns above it.
-pub const HARNESS_MAX_LIGHTS: usize = 8;
-
-/// A scene file, checked and with defaults filled in.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SceneFile {
-    /// How messages name the file (the path as given).
-    pub file: String,
-    /// Folder that relative paths inside the file are relative to.
-    pub base_dir: PathBuf,
-    /// `resolution`: width and height in pixels.
-    pub resolution: FrameSize,
-    /// `background`, linear RGB; default black.
-    pub background: DVec3,
-    /// `camera`.
-    pub camera: CameraSpec,
-    /// `ambient`, the ambient intensity `Ia`; default black.
-    pub ambient: DVec3,
-    /// `lights`; default none.
-    pub lights: Vec<LightSpec>,
-    /// `shading`; default [`ShadingName::Phong`].
-    pub shading: ShadingName,
-    /// `specular`; default [`SpecularName::Reflection`].
-    pub specular: SpecularName,
-    /// `objects`.
-    pub objects: Vec<ObjectSpec>,
-}
-
-/// The `camera` key: `gluLookAt(eye, target, up)` then `gluPerspective(fovy_deg, W/H, near, far)`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CameraSpec {
-    /// Eye position.
-    pub eye: DVec3,
-    /// Point looked at; differs from `eye`.
-    pub target: DVec3,
-    /// Up vector; not zero and not parallel to `target − eye`.
-    pub up: DVec3,
-    /// Vertical field of view in degrees, in (0, 180).
-    pub fovy_deg: f64,
-    /// Near clip distance, > 0.
-    pub near: f64,
-    /// Far clip distance, > `near`.
-    pub far: f64,
-}
-
-/// One entry of `lights`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum LightSpec {
-    /// `{"type": "point", "position", "intensity"}`.
-    Point {
-        /// World-space position.
-        position: DVec3,
-        /// RGB intensity `Il`.
-        intensity: DVec3,
-    },
-    /// `{"type": "directional", "direction_to_light", "intensity"}`.
-    Directional {
-        /// Direction from the surface towards the light, not zero, any length.
-        to_light: DVec3,
-        /// RGB intensity `Il`.
-        intensity: DVec3,
-    },
-}
-
-/// The `shading` key, and the CLI's `--shading`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
-pub enum ShadingName {
-    /// Lighting once per face, at its centroid, with the face normal.
-    Flat,
-    /// Lighting per vertex, colours interpolated (Gouraud 1971).
-    Gouraud,
-    /// Normals interpolated linearly and renormalised, lighting per pixel (Phong 1973).
-    #[default]
-    Phong,
-    /// As phong, with spherical (SLERP) interpolation of the normals.
-    PhongSlerp,
-}
-
-impl ShadingName {
-    /// Every value, in the order the format lists them.
-    pub const ALL: [ShadingName; 4] = [Self::Flat, Self::Gouraud, Self::Phong, Self::PhongSlerp];
-
-    /// The spelling in scene files.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::Flat => "flat",
-            Self::Gouraud => "gouraud",
-            Self::Phong => "phong",
-            Self::PhongSlerp => "phong-slerp",
-        }
-    }
-}
-
-/// The `specular` key, and the CLI's `--specular`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
-pub enum SpecularName {
-    /// The textbook (R·V)^n, R = 2(L·N)N − L.
-    #[default]
-    Reflection,
-    /// Blinn's (N·H)^n, H = normalize(L + V).
-    HalfVector,
-}
-
-impl SpecularName {
-    /// Every value.
-    pub const ALL: [SpecularName; 2] = [Self::Reflection, Self::HalfVector];
-
-    /// The spelling in scene files.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::Reflection => "reflection",
-            Self::HalfVector => "half-vector",
-        }
-    }
-}
-
-/// One entry of `objects`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ObjectSpec {
-    /// The key of this object in the file, `objects[2]`, for later messages.
-    pub key: String,
-    /// `mesh`.
-    pub mesh: MeshSpec,
-    /// `material`; `None`: the materials the OBJ names (default grey for the rest).
-    pub material: Option<MaterialSpec>,
-    /// `transform`; default identity.
-    pub transform: TransformSpec,
-    /// `normals`; default [`NormalsName::Computed`].
-    pub normals: NormalsName,
-}
-
-/// The `mesh` key of an object.
-#[derive(Clone, Debug, PartialEq)]
-pub enum MeshSpec {
-    /// `{"path": "x.obj"}`.
-    Obj {
-        /// The path resolved against [`SceneFile::base_dir`].
-        path: PathBuf,
-        /// The path as written in the file.
-        written: String,
-    },
-    /// `{"generator": "icosphere", "level": L}`: `20·4^L` triangles.
-    Icosphere {
-        /// Subdivision level, 0 = icosahedron.
-        level: u32,
-    },
-    /// `{"generator": "uv-sphere", "rings": R, "segments": S}`: `2·S·(R−1)` triangles.
-    UvSphere {
-        /// Latitude bands between the poles, ≥ 2.
-        rings: u32,
-        /// Vertices per ring, ≥ 3.
-        segments: u32,
-    },
-}
-
-impl MeshSpec {
-    /// A short name for messages and labels: the file stem, `icosphere 3`, `uv-sphere 16×32`.
-    pub fn label(&self) -> String {
-        match self {
-            MeshSpec::Obj { path, .. } => path
-                .file_stem()
-                .map_or_else(|| "mesh".to_owned(), |s| s.to_string_lossy().into_owned()),
-            MeshSpec::Icosphere { level } => format!("icosphere {level}"),
-            MeshSpec::UvSphere { rings, segments } => format!("uv-sphere {rings}×{segments}"),
-        }
-    }
-}
-
-/// The `material` key of an object.
-#[derive(Clone, Debug, PartialEq)]
-pub enum MaterialSpec {
-    /// A name from the built-in table, as written (matched case-insensitively, `-`, `_` and
-    /// space alike, when the scene is built).
-    Builtin(String),
-    /// `{"mtl": file, "name": material}`.
-    Mtl {
-        /// The MTL path resolved against [`SceneFile::base_dir`].
-        path: PathBuf,
-        /// The path as written.
-        written: String,
-        /// The `newmtl` name.
-        name: String,
-    },
-    /// `{"ka", "kd", "ks", "shininess"}`, all four required.
-    Inline {
-        /// Ambient reflectance.
-        ka: DVec3,
-        /// Diffuse reflectance.
-        kd: DVec3,
-        /// Specular reflectance.
-        ks: DVec3,
-        /// Phong exponent `n` ≥ 0.
-        shininess: f64,
-    },
-}
-
-/// The `transform` key: `p' = T + Rz·Ry·Rx·(s·p)`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TransformSpec {
-    /// Uniform scale `s` > 0; default 1.
-    pub scale: f64,
-    /// Rotations in degrees about the fixed world x, then y, then z axis; default zero.
-    pub rotate_deg: DVec3,
-    /// Translation `T`; default zero.
-    pub translate: DVec3,
-}
-
-impl Default for TransformSpec {
-    fn default() -> Self {
-        TransformSpec {
-            scale: 1.0,
-            rotate_deg: DVec3::ZERO,
-            translate: DVec3::ZERO,
-        }
-    }
-}
-
-/// The `normals` key of an object.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum NormalsName {
-    /// `computed`: normalised sum of the unit normals of the faces around each OBJ `v`.
-    #[default]
-    Computed,
-    /// `file`: the OBJ's `vn` (computed where a corner has none); generators: exact.
-    File,
-}
-
-/// A scene file that cannot be used: the file, the key (if one is to blame) and why.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct SceneError {
-    /// The file, as given.
-    pub file: String,
-    /// The key path, `objects[1].transform.scale`, if the error is about one key.
-    pub key: Option<String>,
-    /// What is wrong.
-    pub message: String,
-}
-
-impl fmt::Display for SceneError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match &self.key {
-            Some(k) => write!(f, "{}: key '{}': {}", self.file, k, self.message),
-            None => write!(f, "{}: {}", self.file, self.message),
-        }
-    }
-}
-
-impl std::error::Error for SceneError {}
-
-impl SceneFile {
-    /// Reads and parses a scene file; relative paths inside it are relative to its folder.
-    ///
-    /// # Errors
-    /// A missing or unreadable file, or any error of [`SceneFile::parse`].
-    pub fn load(path: &Path) -> Result<SceneFile, SceneError> {
-        let file = path.display().to_string();
-        let text = std::fs::read(path).map_err(|e| SceneError {
-            file: file.clone(),
-            key: None,
-            message: format!(
-                "cannot read the scene file: {}",
-                phong_output::describe_io(&e)
-            ),
-        })?;
-        let text = String::from_utf8(text).map_err(|e| SceneError {
-            file: file.clone(),
-            key: None,
-            message: format!("not UTF-8 text (byte {})", e.utf8_error().valid_up_to()),
-        })?;
-        // A bare file name has the empty folder, which joins to plain relative paths.
-        let base_dir = path.parent().map_or_else(PathBuf::new, Path::to_path_buf);
-        SceneFile::parse(&text, &file, &base_dir)
-    }
-
-    /// Parses the text of a scene file. `file` names it in messages; `base_dir` resolves
-    /// relative paths.
-    ///
-    /// # Errors
-    /// Invalid JSON (line and column), duplicate keys, unknown keys, missing required keys,
-    /// wrong types, non-integers where an integer is needed, and out-of-range values, each
-    /// naming the key.
-    pub fn parse(text: &str, file: &str, base_dir: &Path) -> Result<SceneFile, SceneError> {
-        let chk = Check { file };
-        let root = Json::parse(text).map_err(|e| chk.json_error(text, &e))?;
-        chk.scene(&root, base_dir)
-    }
-
-    /// Notes about the file that do not stop it from rendering: more lights than the
-    /// llvmpipe harness draws, `phong-slerp` on the harness.
-    pub fn notes(&self) -> Vec<String> {
-        let mut out = Vec::new();
-        if self.lights.len() > HARNESS_MAX_LIGHTS {
-            out.push(format!(
-                "{}: {} lights; the llvmpipe harness draws at most {HARNESS_MAX_LIGHTS}",
-                self.file,
-                self.lights.len()
-            ));
-        }
-        out
-    }
-}
+use crate::error::{ErrorKind, Location, SceneError};
+use crate::json::Json;
+use crate::limits::{MAX_GENERATED_TRIANGLES, MAX_UV_RINGS, MAX_UV_SEGMENTS};
+use crate::{
+    CameraSpec, LightSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, Resolution,
+    SceneFile, ShadingName, SpecularName, TransformSpec,
+};
 
 /// The keys of each object, in the order the format lists them.
 const TOP_KEYS: &[&str] = &[
@@ -350,8 +40,9 @@ const OBJECT_KEYS: &[&str] = &["mesh", "material", "transform", "normals"];
 const TRANSFORM_KEYS: &[&str] = &["scale", "rotate_deg", "translate"];
 
 /// The checks, each naming `file` and the key.
-struct Check<'a> {
-    file: &'a str,
+pub(crate) struct Check<'a> {
+    /// How messages name the file.
+    pub(crate) file: &'a str,
 }
 
 /// The entries of a checked JSON object.
@@ -380,14 +71,10 @@ fn choices(list: &[&str]) -> String {
 
 impl Check<'_> {
     fn fail<T>(&self, key: &str, message: impl Into<String>) -> Result<T, SceneError> {
-        Err(SceneError {
-            file: self.file.to_owned(),
-            key: (!key.is_empty()).then(|| key.to_owned()),
-            message: message.into(),
-        })
+        Err(SceneError::new(ErrorKind::Invalid, self.file, key, message))
     }
 
-    fn json_error(&self, text: &str, e: &serde_json::Error) -> SceneError {
+    pub(crate) fn json_error(&self, text: &str, e: &serde_json::Error) -> SceneError {
         let full = e.to_string();
         let suffix = format!(" at line {} column {}", e.line(), e.column());
         let msg = full.strip_suffix(&suffix).unwrap_or(&full);
@@ -412,13 +99,20 @@ impl Check<'_> {
             ""
         };
         SceneError {
-            file: self.file.to_owned(),
-            key: None,
-            message: format!(
-                "invalid JSON at line {} column {}: {msg}{hint}",
-                e.line(),
-                e.column()
-            ),
+            location: Some(Location {
+                line: e.line(),
+                column: e.column(),
+            }),
+            ..SceneError::new(
+                ErrorKind::Syntax,
+                self.file,
+                "",
+                format!(
+                    "invalid JSON at line {} column {}: {msg}{hint}",
+                    e.line(),
+                    e.column()
+                ),
+            )
         }
     }
 
@@ -533,7 +227,7 @@ impl Check<'_> {
         )
     }
 
-    fn scene(&self, root: &Json, base_dir: &Path) -> Result<SceneFile, SceneError> {
+    pub(crate) fn scene(&self, root: &Json, base_dir: &Path) -> Result<SceneFile, SceneError> {
         let top = self.object(root, "", TOP_KEYS, &["resolution", "camera", "objects"])?;
         let resolution = self.resolution(top.get("resolution").unwrap_or(&Json::Null))?;
         let background = top
@@ -559,10 +253,7 @@ impl Check<'_> {
             None => ShadingName::default(),
             Some(v) => {
                 let w = self.word(v, "shading", &shading_words)?;
-                ShadingName::ALL
-                    .into_iter()
-                    .find(|s| s.as_str() == w)
-                    .unwrap_or_default()
+                ShadingName::from_word(w).unwrap_or_default()
             }
         };
         let specular_words: Vec<&str> = SpecularName::ALL.iter().map(|s| s.as_str()).collect();
@@ -570,10 +261,7 @@ impl Check<'_> {
             None => SpecularName::default(),
             Some(v) => {
                 let w = self.word(v, "specular", &specular_words)?;
-                SpecularName::ALL
-                    .into_iter()
-                    .find(|s| s.as_str() == w)
-                    .unwrap_or_default()
+                SpecularName::from_word(w).unwrap_or_default()
             }
         };
         let objects = match top.get("objects") {
@@ -604,7 +292,7 @@ impl Check<'_> {
         })
     }
 
-    fn resolution(&self, v: &Json) -> Result<FrameSize, SceneError> {
+    fn resolution(&self, v: &Json) -> Result<Resolution, SceneError> {
         let Json::Array(a) = v else {
             return self.fail(
                 "resolution",
@@ -619,7 +307,7 @@ impl Check<'_> {
         }
         let w = self.uint(&a[0], "resolution[0]", 1)?;
         let h = self.uint(&a[1], "resolution[1]", 1)?;
-        FrameSize::new(w, h).or_else(|e: SizeError| self.fail("resolution", e.to_string()))
+        Resolution::new(w, h).or_else(|e| self.fail("resolution", e))
     }
 
     fn camera(&self, v: &Json) -> Result<CameraSpec, SceneError> {
@@ -855,10 +543,6 @@ impl Check<'_> {
     }
 }
 
-/// `s` quoted for messages (re-exported helper for the build step).
-pub(crate) fn quote(s: &str) -> String {
-    quoted(s)
-}
 
 #[cfg(test)]
 mod tests {
@@ -1299,3 +983,4 @@ mod tests {
         }
     }
 }
+

@@ -5,7 +5,9 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand};
 use phong_output::Destination;
 
-use crate::scene::{ShadingName, SpecularName};
+use clap::builder::{EnumValueParser, TypedValueParser};
+use phong_scene::{ShadingName, SpecularName};
+
 use crate::size::FrameSize;
 
 /// The `phong` command line.
@@ -71,6 +73,50 @@ pub enum Command {
     Info(InfoArgs),
 }
 
+/// The words of `--shading`: those of the scene format's `shading` key
+/// ([`ShadingName`], which has no clap dependency), with their help.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum ShadingArg {
+    /// Lighting once per face, at its centroid, with the face normal.
+    Flat,
+    /// Lighting per vertex, colours interpolated (Gouraud 1971).
+    Gouraud,
+    /// Normals interpolated linearly and renormalised, lighting per pixel (Phong 1973).
+    Phong,
+    /// As phong, with spherical (SLERP) interpolation of the normals.
+    PhongSlerp,
+}
+
+impl From<ShadingArg> for ShadingName {
+    fn from(a: ShadingArg) -> ShadingName {
+        match a {
+            ShadingArg::Flat => ShadingName::Flat,
+            ShadingArg::Gouraud => ShadingName::Gouraud,
+            ShadingArg::Phong => ShadingName::Phong,
+            ShadingArg::PhongSlerp => ShadingName::PhongSlerp,
+        }
+    }
+}
+
+/// The words of `--specular`: those of the scene format's `specular` key
+/// ([`SpecularName`]), with their help.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum SpecularArg {
+    /// The textbook (R·V)^n, R = 2(L·N)N − L.
+    Reflection,
+    /// Blinn's (N·H)^n, H = normalize(L + V).
+    HalfVector,
+}
+
+impl From<SpecularArg> for SpecularName {
+    fn from(a: SpecularArg) -> SpecularName {
+        match a {
+            SpecularArg::Reflection => SpecularName::Reflection,
+            SpecularArg::HalfVector => SpecularName::HalfVector,
+        }
+    }
+}
+
 /// The help of every `-o`: how outputs are written.
 const OUTPUT_HELP: &str = "Output PNG, or - for standard output (when it is not a terminal). A \
     symbolic link is followed and the file it points to replaced whole (the link stays a link); \
@@ -80,11 +126,11 @@ const OUTPUT_HELP: &str = "Output PNG, or - for standard output (when it is not 
 #[derive(Debug, Clone, Args)]
 pub struct FrameArgs {
     /// Where lighting is evaluated [default: the scene's `shading`, else phong].
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = EnumValueParser::<ShadingArg>::new().map(ShadingName::from))]
     pub shading: Option<ShadingName>,
     /// Specular term: reflection = (R·V)^n, half-vector = (N·H)^n [default: the scene's, else
     /// reflection].
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = EnumValueParser::<SpecularArg>::new().map(SpecularName::from))]
     pub specular: Option<SpecularName>,
     /// Image size `WxH` [default: the scene's resolution, else 640x480].
     #[arg(
@@ -254,6 +300,31 @@ mod tests {
     #[test]
     fn command_line_is_consistent() {
         Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn option_words_are_the_scene_formats() {
+        use clap::ValueEnum;
+        let words = |v: &[_]| -> Vec<String> {
+            v.iter()
+                .map(|a: &ShadingArg| a.to_possible_value().expect("visible").get_name().to_owned())
+                .collect()
+        };
+        let shading: Vec<&str> = ShadingName::ALL.iter().map(|s| s.as_str()).collect();
+        assert_eq!(words(ShadingArg::value_variants()), shading, "--shading");
+        for a in ShadingArg::value_variants() {
+            let name = a.to_possible_value().expect("visible");
+            assert_eq!(ShadingName::from(*a).as_str(), name.get_name(), "maps to its own word");
+        }
+        for a in SpecularArg::value_variants() {
+            let name = a.to_possible_value().expect("visible");
+            assert_eq!(SpecularName::from(*a).as_str(), name.get_name(), "--specular");
+        }
+        assert_eq!(
+            SpecularArg::value_variants().len(),
+            SpecularName::ALL.len(),
+            "every specular word"
+        );
     }
 
     #[test]

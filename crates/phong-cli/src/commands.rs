@@ -9,6 +9,10 @@ use glam::DVec3;
 use phong_lighting::{Material, SpecularModel, builtin_materials};
 use phong_output::{Destination, check_one_stdout};
 use phong_raster::{Frame, RenderOptions, Renderer, Shading};
+use phong_scene::{
+    CameraSpec, LightSpec, LoadedScene, MeshSpec, NormalsName, ObjectSpec, Resolution, SceneFile,
+    ShadingName, SpecularName, TransformSpec, builtin_material,
+};
 
 use crate::cli::{
     Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, PngSize, RenderArgs,
@@ -16,13 +20,8 @@ use crate::cli::{
 };
 use crate::label::{Canvas, Panel, compose};
 use crate::progress::{Progress, interactive};
-use crate::scene::{
-    CameraSpec, LightSpec, MeshSpec, NormalsName, ObjectSpec, SceneFile, ShadingName, SpecularName,
-    TransformSpec,
-};
 use crate::size::{FrameSize, memory_budget};
 use crate::stats::{StageTimes, StatsReport};
-use crate::world::{ObjCache, World, build_world};
 
 /// The built-in scene of `phong render` with no input.
 pub const DEFAULT_SCENE: &str = include_str!("../scenes/default.json");
@@ -72,13 +71,6 @@ impl Input {
     }
 }
 
-/// A scene file and its world, ready to render.
-struct Loaded {
-    file: SceneFile,
-    world: World,
-    warnings: Vec<String>,
-}
-
 /// The scene for a model: one object with its own materials, framed by [`frame_model`].
 fn model_scene(path: &Path, size: FrameSize) -> SceneFile {
     // Loaded by the path as given (messages show it); saved scenes get the absolute path.
@@ -86,7 +78,10 @@ fn model_scene(path: &Path, size: FrameSize) -> SceneFile {
     SceneFile {
         file: path.display().to_string(),
         base_dir: PathBuf::from("."),
-        resolution: size,
+        resolution: Resolution {
+            width: size.width,
+            height: size.height,
+        },
         background: DVec3::ZERO,
         camera: CameraSpec {
             eye: DVec3::new(0.0, 0.0, 3.0),
@@ -122,8 +117,9 @@ fn model_scene(path: &Path, size: FrameSize) -> SceneFile {
 /// eye = c + d · normalize(0, 0.3, 1)     near = max(d − 1.5r, d/1000)     far = d + 1.5r
 /// key light at c + 4r · normalize(1, 1.2, 1.4), intensity 0.8; fill: direction (−1, 0.3, 0.6), 0.25
 /// ```
-fn frame_model(file: &mut SceneFile, world: &mut World) {
-    let (centre, radius) = world.bounding_sphere().unwrap_or((DVec3::ZERO, 1.0));
+fn frame_model(loaded: &mut LoadedScene) {
+    let (centre, radius) = loaded.bounding_sphere().unwrap_or((DVec3::ZERO, 1.0));
+    let file = &mut loaded.file;
     let radius = if radius > 0.0 && radius.is_finite() {
         radius
     } else {
@@ -153,84 +149,81 @@ fn frame_model(file: &mut SceneFile, world: &mut World) {
             intensity: DVec3::splat(0.25),
         },
     ];
-    world.scene.camera = crate::world::camera(&file.camera);
-    world.scene.lights = file.lights.iter().map(crate::world::light).collect();
+    loaded.scene.camera = file.camera.to_camera();
+    loaded.scene.lights = file.lights.iter().map(LightSpec::to_light).collect();
 }
 
-fn load(input: &Input, frame: &FrameArgs, model_size: FrameSize) -> Result<Loaded> {
-    let mut cache = ObjCache::default();
-    let material = frame.material.as_deref();
+/// The `--material` override, checked.
+fn material_override(frame: &FrameArgs) -> Result<Option<Material>> {
+    frame
+        .material
+        .as_deref()
+        .map(|name| builtin_material(name).map_err(|m| anyhow!("--material: {m}")))
+        .transpose()
+}
+
+/// Reads the files a scene names: the built-in scene's bunny from the binary, the rest
+/// from the file system.
+fn read_scene_file(path: &Path) -> std::io::Result<Vec<u8>> {
+    if path == Path::new(BUILTIN_LABEL).join("bunny.obj") {
+        return Ok(DEFAULT_BUNNY.as_bytes().to_vec());
+    }
+    phong_scene::read_file(path)
+}
+
+/// The scene's resolution as a frame size (checked the same way).
+fn frame_size(r: Resolution) -> FrameSize {
+    FrameSize {
+        width: r.width,
+        height: r.height,
+    }
+}
+
+fn load(input: &Input, frame: &FrameArgs, model_size: FrameSize) -> Result<LoadedScene> {
     match input {
         Input::Builtin(text) => {
             let base = PathBuf::from(BUILTIN_LABEL);
-            cache.embed(base.join("bunny.obj"), DEFAULT_BUNNY);
             let file = SceneFile::parse(text, BUILTIN_LABEL, &base)?;
-            let world = build_world(&file, material, &mut cache)?;
-            let warnings = file
-                .notes()
-                .into_iter()
-                .chain(world.warnings.iter().cloned())
-                .collect();
-            Ok(Loaded {
-                file,
-                world,
-                warnings,
-            })
+            Ok(file.build(material_override(frame)?, read_scene_file)?)
         }
         Input::Scene(path) => {
             let file = SceneFile::load(path)?;
-            let world = build_world(&file, material, &mut cache)?;
-            let warnings = file
-                .notes()
-                .into_iter()
-                .chain(world.warnings.iter().cloned())
-                .collect();
-            Ok(Loaded {
-                file,
-                world,
-                warnings,
-            })
+            Ok(file.build(material_override(frame)?, read_scene_file)?)
         }
         Input::Model(path) => {
             if !path.is_file() {
                 bail!("{}: OBJ file not found", path.display());
             }
-            let mut file = model_scene(path, model_size);
-            let mut world = build_world(&file, material, &mut cache).map_err(|e| {
-                // The scene is made up here: name the model, not a key.
-                anyhow!("{}", e.message)
-            })?;
-            if world.triangles() == 0 {
+            let file = model_scene(path, model_size);
+            // The scene is made up here: messages name the model, or nothing.
+            let material = match frame.material.as_deref() {
+                Some(name) => Some(builtin_material(name).map_err(|m| anyhow!("{m}"))?),
+                None => None,
+            };
+            let mut loaded = file
+                .build(material, read_scene_file)
+                .map_err(|e| {
+                    // The scene is made up here: name the model, not a key.
+                    anyhow!("{}", e.message)
+                })?;
+            if loaded.triangles() == 0 {
                 bail!(
                     "{}: the model has no faces; nothing to render",
                     path.display()
                 );
             }
-            frame_model(&mut file, &mut world);
-            let warnings = world.warnings.clone();
-            Ok(Loaded {
-                file,
-                world,
-                warnings,
-            })
+            frame_model(&mut loaded);
+            Ok(loaded)
         }
     }
 }
 
 fn shading(s: ShadingName) -> Shading {
-    match s {
-        ShadingName::Flat => Shading::Flat,
-        ShadingName::Gouraud => Shading::Gouraud,
-        ShadingName::Phong => Shading::Phong,
-        ShadingName::PhongSlerp => Shading::PhongSlerp,
-    }
+    s.to_shading()
 }
 
 fn specular(s: SpecularName) -> SpecularModel {
-    match s {
-        SpecularName::Reflection => SpecularModel::Reflection,
-        SpecularName::HalfVector => SpecularModel::HalfVector,
-    }
+    s.to_model()
 }
 
 /// Render options for a frame of `size`, refused before anything is allocated if the
@@ -274,7 +267,7 @@ fn options(
 /// sRGB encoding of a float frame), with the renderer kept between calls.
 fn render_rgba(
     renderer: &mut Option<Renderer>,
-    world: &World,
+    world: &LoadedScene,
     opts: &RenderOptions,
     srgb: bool,
     rgba: &mut Vec<u8>,
@@ -295,7 +288,7 @@ fn render_rgba(
     }
 }
 
-fn render_frame(world: &World, opts: &RenderOptions, what: &str) -> Result<Frame> {
+fn render_frame(world: &LoadedScene, opts: &RenderOptions, what: &str) -> Result<Frame> {
     phong_raster::render(&world.scene, opts).map_err(|e| anyhow!("{what}: {e}"))
 }
 
@@ -405,7 +398,7 @@ fn render(a: &RenderArgs) -> Result<()> {
         let t0 = Instant::now();
         let loaded = load(&input, &a.frame, model_size)?;
         let load_time = t0.elapsed();
-        let size = a.frame.size.unwrap_or(loaded.file.resolution);
+        let size = a.frame.size.unwrap_or(frame_size(loaded.file.resolution));
         let opts = options(
             size,
             a.frame.shading.unwrap_or(loaded.file.shading),
@@ -414,7 +407,7 @@ fn render(a: &RenderArgs) -> Result<()> {
         )?;
         let stats = render_rgba(
             &mut renderer,
-            &loaded.world,
+            &loaded,
             &opts,
             a.frame.srgb,
             &mut rgba,
@@ -471,7 +464,7 @@ fn render(a: &RenderArgs) -> Result<()> {
 
 /// Writes the scene that was rendered, as a scene file.
 fn save_scene(file: &SceneFile, input: &Input, out: &Destination) -> Result<()> {
-    let text = crate::scene_json::to_json(file);
+    let text = phong_scene::save(file);
     if let (Input::Builtin(_), Some(path)) = (input, out.as_path()) {
         // The built-in scene names `bunny.obj` next to itself.
         let bunny = path
@@ -488,7 +481,7 @@ fn save_scene(file: &SceneFile, input: &Input, out: &Destination) -> Result<()> 
 /// Renders one panel `repeat` times after a warm-up; returns the image and the median
 /// frame time (setup + raster).
 fn panel(
-    world: &World,
+    world: &LoadedScene,
     opts: &RenderOptions,
     repeat: u32,
     srgb: bool,
@@ -585,7 +578,7 @@ fn compare(a: &CompareArgs) -> Result<()> {
     for (mode, title, how) in &modes {
         let opts = options(size, *mode, spec, &a.frame)?;
         let (image, t) = panel(
-            &loaded.world,
+            &loaded,
             &opts,
             a.repeat,
             a.frame.srgb,
@@ -607,7 +600,7 @@ fn compare(a: &CompareArgs) -> Result<()> {
     };
     let heading = format!(
         "{what}: {} triangles, {}x{}, {} specular",
-        loaded.world.triangles(),
+        loaded.triangles(),
         size.width,
         size.height,
         spec.as_str()
@@ -617,11 +610,11 @@ fn compare(a: &CompareArgs) -> Result<()> {
 }
 
 /// The scene of one sphere panel of `materials` and `shininess`.
-fn sphere_world(material: Material, lights: Vec<LightSpec>, ambient: f64) -> World {
+fn sphere_world(material: Material, lights: Vec<LightSpec>, ambient: f64) -> LoadedScene {
     let file = SceneFile {
         file: "<sphere>".into(),
         base_dir: PathBuf::from("."),
-        resolution: FrameSize {
+        resolution: Resolution {
             width: 160,
             height: 160,
         },
@@ -640,18 +633,15 @@ fn sphere_world(material: Material, lights: Vec<LightSpec>, ambient: f64) -> Wor
         specular: SpecularName::Reflection,
         objects: Vec::new(),
     };
-    let mut world = build_world(&file, None, &mut ObjCache::default()).unwrap_or_else(|_| World {
-        scene: phong_raster::Scene {
-            camera: crate::world::camera(&file.camera),
-            background: glam::Vec3::ZERO,
-            ambient: glam::Vec3::splat(ambient as f32),
-            lights: Vec::new(),
-            materials: Vec::new(),
-            meshes: Vec::new(),
-        },
-        objects: Vec::new(),
-        warnings: Vec::new(),
-    });
+    // A scene without objects names no file: building it cannot fail.
+    let mut world = file
+        .build(None, |p: &Path| {
+            Err(std::io::Error::new(
+                std::io::ErrorKind::NotFound,
+                p.display().to_string(),
+            ))
+        })
+        .expect("a scene without objects builds");
     let mut mesh = phong_raster::icosphere(4);
     mesh.runs.clear();
     world.scene.materials = vec![material];
@@ -734,7 +724,7 @@ fn shininess(a: &ShininessArgs) -> Result<()> {
     a.output.check_writable()?;
     let (size, opts) = figure_options(&a.frame, 240)?;
     let base = match &a.frame.material {
-        Some(name) => crate::world::builtin(name).map_err(|m| anyhow!("--material: {m}"))?,
+        Some(name) => builtin_material(name).map_err(|m| anyhow!("--material: {m}"))?,
         None => SHININESS_MATERIAL,
     };
     let lights = vec![LightSpec::Point {
@@ -886,7 +876,7 @@ fn info(a: &InfoArgs) -> Result<()> {
         };
     }
     let mut verts = 0;
-    for o in &loaded.world.objects {
+    for o in &loaded.objects {
         verts += o.vertices;
         let normals = match o.normals {
             NormalsName::Computed => "computed",
@@ -909,9 +899,9 @@ fn info(a: &InfoArgs) -> Result<()> {
     }
     s += &format!(
         "  total: {verts} vertices, {} triangles\n",
-        loaded.world.triangles()
+        loaded.triangles()
     );
-    if let Some((centre, r)) = loaded.world.bounding_sphere() {
+    if let Some((centre, r)) = loaded.bounding_sphere() {
         s += &format!(
             "  bounding sphere: centre {} radius {}\n",
             fmt_v(centre.as_vec3()),

@@ -4,9 +4,11 @@
 //! This crate is the only one of the workspace that touches arguments, input files, PNG
 //! output and the terminal; every file it writes goes through `phong-output` (regular
 //! files replaced whole, symbolic links followed, devices and pipes written directly, `-`
-//! for standard output), whose [`Destination`] and [`OutputError`] it re-exports. Its library half holds the strict scene-file parser (the JSON format
-//! of `docs/scene-format.md`, which the llvmpipe reference harness reads too), the image
-//! labelling and the stage timings, so tests and other tools can use them.
+//! for standard output), whose [`Destination`] and [`OutputError`] it re-exports. Scene
+//! files (the JSON format of `docs/scene-format.md`, which the llvmpipe reference harness
+//! reads too) are read and written by `phong-scene`, whose types it re-exports. Its
+//! library half holds the image labelling, image sizes and the stage timings, so tests
+//! and other tools can use them.
 //!
 //! ```
 //! use std::path::Path;
@@ -35,14 +37,10 @@
 
 mod cli;
 mod commands;
-mod json;
 mod label;
 mod progress;
-mod scene;
-mod scene_json;
 mod size;
 mod stats;
-mod world;
 
 pub use cli::{
     Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, RenderArgs, ShininessArgs,
@@ -54,15 +52,14 @@ pub use label::{
     text_width,
 };
 pub use phong_output::{Destination, OutputError};
-pub use scene::{
-    CameraSpec, HARNESS_MAX_LIGHTS, LightSpec, MAX_GENERATED_TRIANGLES, MAX_UV_RINGS,
-    MAX_UV_SEGMENTS, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, SceneError, SceneFile,
-    ShadingName, SpecularName, TransformSpec,
+pub use phong_scene::{
+    CameraSpec, HARNESS_MAX_LIGHTS, LightSpec, LoadedScene, MAX_GENERATED_TRIANGLES,
+    MAX_UV_RINGS, MAX_UV_SEGMENTS, MaterialSpec, MeshSpec, NormalsName, ObjectReport,
+    ObjectSpec, SceneError, SceneFile, ShadingName, SpecularName, TransformSpec,
+    save as scene_to_json,
 };
-pub use scene_json::to_json as scene_to_json;
 pub use size::{
     BYTES_PER_PIXEL, BYTES_PER_SAMPLE, FALLBACK_BUDGET, FrameSize, MAX_SIDE, SizeError,
     memory_budget,
 };
 pub use stats::{StageTimes, StatsReport, TimesMs, median};
-pub use world::{ObjCache, ObjectReport, World, build_world};

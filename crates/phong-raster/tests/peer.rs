@@ -1,23 +1,23 @@
-//! Our renders of the llvmpipe harness' three project scenes against
-//! llvmpipe's own images (`tests/data/peer/`, see `tests/data/README.md`).
+//! Our renders of the llvmpipe harness' three project scenes, and of the
+//! repository's example scenes, against llvmpipe's own images
+//! (`tests/data/peer/`, see `tests/data/README.md`).
 //!
-//! The scene files are parsed by the CLI crate, which this crate cannot
-//! depend on, so each scene is built here by hand from its JSON file
-//! (`tests/data/peer/<name>.json`); OBJ and MTL files are read with
-//! `phong-mtl`. The thresholds are the issue's: mean |d| ≤ 0.5/255 and at
-//! most 0.1 % of pixels with a channel off by more than 2/255 (silhouette
-//! pixels included). On failure our image and an expected | diff | ours strip
-//! are written to `target/peer/`.
+//! The scene files are read with `phong-scene` (a dev-dependency), as the
+//! `phong` command reads them: the harness' scenes from
+//! `tests/data/peer/<name>.json`, whose paths point into the harness'
+//! folders, through a resolver that serves the file of that name from
+//! `tests/data/`; the repository's `scenes/*.json` straight from disk. The
+//! thresholds are the issue's: mean |d| ≤ 0.5/255 and at most 0.1 % of pixels
+//! with a channel off by more than 2/255 (silhouette pixels included). On
+//! failure our image and an expected | diff | ours strip are written to
+//! `target/peer/`.
 
 mod common;
 
-use glam::{DVec3, Vec3};
-use phong_lighting::{Light, Material, SpecularModel};
-use phong_mtl::{ObjOptions, Strictness, load_mtl, load_obj};
-use phong_raster::{
-    Camera, MaterialRun, Mesh, RenderOptions, Scene, Shading, Transform, icosphere, render,
-    uv_sphere,
-};
+use std::path::{Path, PathBuf};
+
+use phong_raster::{RenderOptions, Scene, Shading, render};
+use phong_scene::LoadedScene;
 
 /// The thresholds.
 const MAX_MEAN_ABS: f64 = 0.5 / 255.0;
@@ -28,15 +28,13 @@ fn data(name: &str) -> std::path::PathBuf {
     common::tests_dir().join("data").join(name)
 }
 
-fn check_against_llvmpipe(name: &str, scene: &Scene, shading: Shading, specular: SpecularModel) {
-    let options = RenderOptions {
-        width: 640,
-        height: 480,
-        shading,
-        specular,
-        ..RenderOptions::default()
-    };
-    let frame = render(scene, &options).expect("the peer scenes are valid");
+fn check_against_llvmpipe(name: &str, scene: &Scene, options: &RenderOptions) {
+    assert_eq!(
+        (options.width, options.height),
+        (640, 480),
+        "{name}: the llvmpipe images are 640×480"
+    );
+    let frame = render(scene, options).expect("the peer scenes are valid");
     let ours = common::Rgb8::from_frame(&frame);
     let theirs =
         common::Rgb8::load(&data(&format!("peer/{name}.png"))).expect("the llvmpipe image");
@@ -63,103 +61,45 @@ fn check_against_llvmpipe(name: &str, scene: &Scene, shading: Shading, specular:
     }
 }
 
-fn camera(eye: [f32; 3]) -> Camera {
-    Camera {
-        eye: Vec3::from_array(eye),
-        target: Vec3::ZERO,
-        up: Vec3::Y,
-        fovy_deg: 45.0,
-        near: 0.1,
-        far: 100.0,
-    }
+/// A harness scene, `tests/data/peer/<name>.json`: each file it names is served
+/// from `tests/data/` by its file name.
+fn harness_scene(name: &str) -> LoadedScene {
+    let path = data(&format!("peer/{name}.json"));
+    let text = std::fs::read_to_string(&path).expect("the harness scene");
+    let serve = |p: &Path| {
+        let file = p.file_name().expect("a file name");
+        std::fs::read(data(&file.to_string_lossy()))
+    };
+    let loaded = phong_scene::parse(&text, &format!("{name}.json"), Path::new(""), serve)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(loaded.warnings.is_empty(), "{name}: {:?}", loaded.warnings);
+    loaded
+}
+
+/// The repository's `scenes/<name>.json`, read as the `phong` command reads it.
+fn repo_scene(name: &str) -> LoadedScene {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../../scenes/{name}.json"));
+    let loaded = phong_scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert!(loaded.warnings.is_empty(), "{name}: {:?}", loaded.warnings);
+    loaded
 }
 
 /// `icosphere_gouraud.json`: icosphere level 2, "ruby", computed normals,
 /// Gouraud, textbook specular.
 #[test]
 fn icosphere_gouraud_matches_llvmpipe() {
-    let mut mesh = icosphere(2);
-    mesh.normals = None; // "normals": "computed" (the default)
-    let scene = Scene {
-        camera: camera([0.0, 0.0, 3.0]),
-        background: Vec3::ZERO,
-        ambient: Vec3::splat(0.2),
-        lights: vec![
-            Light::Point {
-                position: Vec3::new(3.0, 3.0, 4.0),
-                intensity: Vec3::splat(0.8),
-            },
-            Light::Directional {
-                to_light: Vec3::new(-1.0, 0.3, 0.5),
-                intensity: Vec3::new(0.2, 0.25, 0.4),
-            },
-        ],
-        materials: vec![Material::named("ruby").expect("built-in")],
-        meshes: vec![mesh],
-    };
-    check_against_llvmpipe(
-        "icosphere_gouraud",
-        &scene,
-        Shading::Gouraud,
-        SpecularModel::Reflection,
-    );
-}
-
-fn obj_mesh(file: &str, transform: &Transform) -> (Mesh, phong_mtl::ObjModel) {
-    let obj = load_obj(data(file), &ObjOptions::default()).expect("test OBJ loads");
-    let mut mesh = Mesh {
-        positions: obj.positions.clone(),
-        normals: None, // "computed": per OBJ `v`, uniform weighting, in world space
-        triangles: obj.triangles.clone(),
-        runs: Vec::new(),
-    };
-    transform.apply(&mut mesh);
-    (mesh, obj)
+    let s = harness_scene("icosphere_gouraud");
+    assert_eq!(s.options.shading, Shading::Gouraud, "read as written");
+    check_against_llvmpipe("icosphere_gouraud", &s.scene, &s.options);
 }
 
 /// `bunny_phong_blinn.json`: the bunny rotated 30° about y, `example.mtl`
 /// "clay", Phong shading with Blinn's half vector, three lights.
 #[test]
 fn bunny_phong_blinn_matches_llvmpipe() {
-    let (mesh, _) = obj_mesh(
-        "bunny.obj",
-        &Transform {
-            rotate_deg: DVec3::new(0.0, 30.0, 0.0),
-            ..Default::default()
-        },
-    );
-    let lib = load_mtl(data("example.mtl"), Strictness::Strict).expect("example.mtl parses");
-    let (clay, _) = lib
-        .get("clay")
-        .expect("clay is in example.mtl")
-        .to_material();
-    let scene = Scene {
-        camera: camera([0.0, 0.25, 2.3]),
-        background: Vec3::ZERO,
-        ambient: Vec3::splat(0.2),
-        lights: vec![
-            Light::Point {
-                position: Vec3::new(2.0, 3.0, 3.0),
-                intensity: Vec3::splat(0.8),
-            },
-            Light::Point {
-                position: Vec3::new(-3.0, 1.0, 1.0),
-                intensity: Vec3::new(0.3, 0.3, 0.45),
-            },
-            Light::Directional {
-                to_light: Vec3::new(0.0, 1.0, 0.5),
-                intensity: Vec3::splat(0.1),
-            },
-        ],
-        materials: vec![clay],
-        meshes: vec![mesh],
-    };
-    check_against_llvmpipe(
-        "bunny_phong_blinn",
-        &scene,
-        Shading::Phong,
-        SpecularModel::HalfVector,
-    );
+    let s = harness_scene("bunny_phong_blinn");
+    assert_eq!(s.scene.lights.len(), 3, "three lights");
+    check_against_llvmpipe("bunny_phong_blinn", &s.scene, &s.options);
 }
 
 /// `cornell_mixed.json`: the Cornell box OBJ with its own five materials
@@ -168,152 +108,25 @@ fn bunny_phong_blinn_matches_llvmpipe() {
 /// and `file` (exact) normals; Phong, textbook specular.
 #[test]
 fn cornell_mixed_matches_llvmpipe() {
-    let (mut box_mesh, obj) = obj_mesh(
-        "cornell_box.obj",
-        &Transform {
-            scale: 0.0035,
-            rotate_deg: DVec3::new(0.0, 180.0, 0.0),
-            translate: DVec3::new(0.973, -0.9604, 0.9786),
-        },
-    );
-    // Scene materials: 0 = the default grey, 1.. = the OBJ's, then the spheres'.
-    let mut materials = vec![Material::default()];
-    materials.extend(obj.materials.iter().map(|(_, m)| *m));
-    box_mesh.runs = obj
-        .runs
-        .iter()
-        .map(|r| MaterialRun {
-            first: r.first,
-            count: r.count,
-            material: r.material.map_or(0, |m| m + 1),
-        })
-        .collect();
-    let bronze_index = materials.len() as u32;
-    materials.push(Material::named("Polished-Bronze").expect("built-in"));
-    let mut bronze = icosphere(4);
-    bronze.normals = None;
-    Transform {
-        scale: 0.2,
-        translate: DVec3::new(0.324, -0.183, 0.387),
-        ..Default::default()
-    }
-    .apply(&mut bronze);
-    bronze.runs = vec![MaterialRun {
-        first: 0,
-        count: bronze.triangles.len() as u32,
-        material: bronze_index,
-    }];
-    let blue_index = materials.len() as u32;
-    materials.push(Material {
-        ka: Vec3::new(0.02, 0.04, 0.1),
-        kd: Vec3::new(0.1, 0.25, 0.7),
-        ks: Vec3::splat(0.6),
-        shininess: 48.0,
-        ..Material::default()
-    });
-    let mut blue = uv_sphere(16, 32); // "normals": "file": the exact sphere normals
-    Transform {
-        scale: 0.18,
-        translate: DVec3::new(-0.317, 0.375, -0.251),
-        ..Default::default()
-    }
-    .apply(&mut blue);
-    blue.runs = vec![MaterialRun {
-        first: 0,
-        count: blue.triangles.len() as u32,
-        material: blue_index,
-    }];
-    let scene = Scene {
-        camera: camera([0.0, 0.0, 3.5]),
-        background: Vec3::ZERO,
-        ambient: Vec3::splat(0.15),
-        lights: vec![
-            Light::Point {
-                position: Vec3::new(0.0, 0.85, 0.0),
-                intensity: Vec3::new(0.9, 0.88, 0.8),
-            },
-            Light::Directional {
-                to_light: Vec3::new(0.2, 0.4, 1.0),
-                intensity: Vec3::splat(0.15),
-            },
-        ],
-        materials,
-        meshes: vec![box_mesh, bronze, blue],
-    };
-    check_against_llvmpipe(
-        "cornell_mixed",
-        &scene,
-        Shading::Phong,
-        SpecularModel::Reflection,
-    );
+    let s = harness_scene("cornell_mixed");
+    assert_eq!(s.scene.meshes.len(), 3, "three objects");
+    check_against_llvmpipe("cornell_mixed", &s.scene, &s.options);
 }
 
 /// `scenes/directional_flat.json`: icosphere 3 in "emerald", rotated,
 /// flat shading under one directional light.
 #[test]
 fn our_directional_flat_matches_llvmpipe() {
-    let mut mesh = icosphere(3);
-    mesh.normals = None;
-    Transform {
-        rotate_deg: DVec3::new(10.0, 20.0, 0.0),
-        ..Default::default()
-    }
-    .apply(&mut mesh);
-    let scene = Scene {
-        camera: camera([0.4, 0.6, 3.0]),
-        background: Vec3::new(0.05, 0.05, 0.08),
-        ambient: Vec3::splat(0.15),
-        lights: vec![Light::Directional {
-            to_light: Vec3::new(0.4, 0.7, 0.6),
-            intensity: Vec3::new(0.9, 0.85, 0.8),
-        }],
-        materials: vec![Material::named("emerald").expect("built-in")],
-        meshes: vec![mesh],
-    };
-    check_against_llvmpipe(
-        "ours_directional_flat",
-        &scene,
-        Shading::Flat,
-        SpecularModel::Reflection,
-    );
+    let s = repo_scene("directional_flat");
+    check_against_llvmpipe("ours_directional_flat", &s.scene, &s.options);
 }
 
 /// `scenes/uvsphere_shiny.json`: a 32×64 UV sphere with exact normals and
 /// shininess 500 under two point lights, Phong shading.
 #[test]
 fn our_uvsphere_shiny_matches_llvmpipe() {
-    let scene = Scene {
-        camera: Camera {
-            fovy_deg: 40.0,
-            ..camera([0.0, 0.3, 3.0])
-        },
-        background: Vec3::ZERO,
-        ambient: Vec3::splat(0.1),
-        lights: vec![
-            Light::Point {
-                position: Vec3::new(2.0, 2.5, 3.0),
-                intensity: Vec3::ONE,
-            },
-            Light::Point {
-                position: Vec3::new(-3.0, -1.0, 2.0),
-                intensity: Vec3::new(0.2, 0.2, 0.3),
-            },
-        ],
-        materials: vec![Material {
-            ka: Vec3::new(0.1, 0.1, 0.2),
-            kd: Vec3::new(0.2, 0.3, 0.7),
-            ks: Vec3::splat(0.9),
-            shininess: 500.0,
-            ..Material::default()
-        }],
-        meshes: vec![uv_sphere(32, 64)],
-    };
-    check_against_llvmpipe(
-        "ours_uvsphere_shiny",
-        &scene,
-        Shading::Phong,
-        SpecularModel::Reflection,
-    );
+    let s = repo_scene("uvsphere_shiny");
+    check_against_llvmpipe("ours_uvsphere_shiny", &s.scene, &s.options);
 }
 
 /// `scenes/multi_objects.json`: the bunny in "clay", an icosphere 3 in
@@ -321,69 +134,6 @@ fn our_uvsphere_shiny_matches_llvmpipe() {
 /// (exact normals, rotated), Gouraud with the half vector.
 #[test]
 fn our_multi_objects_matches_llvmpipe() {
-    let (bunny, _) = obj_mesh(
-        "bunny.obj",
-        &Transform {
-            scale: 0.8,
-            rotate_deg: DVec3::new(0.0, -20.0, 0.0),
-            translate: DVec3::new(-0.3, 0.0, 0.0),
-        },
-    );
-    let lib = load_mtl(data("example.mtl"), Strictness::Strict).expect("example.mtl parses");
-    let (clay, _) = lib
-        .get("clay")
-        .expect("clay is in example.mtl")
-        .to_material();
-    let mut jade = icosphere(3);
-    jade.normals = None;
-    Transform {
-        scale: 0.45,
-        translate: DVec3::new(1.1, -0.2, 0.3),
-        ..Default::default()
-    }
-    .apply(&mut jade);
-    jade.runs = vec![MaterialRun {
-        first: 0,
-        count: jade.triangles.len() as u32,
-        material: 1,
-    }];
-    let mut bronze = uv_sphere(12, 24);
-    Transform {
-        scale: 0.35,
-        rotate_deg: DVec3::new(30.0, 0.0, 45.0),
-        translate: DVec3::new(-1.2, 0.5, -0.5),
-    }
-    .apply(&mut bronze);
-    bronze.runs = vec![MaterialRun {
-        first: 0,
-        count: bronze.triangles.len() as u32,
-        material: 2,
-    }];
-    let scene = Scene {
-        camera: camera([0.0, 0.6, 3.6]),
-        background: Vec3::new(0.02, 0.02, 0.05),
-        ambient: Vec3::splat(0.2),
-        lights: vec![
-            Light::Point {
-                position: Vec3::new(3.0, 3.0, 4.0),
-                intensity: Vec3::splat(0.8),
-            },
-            Light::Directional {
-                to_light: Vec3::new(-1.0, 0.3, 0.5),
-                intensity: Vec3::new(0.2, 0.25, 0.4),
-            },
-        ],
-        materials: vec![
-            clay,
-            Material::named("jade").expect("built-in"),
-            Material::named("polished bronze").expect("built-in"),
-        ],
-        meshes: vec![bunny, jade, bronze],
-    };
-    check_against_llvmpipe(
-        "ours_multi_objects",
-        &scene,
-        Shading::Gouraud,
-        SpecularModel::HalfVector,
-    );
+    let s = repo_scene("multi_objects");
+    check_against_llvmpipe("ours_multi_objects", &s.scene, &s.options);
 }

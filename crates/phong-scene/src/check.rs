@@ -99,9 +99,11 @@ impl Check<'_> {
             ""
         };
         SceneError {
+            // serde_json says column 0 for an error before the first character of a
+            // line (the end of the text after a newline); a location is 1-based.
             location: Some(Location {
-                line: e.line(),
-                column: e.column(),
+                line: e.line().max(1),
+                column: e.column().max(1),
             }),
             ..SceneError::new(
                 ErrorKind::Syntax,

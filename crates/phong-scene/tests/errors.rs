@@ -157,3 +157,14 @@ fn a_resolver_error_other_than_not_found_is_reported_as_such() {
         "not found"
     );
 }
+
+#[test]
+fn locations_are_one_based_even_at_the_end_of_the_text() {
+    let none = |_: &Path| -> io::Result<Vec<u8>> { Err(io::ErrorKind::NotFound.into()) };
+    for text in ["", "{\n", "{\"resolution\": [1, 2],\n"] {
+        let e = phong_scene::parse(text, "s.json", Path::new(""), none).expect_err("truncated");
+        assert_eq!(e.kind, ErrorKind::Syntax, "{e}");
+        let l = e.location().expect("located");
+        assert!(l.line >= 1 && l.column >= 1, "{text:?}: {l}");
+    }
+}

@@ -307,18 +307,31 @@ mod tests {
         use clap::ValueEnum;
         let words = |v: &[_]| -> Vec<String> {
             v.iter()
-                .map(|a: &ShadingArg| a.to_possible_value().expect("visible").get_name().to_owned())
+                .map(|a: &ShadingArg| {
+                    a.to_possible_value()
+                        .expect("visible")
+                        .get_name()
+                        .to_owned()
+                })
                 .collect()
         };
         let shading: Vec<&str> = ShadingName::ALL.iter().map(|s| s.as_str()).collect();
         assert_eq!(words(ShadingArg::value_variants()), shading, "--shading");
         for a in ShadingArg::value_variants() {
             let name = a.to_possible_value().expect("visible");
-            assert_eq!(ShadingName::from(*a).as_str(), name.get_name(), "maps to its own word");
+            assert_eq!(
+                ShadingName::from(*a).as_str(),
+                name.get_name(),
+                "maps to its own word"
+            );
         }
         for a in SpecularArg::value_variants() {
             let name = a.to_possible_value().expect("visible");
-            assert_eq!(SpecularName::from(*a).as_str(), name.get_name(), "--specular");
+            assert_eq!(
+                SpecularName::from(*a).as_str(),
+                name.get_name(),
+                "--specular"
+            );
         }
         assert_eq!(
             SpecularArg::value_variants().len(),

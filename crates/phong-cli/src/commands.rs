@@ -200,12 +200,10 @@ fn load(input: &Input, frame: &FrameArgs, model_size: FrameSize) -> Result<Loade
                 Some(name) => Some(builtin_material(name).map_err(|m| anyhow!("{m}"))?),
                 None => None,
             };
-            let mut loaded = file
-                .build(material, read_scene_file)
-                .map_err(|e| {
-                    // The scene is made up here: name the model, not a key.
-                    anyhow!("{}", e.message)
-                })?;
+            let mut loaded = file.build(material, read_scene_file).map_err(|e| {
+                // The scene is made up here: name the model, not a key.
+                anyhow!("{}", e.message)
+            })?;
             if loaded.triangles() == 0 {
                 bail!(
                     "{}: the model has no faces; nothing to render",
@@ -431,11 +429,7 @@ fn render(a: &RenderArgs) -> Result<()> {
     let (loaded, stats, png, opts) = last.ok_or_else(|| anyhow!("nothing rendered"))?;
     warn_all(&loaded.warnings);
     a.output.write(&png)?;
-    let report = StatsReport::from_runs(
-        stats.triangles as u64,
-        stats.pixels_shaded as u64,
-        &times,
-    );
+    let report = StatsReport::from_runs(stats.triangles as u64, stats.pixels_shaded as u64, &times);
     if let Some(p) = &a.save_scene {
         save_scene(&loaded.file, &input, p)?;
     }
@@ -577,13 +571,7 @@ fn compare(a: &CompareArgs) -> Result<()> {
     let mut panels = Vec::new();
     for (mode, title, how) in &modes {
         let opts = options(size, *mode, spec, &a.frame)?;
-        let (image, t) = panel(
-            &loaded,
-            &opts,
-            a.repeat,
-            a.frame.srgb,
-            &loaded.file.file,
-        )?;
+        let (image, t) = panel(&loaded, &opts, a.repeat, a.frame.srgb, &loaded.file.file)?;
         panels.push(Panel {
             image,
             title: (*title).to_owned(),

@@ -53,10 +53,9 @@ pub use label::{
 };
 pub use phong_output::{Destination, OutputError};
 pub use phong_scene::{
-    CameraSpec, HARNESS_MAX_LIGHTS, LightSpec, LoadedScene, MAX_GENERATED_TRIANGLES,
-    MAX_UV_RINGS, MAX_UV_SEGMENTS, MaterialSpec, MeshSpec, NormalsName, ObjectReport,
-    ObjectSpec, SceneError, SceneFile, ShadingName, SpecularName, TransformSpec,
-    save as scene_to_json,
+    CameraSpec, HARNESS_MAX_LIGHTS, LightSpec, LoadedScene, MAX_GENERATED_TRIANGLES, MAX_UV_RINGS,
+    MAX_UV_SEGMENTS, MaterialSpec, MeshSpec, NormalsName, ObjectReport, ObjectSpec, SceneError,
+    SceneFile, ShadingName, SpecularName, TransformSpec, save as scene_to_json,
 };
 pub use size::{
     BYTES_PER_PIXEL, BYTES_PER_SAMPLE, FALLBACK_BUDGET, FrameSize, MAX_SIDE, SizeError,

@@ -8,9 +8,10 @@
 //! folders, through a resolver that serves the file of that name from
 //! `tests/data/`; the repository's `scenes/*.json` straight from disk. The
 //! thresholds are the issue's: mean |d| ≤ 0.5/255 and at most 0.1 % of pixels
-//! with a channel off by more than 2/255 (silhouette pixels included). On
-//! failure our image and an expected | diff | ours strip are written to
-//! `target/peer/`.
+//! with a channel off by more than 2/255 (silhouette pixels included), and the
+//! README's: no channel of any pixel off by more than 1/255 (measured: at most
+//! 1/255, on at most 0.16 % of the pixels). On failure our image and an
+//! expected | diff | ours strip are written to `target/peer/`.
 
 mod common;
 
@@ -23,6 +24,9 @@ use phong_scene::LoadedScene;
 const MAX_MEAN_ABS: f64 = 0.5 / 255.0;
 const MAX_OFF_FRACTION: f64 = 0.001;
 const OFF_LIMIT: u8 = 2;
+/// The README's claim, "to within 1/255": the largest channel difference of
+/// any pixel, in 1/255 units.
+const MAX_ABS: u8 = 1;
 
 fn data(name: &str) -> std::path::PathBuf {
     common::tests_dir().join("data").join(name)
@@ -49,12 +53,12 @@ fn check_against_llvmpipe(name: &str, scene: &Scene, options: &RenderOptions) {
         d1.over,
         100.0 * d1.over_fraction()
     );
-    if d.mean_abs > MAX_MEAN_ABS || d.over_fraction() > MAX_OFF_FRACTION {
+    if d.mean_abs > MAX_MEAN_ABS || d.over_fraction() > MAX_OFF_FRACTION || d.max_abs > MAX_ABS {
         let dir = common::target_dir().join("peer");
         ours.save(&dir.join(format!("{name}.ours.png")));
         common::write_strip(&dir.join(format!("{name}.strip.png")), &theirs, &ours);
         panic!(
-            "{name}: differs from llvmpipe beyond the thresholds (mean ≤ 0.5/255, ≤ 0.1 % over 2/255): {d:?}; \
+            "{name}: differs from llvmpipe beyond the thresholds (mean ≤ 0.5/255, ≤ 0.1 % over 2/255, max ≤ 1/255): {d:?}; \
              see {}",
             dir.display()
         );

@@ -34,7 +34,9 @@ use phong_raster::{MaterialRun, Mesh, Scene, Transform};
 
 use crate::error::{ErrorKind, SceneError, describe_io};
 use crate::json::quoted as quote;
-use crate::{LoadedScene, MaterialSpec, MeshSpec, NormalsName, ObjectReport, ObjectSpec, SceneFile};
+use crate::{
+    LoadedScene, MaterialSpec, MeshSpec, NormalsName, ObjectReport, ObjectSpec, SceneFile,
+};
 
 fn err(file: &SceneFile, kind: ErrorKind, key: &str, message: impl Into<String>) -> SceneError {
     SceneError::new(kind, &file.file, key, message)
@@ -132,10 +134,9 @@ impl<R: FnMut(&Path) -> io::Result<Vec<u8>>> Files<R> {
             })?;
             let dir = path.parent().unwrap_or(Path::new(""));
             let read = &mut self.read;
-            let model = phong_mtl::parse_obj(&bytes, &name, &obj_options(), |lib| {
-                read(&dir.join(lib))
-            })
-            .map_err(|e| (ErrorKind::Asset, e.to_string()))?;
+            let model =
+                phong_mtl::parse_obj(&bytes, &name, &obj_options(), |lib| read(&dir.join(lib)))
+                    .map_err(|e| (ErrorKind::Asset, e.to_string()))?;
             self.models.insert(path.to_path_buf(), model);
         }
         self.models
@@ -144,11 +145,7 @@ impl<R: FnMut(&Path) -> io::Result<Vec<u8>>> Files<R> {
     }
 
     /// The MTL library at `path` (written as `written`).
-    fn mtl(
-        &mut self,
-        path: &Path,
-        written: &str,
-    ) -> Result<phong_mtl::MtlLibrary, String> {
+    fn mtl(&mut self, path: &Path, written: &str) -> Result<phong_mtl::MtlLibrary, String> {
         let name = path.display().to_string();
         let bytes = (self.read)(path).map_err(|e| {
             if is_missing(&e) {
@@ -634,7 +631,10 @@ mod tests {
     #[test]
     fn material_override_and_unknown_names() {
         let f = scene(r#"[{"mesh": {"generator": "icosphere", "level": 0}, "material": "ruby"}]"#);
-        let w = f.clone().build(builtin_material("Polished_Gold").ok(), none).expect("builds");
+        let w = f
+            .clone()
+            .build(builtin_material("Polished_Gold").ok(), none)
+            .expect("builds");
         assert_eq!(
             Some(w.scene.materials[0]),
             Material::named("polished gold"),

@@ -20,8 +20,8 @@ use crate::error::{ErrorKind, Location, SceneError};
 use crate::json::Json;
 use crate::limits::{MAX_GENERATED_TRIANGLES, MAX_UV_RINGS, MAX_UV_SEGMENTS};
 use crate::{
-    CameraSpec, LightSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, Resolution,
-    SceneFile, ShadingName, SpecularName, TransformSpec,
+    CameraSpec, LightSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, Resolution, SceneFile,
+    ShadingName, SpecularName, TransformSpec,
 };
 
 /// The keys of each object, in the order the format lists them.
@@ -545,7 +545,6 @@ impl Check<'_> {
     }
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -985,4 +984,3 @@ mod tests {
         }
     }
 }
-

@@ -225,13 +225,21 @@ mod tests {
         assert_eq!(at("a"), Some((1, 2)), "a top-level key");
         assert_eq!(at("objects"), Some((2, 2)), "second line");
         assert_eq!(at("objects[0]"), Some((2, 14)), "an element");
-        assert_eq!(at("objects[1].mesh"), Some((3, 4)), "a member of an element");
+        assert_eq!(
+            at("objects[1].mesh"),
+            Some((3, 4)),
+            "a member of an element"
+        );
         assert_eq!(at("objects[1].mesh.level"), Some((3, 13)), "nested");
     }
 
     #[test]
     fn a_missing_key_points_at_its_object() {
-        assert_eq!(at("objects[1].mesh.rings"), Some((3, 12)), "the mesh object");
+        assert_eq!(
+            at("objects[1].mesh.rings"),
+            Some((3, 12)),
+            "the mesh object"
+        );
         assert_eq!(at("objects[5]"), Some((2, 13)), "the array");
         assert_eq!(at("nope"), Some((1, 1)), "the document");
     }

@@ -48,12 +48,28 @@ fn every_bad_file_has_its_kind_key_and_location() {
         ("mtl_name.json", Asset, Some("objects[0].material.name")),
         ("nan.json", Syntax, None),
         ("not_an_object.json", Invalid, None),
-        ("scale_zero.json", Invalid, Some("objects[0].transform.scale")),
+        (
+            "scale_zero.json",
+            Invalid,
+            Some("objects[0].transform.scale"),
+        ),
         ("truncated.json", Syntax, None),
         ("unknown_key.json", Invalid, Some("objects[0].trasform")),
-        ("unknown_material.json", UnknownMaterial, Some("objects[0].material")),
-        ("uv_sphere_params.json", Invalid, Some("objects[0].mesh.segments")),
-        ("wrong_type.json", Invalid, Some("objects[0].transform.scale")),
+        (
+            "unknown_material.json",
+            UnknownMaterial,
+            Some("objects[0].material"),
+        ),
+        (
+            "uv_sphere_params.json",
+            Invalid,
+            Some("objects[0].mesh.segments"),
+        ),
+        (
+            "wrong_type.json",
+            Invalid,
+            Some("objects[0].transform.scale"),
+        ),
         ("zero_resolution.json", Invalid, Some("resolution[0]")),
     ];
     for (name, kind, key) in cases {
@@ -67,7 +83,10 @@ fn every_bad_file_has_its_kind_key_and_location() {
             (Syntax, _) => {}
             (_, None) => assert!(here.starts_with('['), "{name}: the document: {here}"),
             (_, Some(_)) if e.message.starts_with("required key is missing") => {
-                assert!(here.starts_with('{'), "{name}: the object lacking it: {here}");
+                assert!(
+                    here.starts_with('{'),
+                    "{name}: the object lacking it: {here}"
+                );
             }
             (_, Some(k)) => {
                 let last = k.rsplit('.').next().unwrap_or(k);
@@ -79,7 +98,10 @@ fn every_bad_file_has_its_kind_key_and_location() {
                 if let Some(quoted) = expected {
                     assert!(here.starts_with(&quoted), "{name}: at {quoted}: {here}");
                 } else {
-                    assert!(here.starts_with(|c: char| c.is_ascii_digit()), "{name}: {here}");
+                    assert!(
+                        here.starts_with(|c: char| c.is_ascii_digit()),
+                        "{name}: {here}"
+                    );
                 }
             }
         }
@@ -99,7 +121,10 @@ fn a_duplicate_points_at_its_second_occurrence() {
         (l.line, l.column) > (line, first),
         "{l} is after the first, at {line}:{first}"
     );
-    assert!(at_location(&e, &text).starts_with("\"fovy_deg\": 60"), "the second");
+    assert!(
+        at_location(&e, &text).starts_with("\"fovy_deg\": 60"),
+        "the second"
+    );
 }
 
 #[test]
@@ -107,7 +132,8 @@ fn a_syntax_error_has_the_json_parsers_position() {
     let (e, _) = load_err("truncated.json");
     let l = e.location().expect("located");
     assert!(
-        e.message.contains(&format!("line {} column {}", l.line, l.column)),
+        e.message
+            .contains(&format!("line {} column {}", l.line, l.column)),
         "the message and the location agree: {e} / {l}"
     );
 }
@@ -129,9 +155,8 @@ fn a_resolver_error_other_than_not_found_is_reported_as_such() {
     let text = r#"{"resolution": [8, 8],
       "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "up": [0, 1, 0], "fovy_deg": 45, "near": 0.1, "far": 10},
       "objects": [{"mesh": {"path": "m.obj"}}]}"#;
-    let denied = |_: &Path| -> io::Result<Vec<u8>> {
-        Err(io::Error::from(io::ErrorKind::PermissionDenied))
-    };
+    let denied =
+        |_: &Path| -> io::Result<Vec<u8>> { Err(io::Error::from(io::ErrorKind::PermissionDenied)) };
     let e = phong_scene::parse(text, "s.json", Path::new("d"), denied).expect_err("denied");
     assert_eq!(e.kind, ErrorKind::Asset, "{e}");
     assert_eq!(
@@ -148,7 +173,10 @@ fn a_resolver_error_other_than_not_found_is_reported_as_such() {
         "where the key is written"
     );
     let none = |p: &Path| -> io::Result<Vec<u8>> {
-        Err(io::Error::new(io::ErrorKind::NotFound, p.display().to_string()))
+        Err(io::Error::new(
+            io::ErrorKind::NotFound,
+            p.display().to_string(),
+        ))
     };
     let e = phong_scene::parse(text, "s.json", Path::new("d"), none).expect_err("missing");
     assert_eq!(

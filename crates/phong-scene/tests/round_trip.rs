@@ -9,8 +9,8 @@ use std::path::{Path, PathBuf};
 use glam::DVec3;
 use phong_raster::render;
 use phong_scene::{
-    CameraSpec, LightSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, Resolution,
-    SceneFile, ShadingName, SpecularName, TransformSpec,
+    CameraSpec, LightSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, Resolution, SceneFile,
+    ShadingName, SpecularName, TransformSpec,
 };
 use proptest::prelude::*;
 
@@ -55,7 +55,11 @@ fn camera() -> impl Strategy<Value = CameraSpec> {
         6.0f64..100.0,
     )
         .prop_map(|(phi, y, r, target, fovy_deg, near, far)| CameraSpec {
-            eye: r * DVec3::new(phi.cos() * (1.0 - y * y).sqrt(), y, phi.sin() * (1.0 - y * y).sqrt()),
+            eye: r * DVec3::new(
+                phi.cos() * (1.0 - y * y).sqrt(),
+                y,
+                phi.sin() * (1.0 - y * y).sqrt(),
+            ),
             target,
             up: DVec3::Y,
             fovy_deg,
@@ -66,11 +70,16 @@ fn camera() -> impl Strategy<Value = CameraSpec> {
 
 fn light() -> impl Strategy<Value = LightSpec> {
     prop_oneof![
-        (vec3(-5.0, 5.0), vec3(0.0, 1.0))
-            .prop_map(|(position, intensity)| LightSpec::Point { position, intensity }),
+        (vec3(-5.0, 5.0), vec3(0.0, 1.0)).prop_map(|(position, intensity)| LightSpec::Point {
+            position,
+            intensity
+        }),
         (vec3(-1.0, 1.0), vec3(0.0, 1.0))
             .prop_filter("a direction", |(d, _)| d.length() > 1e-3)
-            .prop_map(|(to_light, intensity)| LightSpec::Directional { to_light, intensity }),
+            .prop_map(|(to_light, intensity)| LightSpec::Directional {
+                to_light,
+                intensity
+            }),
     ]
 }
 
@@ -82,9 +91,18 @@ fn material() -> impl Strategy<Value = Option<MaterialSpec>> {
     prop_oneof![
         Just(None),
         proptest::sample::select(names).prop_map(|n| Some(MaterialSpec::Builtin(n.to_owned()))),
-        (vec3(0.0, 0.3), vec3(0.0, 1.0), vec3(0.0, 1.0), 0.0f64..200.0).prop_map(
-            |(ka, kd, ks, shininess)| Some(MaterialSpec::Inline { ka, kd, ks, shininess })
-        ),
+        (
+            vec3(0.0, 0.3),
+            vec3(0.0, 1.0),
+            vec3(0.0, 1.0),
+            0.0f64..200.0
+        )
+            .prop_map(|(ka, kd, ks, shininess)| Some(MaterialSpec::Inline {
+                ka,
+                kd,
+                ks,
+                shininess
+            })),
         prop_oneof![Just("a"), Just("b")].prop_map(|name| Some(MaterialSpec::Mtl {
             path: PathBuf::from("m/t.mtl"),
             written: "m/t.mtl".to_owned(),
@@ -111,23 +129,25 @@ fn object() -> impl Strategy<Value = ObjectSpec> {
         (0.1f64..1.5, vec3(-180.0, 180.0), vec3(-1.0, 1.0)),
         any::<bool>(),
     )
-        .prop_map(|(mesh, material, (scale, rotate_deg, translate), file_normals)| {
-            ObjectSpec {
-                key: String::new(), // numbered by `scene`
-                mesh,
-                material,
-                transform: TransformSpec {
-                    scale,
-                    rotate_deg,
-                    translate,
-                },
-                normals: if file_normals {
-                    NormalsName::File
-                } else {
-                    NormalsName::Computed
-                },
-            }
-        })
+        .prop_map(
+            |(mesh, material, (scale, rotate_deg, translate), file_normals)| {
+                ObjectSpec {
+                    key: String::new(), // numbered by `scene`
+                    mesh,
+                    material,
+                    transform: TransformSpec {
+                        scale,
+                        rotate_deg,
+                        translate,
+                    },
+                    normals: if file_normals {
+                        NormalsName::File
+                    } else {
+                        NormalsName::Computed
+                    },
+                }
+            },
+        )
 }
 
 prop_compose! {

@@ -980,6 +980,17 @@ mod tests {
                 let key = e.key.clone().unwrap_or_default();
                 prop_assert!(key.starts_with(top), "{pointer}: blamed {e}");
                 prop_assert_eq!(e.file.as_str(), "s.json");
+                // And located: at the key blamed, or the object lacking it.
+                let text = doc.to_string();
+                let l = e.location().ok_or_else(|| TestCaseError::fail(format!("{e}: not located")))?;
+                let line = text.lines().nth(l.line - 1).unwrap_or_default();
+                let here: String = line.chars().skip(l.column - 1).collect();
+                let last = key.rsplit('.').next().unwrap_or_default();
+                let name = last.split('[').next().unwrap_or_default();
+                prop_assert!(
+                    here.starts_with('{') || here.starts_with(&format!("\"{name}\"")) || last.ends_with(']'),
+                    "{e}: at {l}: {here}"
+                );
             }
         }
     }

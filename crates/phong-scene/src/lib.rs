@@ -53,7 +53,7 @@
 //! refuses `NaN`) instead of deserialising into `#[serde(deny_unknown_fields)]` structs
 //! through a path-aware deserializer such as `serde_path_to_error`. The checker was moved
 //! here unchanged from the `phong` command, where it was written for these messages, and
-//! serde would lose four of them:
+//! serde would lose three kinds of them (it does refuse duplicate struct fields):
 //!
 //! - Wrong types: serde says `invalid type: string "0.5", expected f64`; the format's
 //!   users read `expected a finite number, got the string "0.5"`, and for a count
@@ -63,12 +63,10 @@
 //!   not match any variant" instead of the key that is wrong and why.
 //! - Suggestions: `deny_unknown_fields` lists the expected fields but suggests none; here
 //!   `trasform` gets "did you mean 'transform'?".
-//! - Duplicate keys anywhere, also inside the several-shape keys, which serde buffers
-//!   before it knows the shape.
 //!
 //! serde's line:column would be the one thing gained; the checker gets it by scanning the
 //! text again along the key path when it reports an error (errors are rare, so no
-//! position is kept per value). The cost is the checker's size, about 500 lines, tested
+//! position is kept per value). The cost is the checker's size, about 550 lines, tested
 //! key by key: every key of a full scene is given a value of every JSON type and must be
 //! accepted or blamed on a key of the same entry.
 //!

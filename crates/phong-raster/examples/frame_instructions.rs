@@ -3,9 +3,9 @@
 //! time, does not drift with the load of a shared machine.
 //!
 //! ```text
-//! cargo build --release -p phong-raster --example frame_cost
+//! cargo build --release -p phong-raster --example frame_instructions
 //! valgrind --tool=callgrind --callgrind-out-file=cg.out \
-//!     target/release/examples/frame_cost MODEL SIZE SHADING SIMD FRAMES
+//!     target/release/examples/frame_instructions MODEL SIZE SHADING SIMD FRAMES
 //! ```
 //!
 //! `MODEL` is an `.obj` path or `icoL`; `SIZE` `WxH`; `SHADING` `flat`,
@@ -57,7 +57,7 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let [model, size, shading, simd, frames] = args.as_slice() else {
         eprintln!(
-            "usage: frame_cost MODEL WxH SHADING SIMD FRAMES   e.g. frame_cost bunny.obj 1920x1080 phong auto 3"
+            "usage: frame_instructions MODEL WxH SHADING SIMD FRAMES   e.g. frame_instructions bunny.obj 1920x1080 phong auto 3"
         );
         return ExitCode::from(2);
     };

@@ -350,6 +350,13 @@ fn object_mesh<R: FnMut(&Path) -> io::Result<Vec<u8>>>(
         translate: t.translate,
     }
     .apply(&mut mesh);
+    // Computed normals once, at load, rather than in every frame that needs
+    // them: the renderer's own `vertex_normals` call, on the same (already
+    // transformed) positions, so the images are unchanged. With an index out
+    // of range the mesh is left as it is, and rendering reports the index.
+    if mesh.normals.is_none() {
+        let _unchanged_on_error = mesh.compute_normals(phong_math::NormalWeighting::Uniform);
+    }
     Ok((mesh, materials, notes))
 }
 
@@ -605,9 +612,17 @@ mod tests {
             2 * 4 * 2,
             "uv-sphere 3×4: 2·S·(R−1) triangles"
         );
-        assert!(
-            w.scene.meshes[0].normals.is_none(),
-            "computed normals are left to the renderer"
+        let m = &w.scene.meshes[0];
+        let expected = phong_math::vertex_normals(
+            &m.positions,
+            &m.triangles,
+            phong_math::NormalWeighting::Uniform,
+        )
+        .expect("indices in range");
+        assert_eq!(
+            m.normals.as_deref(),
+            Some(&expected[..]),
+            "computed normals are computed once, at load, exactly as the renderer would"
         );
     }
 

@@ -342,20 +342,13 @@ fn band_tiles<const LANES_PATH: bool>(
             let py = y0 + y as i32;
             let mut x = 0;
             while x < cols {
-                let id = row_ids[x];
-                if id == NONE {
-                    let start = x;
-                    while x < cols && row_ids[x] == NONE {
-                        x += 1;
-                    }
-                    band.fill_background(row + start, x - start);
+                let (end, id) = next_run(row_ids, x);
+                let Some(id) = id else {
+                    band.fill_background(row + x, end - x);
+                    x = end;
                     continue;
-                }
+                };
                 // A run of pixels of one triangle: four at a time, then one by one.
-                let mut end = x + 1;
-                while end < cols && row_ids[end] == id {
-                    end += 1;
-                }
                 shaded += end - x;
                 let chunk = &chunks[(id >> 16) as usize];
                 let t = &chunk.tris[(id & 0xffff) as usize];
@@ -393,6 +386,18 @@ fn band_tiles<const LANES_PATH: bool>(
         }
     }
     shaded
+}
+
+/// The run of equal ids that starts at `x` in a row of the visibility
+/// pass: its end (exclusive) and its triangle id, `None` for background.
+#[inline(always)]
+fn next_run(row_ids: &[u32], x: usize) -> (usize, Option<u32>) {
+    let id = row_ids[x];
+    let mut end = x + 1;
+    while end < row_ids.len() && row_ids[end] == id {
+        end += 1;
+    }
+    (end, (id != NONE).then_some(id))
 }
 
 /// Pass 1 for one triangle over the tile at (`x0`, `y0`) of `nx`×`ny` pixels.
@@ -580,19 +585,12 @@ impl PhongQueue {
             let py = y0 + y as i32;
             let mut x = 0;
             while x < cols {
-                let id = row_ids[x];
-                if id == NONE {
-                    let start = x;
-                    while x < cols && row_ids[x] == NONE {
-                        x += 1;
-                    }
-                    out.fill_background(origin + y * stride + start, x - start);
+                let (end, id) = next_run(row_ids, x);
+                let Some(id) = id else {
+                    out.fill_background(origin + y * stride + x, end - x);
+                    x = end;
                     continue;
-                }
-                let mut end = x + 1;
-                while end < cols && row_ids[end] == id {
-                    end += 1;
-                }
+                };
                 shaded += end - x;
                 let chunk = &chunks[(id >> 16) as usize];
                 let t = &chunk.tris[(id & 0xffff) as usize];

@@ -52,6 +52,7 @@
 use glam::Vec3;
 use phong_lighting::{LANES, LaneMask, Lanes, SurfaceLanes, Vec3Lanes, shade_lanes};
 use pulp::{Simd, WithSimd};
+use rayon::prelude::*;
 
 use crate::frame::quantize;
 use crate::options::Shading;
@@ -182,17 +183,13 @@ impl Sink for Rgba8<'_> {
     }
 }
 
-/// [`quantize`] of every lane of clamped values (in [0, 1], no NaN), as
-/// integers in [0, 255]: `round(255·v)`, ties away from zero.
+/// [`quantize`] of every lane, as integers in [0, 255] (a branch-free
+/// loop: the compiler vectorises it).
 #[inline(always)]
 fn quantize_lanes(v: Lanes) -> [u32; LANES] {
-    const MAGIC: f32 = 8_388_608.0;
     let mut out = [0u32; LANES];
     for (o, v) in out.iter_mut().zip(v.0) {
-        let x = v * 255.0;
-        let y = x + MAGIC;
-        let nearest = y.to_bits().wrapping_sub(MAGIC.to_bits());
-        *o = nearest + u32::from(x - (y - MAGIC) >= 0.5);
+        *o = u32::from(quantize(v));
     }
     out
 }
@@ -208,62 +205,70 @@ const NARROW: i32 = 8;
 /// Pixels per tile.
 const TILE_PIXELS: usize = (TILE * TILE) as usize;
 
-/// Renders tile row `ty` into `band` (rows `ty·TILE ..`, full width
-/// `width`, all +0 on entry), returning the number of pixels shaded.
-///
-/// Every pixel of the band is written once: with its triangle's colour, or
-/// with the sink's background where no triangle covers it. Tiles that no
-/// triangle touches are left alone when the sink already holds the
-/// background (a zeroed frame, a +0 background), so a sparse frame costs
-/// little more than its allocation. `simd` (resolved) picks the compiled
-/// body: `Scalar` the per-pixel reference, the others the lanes.
-pub(crate) fn render_band(
-    chunks: &[Chunk],
-    shader: &PixelShader<'_>,
-    width: u32,
-    tiles_x: usize,
-    ty: usize,
-    band: impl Sink,
-    simd: SimdPath,
-) -> usize {
-    match simd {
-        SimdPath::Scalar => band_tiles::<false>(chunks, shader, width, tiles_x, ty, band),
-        path => dispatch(
-            path,
-            BandOp {
-                chunks,
-                shader,
-                width,
-                tiles_x,
-                ty,
-                band,
-            },
-        ),
+/// The raster stage's context, shared by every band of a frame.
+#[derive(Debug)]
+pub(crate) struct Tiles<'a, 'b> {
+    /// The set-up triangles, in chunks.
+    pub(crate) chunks: &'a [Chunk],
+    /// Technique and lighting.
+    pub(crate) shader: &'a PixelShader<'b>,
+    /// Internal framebuffer width.
+    pub(crate) width: u32,
+    /// Tiles per row.
+    pub(crate) tiles_x: usize,
+    /// The instruction-set path (resolved).
+    pub(crate) simd: SimdPath,
+}
+
+impl Tiles<'_, '_> {
+    /// Renders every band (one per tile row, in order) in parallel; returns
+    /// the pixels shaded.
+    pub(crate) fn run<T: Sink + Send>(
+        &self,
+        bands: impl IndexedParallelIterator<Item = T>,
+    ) -> usize {
+        bands
+            .enumerate()
+            .map(|(ty, band)| self.band(ty, band))
+            .sum()
+    }
+
+    /// Renders tile row `ty` into `band` (rows `ty·TILE ..`, full width),
+    /// returning the number of pixels shaded.
+    ///
+    /// Every pixel of the band is written once: with its triangle's colour,
+    /// or with the sink's background where no triangle covers it. Tiles that
+    /// no triangle touches are left alone when the sink already holds the
+    /// background (a zeroed frame, a +0 background), so a sparse frame costs
+    /// little more than its allocation. `simd` picks the compiled body:
+    /// `Scalar` the per-pixel reference, the others the lanes.
+    fn band(&self, ty: usize, band: impl Sink) -> usize {
+        match self.simd {
+            SimdPath::Scalar => band_tiles::<false>(self, ty, band),
+            path => dispatch(
+                path,
+                BandOp {
+                    tiles: self,
+                    ty,
+                    band,
+                },
+            ),
+        }
     }
 }
 
 /// [`band_tiles`] with lanes, as one operation for [`dispatch`].
-struct BandOp<'a, 'b, T> {
-    chunks: &'a [Chunk],
-    shader: &'a PixelShader<'b>,
-    width: u32,
-    tiles_x: usize,
+struct BandOp<'a, 'b, 'c, T> {
+    tiles: &'a Tiles<'b, 'c>,
     ty: usize,
     band: T,
 }
 
-impl<T: Sink> WithSimd for BandOp<'_, '_, T> {
+impl<T: Sink> WithSimd for BandOp<'_, '_, '_, T> {
     type Output = usize;
     #[inline(always)]
     fn with_simd<S: Simd>(self, _simd: S) -> usize {
-        band_tiles::<true>(
-            self.chunks,
-            self.shader,
-            self.width,
-            self.tiles_x,
-            self.ty,
-            self.band,
-        )
+        band_tiles::<true>(self.tiles, self.ty, self.band)
     }
 }
 
@@ -271,13 +276,17 @@ impl<T: Sink> WithSimd for BandOp<'_, '_, T> {
 /// [`PhongQueue`] and `shade_lanes`, otherwise one `shade` per pixel.
 #[inline(always)]
 fn band_tiles<const LANES_PATH: bool>(
-    chunks: &[Chunk],
-    shader: &PixelShader<'_>,
-    width: u32,
-    tiles_x: usize,
+    tiles: &Tiles<'_, '_>,
     ty: usize,
     mut band: impl Sink,
 ) -> usize {
+    let &Tiles {
+        chunks,
+        shader,
+        width,
+        tiles_x,
+        ..
+    } = tiles;
     let tile = usize::try_from(TILE).unwrap_or(1);
     let w = usize::try_from(width).unwrap_or(0).max(1);
     let rows = band.pixels() / w;

@@ -24,7 +24,7 @@ use crate::camera::world_to_clip;
 use crate::error::{MAX_DIMENSION, MAX_PIXELS, RenderError};
 use crate::frame::{Frame, RenderStats};
 use crate::options::{RenderOptions, Shading};
-use crate::raster::{Floats, Rgba8, Sink, render_band};
+use crate::raster::{Floats, Rgba8, Tiles};
 use crate::scene::{Mesh, Scene};
 use crate::setup::{CHUNK_TRIS, Chunk, Payload, PhongAttrs, Source, TILE, Viewport, setup_chunk};
 use crate::shader::{Lighting, PixelShader, clamp01, light_points};
@@ -101,6 +101,8 @@ pub struct Renderer {
     pool: Option<(usize, rayon::ThreadPool)>,
     /// Supersampled float samples, kept between frames.
     samples: Vec<Vec3>,
+    /// `render_rgba8` with supersampling: the resolved float frame.
+    resolved: Vec<Vec3>,
 }
 
 impl Renderer {
@@ -150,12 +152,7 @@ impl Renderer {
         let samples = &mut self.samples;
         let run = |color: &mut Vec<Vec3>, samples: &mut Vec<Vec3>| {
             if options.supersample == 1 {
-                let fresh = color.capacity() < (iw as usize) * (ih as usize);
-                if fresh {
-                    *color = zeroed_frame(iw as usize * ih as usize);
-                } else {
-                    color.resize(iw as usize * ih as usize, Vec3::ZERO);
-                }
+                let fresh = reuse_or_zero(color, iw as usize * ih as usize);
                 render_sized(
                     scene,
                     options,
@@ -176,10 +173,7 @@ impl Renderer {
             }
         };
         let pool = pool_for(&mut self.pool, options.threads)?;
-        let result = match pool {
-            None => run(&mut color, samples),
-            Some(pool) => pool.install(|| run(&mut color, samples)),
-        };
+        let result = install(pool, || run(&mut color, samples));
         match result {
             Ok(stats) => {
                 *frame = Frame {
@@ -221,28 +215,24 @@ impl Renderer {
             });
         }
         let checked = check(scene, options)?;
-        let samples = &mut self.samples;
-        let run = |rgba: &mut [u8], samples: &mut Vec<Vec3>| {
+        let (samples, resolved) = (&mut self.samples, &mut self.resolved);
+        let run = || {
             if options.supersample == 1 {
                 render_sized(scene, options, (iw, ih), &checked, Target::Rgba8(rgba))
             } else {
                 let stats = render_samples(scene, options, (iw, ih), &checked, samples)?;
-                let mut color = Vec::new();
                 downsample_into(
                     samples,
                     options.width,
                     options.height,
                     options.supersample,
-                    &mut color,
+                    resolved,
                 );
-                crate::frame::encode_into::<false>(&color, rgba);
+                crate::frame::encode_into::<false>(resolved, rgba);
                 Ok(stats)
             }
         };
-        match pool_for(&mut self.pool, options.threads)? {
-            None => run(rgba, samples),
-            Some(pool) => pool.install(|| run(rgba, samples)),
-        }
+        install(pool_for(&mut self.pool, options.threads)?, run)
     }
 }
 
@@ -280,13 +270,7 @@ fn render_samples(
     checked: &Checked,
     samples: &mut Vec<Vec3>,
 ) -> Result<RenderStats, RenderError> {
-    let n = iw as usize * ih as usize;
-    let fresh = samples.capacity() < n;
-    if fresh {
-        *samples = zeroed_frame(n);
-    } else {
-        samples.resize(n, Vec3::ZERO);
-    }
+    let fresh = reuse_or_zero(samples, iw as usize * ih as usize);
     render_sized(
         scene,
         options,
@@ -299,11 +283,28 @@ fn render_samples(
     )
 }
 
-/// `n` zero pixels, zeroed by the allocator (`[f32; 3]` zeros allocate with
-/// calloc, a bulk zeroing, where `Vec3::ZERO` would be written element by
-/// element; the map to `Vec3` reuses the allocation in place).
-fn zeroed_frame(n: usize) -> Vec<Vec3> {
-    vec![[0.0f32; 3]; n].into_iter().map(Vec3::from).collect()
+/// Makes `buf` hold `n` pixels: its own allocation when it is large enough
+/// (the old pixels stay: every one will be written), else a new one zeroed
+/// by the allocator (`[f32; 3]` zeros allocate with calloc, a bulk zeroing,
+/// where `Vec3::ZERO` would be written element by element; the map to
+/// `Vec3` reuses the allocation in place). Returns whether it is fresh
+/// (all +0).
+fn reuse_or_zero(buf: &mut Vec<Vec3>, n: usize) -> bool {
+    if buf.capacity() < n {
+        *buf = vec![[0.0f32; 3]; n].into_iter().map(Vec3::from).collect();
+        true
+    } else {
+        buf.resize(n, Vec3::ZERO);
+        false
+    }
+}
+
+/// Runs `f` in `pool`, or on rayon's global pool for `None`.
+fn install<R: Send>(pool: Option<&rayon::ThreadPool>, f: impl FnOnce() -> R + Send) -> R {
+    match pool {
+        None => f(),
+        Some(pool) => pool.install(f),
+    }
 }
 
 /// The internal (supersampled) size, validated before anything is allocated.
@@ -470,36 +471,6 @@ fn render_sized(
         raster: raster_start.elapsed(),
         simd,
     })
-}
-
-/// The raster stage's context, shared by every band.
-struct Tiles<'a, 'b> {
-    chunks: &'a [Chunk],
-    shader: &'a PixelShader<'b>,
-    width: u32,
-    tiles_x: usize,
-    simd: SimdPath,
-}
-
-impl Tiles<'_, '_> {
-    /// Renders every band (one per tile row, in order) in parallel; returns
-    /// the pixels shaded.
-    fn run<T: Sink + Send>(&self, bands: impl IndexedParallelIterator<Item = T>) -> usize {
-        bands
-            .enumerate()
-            .map(|(ty, band)| {
-                render_band(
-                    self.chunks,
-                    self.shader,
-                    self.width,
-                    self.tiles_x,
-                    ty,
-                    band,
-                    self.simd,
-                )
-            })
-            .sum()
-    }
 }
 
 /// The shading payload of triangle `t` of mesh `mi` (called once per

@@ -63,18 +63,21 @@ impl Lighting<'_> {
     }
 }
 
-/// Clamp to [0, 1] per channel, NaN and −0 mapped to +0 (the same
-/// comparisons as [`clamp01_lanes`], so both give the same bits).
+/// `v` clamped to [0, 1], NaN and −0 mapped to +0: the one clamp of every
+/// shading path (scalar, four lanes, sixteen lanes), so all give the same bits.
+#[inline(always)]
+fn clamp_unit(v: f32) -> f32 {
+    if v > 0.0 {
+        if v < 1.0 { v } else { 1.0 }
+    } else {
+        0.0
+    }
+}
+
+/// [`clamp_unit`] per channel.
 #[inline]
 pub(crate) fn clamp01(c: Vec3) -> Vec3 {
-    let f = |v: f32| {
-        if v > 0.0 {
-            if v < 1.0 { v } else { 1.0 }
-        } else {
-            0.0
-        }
-    };
-    Vec3::new(f(c.x), f(c.y), f(c.z))
+    Vec3::new(clamp_unit(c.x), clamp_unit(c.y), clamp_unit(c.z))
 }
 
 /// `v/‖v‖` by one square root and one reciprocal where `‖v‖²` is far from
@@ -115,15 +118,7 @@ pub(crate) fn unit_lanes(v: Vec3Lanes, active: LaneMask) -> Vec3Lanes {
 /// [`clamp01`] of every lane (NaN and −0 → +0, then at most 1).
 #[inline(always)]
 pub(crate) fn clamp01_lanes(c: Vec3Lanes) -> Vec3Lanes {
-    let f = |v: Lanes| {
-        v.map(|v| {
-            if v > 0.0 {
-                if v < 1.0 { v } else { 1.0 }
-            } else {
-                0.0
-            }
-        })
-    };
+    let f = |v: Lanes| v.map(clamp_unit);
     Vec3Lanes {
         x: f(c.x),
         y: f(c.y),
@@ -328,11 +323,10 @@ impl Soa3 {
     }
 }
 
-/// [`clamp01`] of four colours at once (NaN → 0, then `max(0)`, `min(1)`:
-/// the same comparisons per lane).
+/// [`clamp01`] of four colours at once ([`clamp_unit`] per lane).
 #[inline]
 fn clamp01_soa(c: Soa3) -> [Vec3; 4] {
-    let f = |v: Vec4| Vec4::select(v.cmpeq(v), v, Vec4::ZERO).clamp(Vec4::ZERO, Vec4::ONE);
+    let f = |v: Vec4| v.map(clamp_unit);
     let c = Soa3 {
         x: f(c.x),
         y: f(c.y),

@@ -6,11 +6,6 @@
 //! away from the light), so the reported throughput is calls per second and
 //! branches see realistic patterns.
 
-#![expect(
-    missing_docs,
-    reason = "criterion_group! generates an undocumented function"
-)]
-
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};

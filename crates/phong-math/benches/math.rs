@@ -6,11 +6,6 @@
 //! prints it as throughput). Run briefly with
 //! `cargo bench -p phong-math -- --warm-up-time 1 --measurement-time 2`.
 
-#![expect(
-    missing_docs,
-    reason = "criterion_group! generates an undocumented function"
-)]
-
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};

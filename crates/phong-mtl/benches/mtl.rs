@@ -4,11 +4,6 @@
 //! Inputs: the 29 OpenGL materials of `tests/data/opengl_materials.mtl`, the
 //! same file repeated 40 times with unique names (1160 materials, 140 KB),
 //! and a generated n×n grid OBJ with normals.
-#![expect(
-    missing_docs,
-    reason = "criterion_group! generates an undocumented function"
-)]
-
 use std::fmt::Write as _;
 use std::hint::black_box;
 

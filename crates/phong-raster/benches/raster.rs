@@ -1,8 +1,3 @@
-#![expect(
-    missing_docs,
-    reason = "criterion_group! generates an undocumented function"
-)]
-
 //! Frame times of the rasterizer on the llvmpipe harness' benchmark scene
 //! (`scenes/sphere.json`: one point and one directional light, a red plastic
 //! material, the camera at (0, 0, 3)) for the bunny and icospheres of level

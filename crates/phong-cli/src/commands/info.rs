@@ -1,0 +1,125 @@
+//! `phong info`: what a scene or model holds, as the renderer sees it.
+
+use super::*;
+
+fn fmt_v(v: glam::Vec3) -> String {
+    format!("[{}, {}, {}]", v.x, v.y, v.z)
+}
+
+/// `phong info`.
+pub(super) fn info(a: &InfoArgs) -> Result<()> {
+    let input = Input::from_arg(a.input.as_deref(), DEFAULT_SCENE);
+    let frame = FrameArgs {
+        shading: None,
+        specular: None,
+        size: None,
+        material: None,
+        supersample: 1,
+        cull_backfaces: false,
+        threads: None,
+        simd: None,
+        png: PngSize::Fast,
+        srgb: false,
+        quiet: true,
+    };
+    let loaded = load(
+        &input,
+        &frame,
+        FrameSize {
+            width: 640,
+            height: 480,
+        },
+    )?;
+    let f = &loaded.file;
+    let mut s = String::new();
+    let kind = match &input {
+        Input::Builtin(_) => "built-in scene",
+        Input::Model(_) => "model (automatic camera and lights)",
+        Input::Scene(_) => "scene file",
+    };
+    s += &format!("{}: {kind}\n", f.file);
+    s += &format!(
+        "  resolution {}x{}, shading {}, specular {}, ambient {}, background {}\n",
+        f.resolution.width,
+        f.resolution.height,
+        f.shading.as_str(),
+        f.specular.as_str(),
+        fmt_v(f.ambient.as_vec3()),
+        fmt_v(f.background.as_vec3())
+    );
+    let c = &f.camera;
+    s += &format!(
+        "  camera eye {} target {} up {} fovy {}° near {} far {}\n",
+        fmt_v(c.eye.as_vec3()),
+        fmt_v(c.target.as_vec3()),
+        fmt_v(c.up.as_vec3()),
+        c.fovy_deg as f32,
+        c.near as f32,
+        c.far as f32
+    );
+    s += &format!("  {} light(s)\n", f.lights.len());
+    for (i, l) in f.lights.iter().enumerate() {
+        s += &match l {
+            LightSpec::Point {
+                position,
+                intensity,
+            } => {
+                format!(
+                    "    lights[{i}] point at {} intensity {}\n",
+                    fmt_v(position.as_vec3()),
+                    fmt_v(intensity.as_vec3())
+                )
+            }
+            LightSpec::Directional {
+                to_light,
+                intensity,
+            } => format!(
+                "    lights[{i}] directional towards {} intensity {}\n",
+                fmt_v(to_light.as_vec3()),
+                fmt_v(intensity.as_vec3())
+            ),
+        };
+    }
+    let mut verts = 0;
+    for o in &loaded.objects {
+        verts += o.vertices;
+        let normals = match o.normals {
+            NormalsName::Computed => "computed",
+            NormalsName::File => "file",
+        };
+        s += &format!(
+            "  {} {}: {} vertices, {} triangles, normals {normals}\n",
+            o.key, o.label, o.vertices, o.triangles
+        );
+        for (name, m) in &o.materials {
+            s += &format!(
+                "    material {name}: ka {} kd {} ks {} n {} illum {}\n",
+                fmt_v(m.ka),
+                fmt_v(m.kd),
+                fmt_v(m.ks),
+                m.shininess,
+                m.illum.to_mtl()
+            );
+        }
+    }
+    s += &format!(
+        "  total: {verts} vertices, {} triangles\n",
+        loaded.triangles()
+    );
+    if let Some((centre, r)) = loaded.bounding_sphere() {
+        s += &format!(
+            "  bounding sphere: centre {} radius {}\n",
+            fmt_v(centre.as_vec3()),
+            r as f32
+        );
+    }
+    if loaded.warnings.is_empty() {
+        s += "  no warnings\n";
+    } else {
+        s += &format!("  {} warning(s):\n", loaded.warnings.len());
+        for w in &loaded.warnings {
+            s += &format!("    {w}\n");
+        }
+    }
+    print_out(&s)
+}

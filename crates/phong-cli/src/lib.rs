@@ -62,3 +62,8 @@ pub use size::{
     memory_budget,
 };
 pub use stats::{StageTimes, StatsReport, TimesMs, median};
+
+/// The examples of the crate's `README.md`, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

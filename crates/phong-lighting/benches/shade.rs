@@ -53,17 +53,6 @@ fn points() -> Vec<SurfacePoint> {
         .collect()
 }
 
-fn points64(points: &[SurfacePoint]) -> Vec<phong_lighting::f64::SurfacePoint> {
-    points
-        .iter()
-        .map(|p| phong_lighting::f64::SurfacePoint {
-            position: p.position.as_dvec3(),
-            normal: p.normal.as_dvec3(),
-            to_viewer: p.to_viewer.as_dvec3(),
-        })
-        .collect()
-}
-
 /// `count` lights: alternately point and directional, spread over the upper half.
 fn lights(count: usize) -> Vec<Light> {
     let mut rng = Rng(0x0b11_2677);
@@ -86,39 +75,6 @@ fn lights(count: usize) -> Vec<Light> {
             }
         })
         .collect()
-}
-
-fn lights64(lights: &[Light]) -> Vec<phong_lighting::f64::Light> {
-    lights
-        .iter()
-        .map(|l| match *l {
-            Light::Point {
-                position,
-                intensity,
-            } => phong_lighting::f64::Light::Point {
-                position: position.as_dvec3(),
-                intensity: intensity.as_dvec3(),
-            },
-            Light::Directional {
-                to_light,
-                intensity,
-            } => phong_lighting::f64::Light::Directional {
-                to_light: to_light.as_dvec3(),
-                intensity: intensity.as_dvec3(),
-            },
-        })
-        .collect()
-}
-
-fn material64(m: &Material) -> phong_lighting::f64::Material {
-    phong_lighting::f64::Material {
-        ka: m.ka.as_dvec3(),
-        kd: m.kd.as_dvec3(),
-        ks: m.ks.as_dvec3(),
-        ke: m.ke.as_dvec3(),
-        shininess: f64::from(m.shininess),
-        illum: m.illum,
-    }
 }
 
 const AMBIENT: Vec3 = Vec3::splat(0.2);
@@ -159,12 +115,18 @@ fn models_and_lights(c: &mut Criterion) {
     let mut group = c.benchmark_group("shade_model_lights");
     group.throughput(Throughput::Elements(BATCH as u64));
     let pts = points();
-    let pts64 = points64(&pts);
+    let pts64 = pts
+        .iter()
+        .map(|&p| p.into())
+        .collect::<Vec<phong_lighting::f64::SurfacePoint>>();
     let m = jade();
-    let m64 = material64(&m);
+    let m64 = phong_lighting::f64::Material::from(m);
     for count in [1, 2, 8] {
         let ls = lights(count);
-        let ls64 = lights64(&ls);
+        let ls64 = ls
+            .iter()
+            .map(|&l| l.into())
+            .collect::<Vec<phong_lighting::f64::Light>>();
         for (name, specular) in [
             ("reflection", SpecularModel::Reflection),
             ("half_vector", SpecularModel::HalfVector),
@@ -204,12 +166,18 @@ fn power_options(c: &mut Criterion) {
     let mut group = c.benchmark_group("shade_power");
     group.throughput(Throughput::Elements(BATCH as u64));
     let pts = points();
-    let pts64 = points64(&pts);
+    let pts64 = pts
+        .iter()
+        .map(|&p| p.into())
+        .collect::<Vec<phong_lighting::f64::SurfacePoint>>();
     let ls = lights(2);
-    let ls64 = lights64(&ls);
+    let ls64 = ls
+        .iter()
+        .map(|&l| l.into())
+        .collect::<Vec<phong_lighting::f64::Light>>();
     // n = 32 (plastic, an integer) so that `Integer` takes its squaring path.
     let m = Material::named("red plastic").expect("built-in");
-    let m64 = material64(&m);
+    let m64 = phong_lighting::f64::Material::from(m);
     for (name, power) in POWERS {
         let o = ShadeOptions {
             specular: SpecularModel::Reflection,

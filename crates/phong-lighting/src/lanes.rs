@@ -332,11 +332,11 @@ fn normalize_lanes(v: Vec3Lanes, active: LaneMask) -> (Vec3Lanes, LaneMask) {
     let slow = active.and_not(fast);
     if slow.any() {
         for i in 0..LANES {
-            if slow.get(i) {
-                if let Some(u) = normalize(v.lane(i)) {
-                    out.set_lane(i, u);
-                    ok.0[i] = u32::MAX;
-                }
+            if slow.get(i)
+                && let Some(u) = normalize(v.lane(i))
+            {
+                out.set_lane(i, u);
+                ok.0[i] = u32::MAX;
             }
         }
     }

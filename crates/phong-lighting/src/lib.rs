@@ -55,6 +55,9 @@ extern crate std;
 
 extern crate alloc;
 
+/// The glam this crate takes and returns (0.34): pass its `Vec3` with no conversion.
+pub use glam;
+
 mod float;
 mod illum;
 mod lanes;
@@ -66,6 +69,7 @@ mod power;
 mod shade;
 mod surface_point;
 mod table;
+mod widen;
 
 pub use illum::Illum;
 pub use lanes::{
@@ -111,3 +115,8 @@ pub mod f64 {
 
 use glam::Vec3;
 use phong_math::normalize;
+
+/// The examples of the crate's `README.md`, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -61,6 +61,7 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
+/// The glam this crate takes and returns (0.34): pass its `Vec3` with no conversion.
 pub use glam;
 
 mod angle;
@@ -122,3 +123,8 @@ pub use single::{
 pub mod f64 {
     precision!(f64, DVec3, pub);
 }
+
+/// The examples of the crate's `README.md`, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

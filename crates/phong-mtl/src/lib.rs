@@ -56,6 +56,9 @@
 //!
 //! None.
 
+/// The glam this crate takes and returns (0.34): pass its `Vec3` with no conversion.
+pub use glam;
+
 mod diagnostic;
 mod error;
 mod lexer;
@@ -75,3 +78,8 @@ pub use mtl_material::{
 pub use obj::{MaterialRun, Normals, ObjModel, ObjOptions, load_obj, parse_obj};
 pub use parse_mtl::{MtlLibrary, load_mtl, parse_mtl};
 pub use to_material::xyz_to_linear_srgb;
+
+/// The examples of the crate's `README.md`, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -277,20 +277,20 @@ where
         for m in &lib.materials {
             let (material, conv) = m.to_material_with(options.mtl_defaults);
             let index = u32::try_from(table.len()).unwrap_or(u32::MAX);
-            if let Some(&(_, prev_lib)) = by_name.get(&m.name) {
-                if prev_lib != lib_index {
-                    warnings.push(Diagnostic::new(
-                        lib_name,
-                        m.line,
-                        0,
-                        "newmtl",
-                        format!(
-                            "material \"{}\" is also defined in \"{}\"; this later one is used",
-                            m.name, libraries[prev_lib].0
-                        ),
-                        Severity::Warning,
-                    ));
-                }
+            if let Some(&(_, prev_lib)) = by_name.get(&m.name)
+                && prev_lib != lib_index
+            {
+                warnings.push(Diagnostic::new(
+                    lib_name,
+                    m.line,
+                    0,
+                    "newmtl",
+                    format!(
+                        "material \"{}\" is also defined in \"{}\"; this later one is used",
+                        m.name, libraries[prev_lib].0
+                    ),
+                    Severity::Warning,
+                ));
             }
             by_name.insert(m.name.clone(), (index, lib_index));
             table.push((m.name.clone(), material));
@@ -950,10 +950,10 @@ impl<'f> PrePass<'f> {
                             "texture coordinate index out of range (texture coordinates are not used)"
                         };
                         self.ignore(key, d.line, reason);
-                        if kind == IndexKind::Normal {
-                            if let Some(c) = self.corners.get_mut(d.corner) {
-                                c.vn = None;
-                            }
+                        if kind == IndexKind::Normal
+                            && let Some(c) = self.corners.get_mut(d.corner)
+                        {
+                            c.vn = None;
                         }
                     }
                 }

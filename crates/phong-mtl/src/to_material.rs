@@ -174,21 +174,22 @@ impl MtlMaterial {
                 "transmission filter is not modelled (surfaces are opaque)".to_owned(),
             );
         }
-        if let Some(dis) = self.d {
-            if dis.factor < 1.0 {
-                warn(
-                    "d",
-                    format!("dissolve {} is not modelled; drawn opaque", dis.factor),
-                );
-            }
+        if let Some(dis) = self.d
+            && dis.factor < 1.0
+        {
+            warn(
+                "d",
+                format!("dissolve {} is not modelled; drawn opaque", dis.factor),
+            );
         }
-        if let Some(tr) = self.tr {
-            if tr > 0.0 && tr < 1.0 {
-                warn(
-                    "Tr",
-                    format!("transparency {tr} is not modelled; drawn opaque"),
-                );
-            }
+        if let Some(tr) = self.tr
+            && tr > 0.0
+            && tr < 1.0
+        {
+            warn(
+                "Tr",
+                format!("transparency {tr} is not modelled; drawn opaque"),
+            );
         }
         if !self.maps.is_empty() {
             let names: Vec<&str> = self.maps.iter().map(|m| m.file.as_str()).collect();

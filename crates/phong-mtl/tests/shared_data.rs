@@ -329,13 +329,14 @@ fn every_shared_file_loads_or_fails_clearly() {
             let (theirs, their_tris) = tobj_obj(path);
             // Same triangles where both load, except that tobj turns `l`
             // polylines of 3+ points into triangles.
-            if let (Ok(m), Some(t)) = (&lenient, their_tris) {
-                if m.triangles.len() != t && !name.ends_with("line-prim.obj") {
-                    mismatches.push(format!(
-                        "{name}: {} triangles vs tobj's {t}",
-                        m.triangles.len()
-                    ));
-                }
+            if let (Ok(m), Some(t)) = (&lenient, their_tris)
+                && m.triangles.len() != t
+                && !name.ends_with("line-prim.obj")
+            {
+                mismatches.push(format!(
+                    "{name}: {} triangles vs tobj's {t}",
+                    m.triangles.len()
+                ));
             }
             (ours, strict, theirs)
         };

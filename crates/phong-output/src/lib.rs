@@ -48,3 +48,8 @@ pub use destination::Destination;
 pub use error::{OutputError, Reason, describe_io};
 pub use target::Target;
 pub use write::write;
+
+/// The examples of the crate's `README.md`, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

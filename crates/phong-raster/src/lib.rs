@@ -50,6 +50,9 @@
 //!
 //! None: the crate always uses `std` (threads, timing).
 
+/// The glam this crate takes and returns (0.34): pass its `Vec3` with no conversion.
+pub use glam;
+
 mod camera;
 mod clip;
 mod edge;
@@ -78,3 +81,8 @@ pub use render::{Renderer, render};
 pub use scene::{Camera, MaterialRun, Mesh, Scene};
 pub use simd::SimdPath;
 pub use transform::Transform;
+
+/// The examples of the crate's `README.md`, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

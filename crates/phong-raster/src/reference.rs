@@ -15,7 +15,7 @@
 //! centre `(x + ½, y + ½)`, row 0 at the top.
 
 use glam::{DVec3, Vec3};
-use phong_lighting::{Light, Material, SpecularModel, SpecularPower};
+use phong_lighting::{Material, SpecularModel, SpecularPower};
 use rayon::prelude::*;
 
 use crate::scene::{Camera, Scene};
@@ -234,8 +234,8 @@ pub fn raycast_sphere(
         return None;
     }
     let rays = RayCamera::new(&scene.camera, w, h)?;
-    let material = widen_material(&sphere.material);
-    let lights: Vec<phong_lighting::f64::Light> = scene.lights.iter().map(widen_light).collect();
+    let material = phong_lighting::f64::Material::from(sphere.material);
+    let lights: Vec<phong_lighting::f64::Light> = scene.lights.iter().map(|&l| l.into()).collect();
     let ambient = scene.ambient.as_dvec3();
     let background = scene.background.as_dvec3();
     let shade_options = phong_lighting::f64::ShadeOptions {
@@ -369,35 +369,5 @@ impl RayCamera {
             let depth = t * depth_per_t;
             (t > 0.0 && depth >= self.near && depth <= self.far).then(|| self.eye + t * d)
         })
-    }
-}
-
-fn widen_material(m: &Material) -> phong_lighting::f64::Material {
-    phong_lighting::f64::Material {
-        ka: m.ka.as_dvec3(),
-        kd: m.kd.as_dvec3(),
-        ks: m.ks.as_dvec3(),
-        ke: m.ke.as_dvec3(),
-        shininess: f64::from(m.shininess),
-        illum: m.illum,
-    }
-}
-
-fn widen_light(l: &Light) -> phong_lighting::f64::Light {
-    match *l {
-        Light::Point {
-            position,
-            intensity,
-        } => phong_lighting::f64::Light::Point {
-            position: position.as_dvec3(),
-            intensity: intensity.as_dvec3(),
-        },
-        Light::Directional {
-            to_light,
-            intensity,
-        } => phong_lighting::f64::Light::Directional {
-            to_light: to_light.as_dvec3(),
-            intensity: intensity.as_dvec3(),
-        },
     }
 }

@@ -688,14 +688,14 @@ fn validate(scene: &Scene) -> Result<(), RenderError> {
     let count = scene.materials.len();
     for (mi, mesh) in scene.meshes.iter().enumerate() {
         let nv = mesh.positions.len();
-        if let Some(n) = &mesh.normals {
-            if n.len() != nv {
-                return Err(RenderError::NormalCount {
-                    mesh: mi,
-                    normals: n.len(),
-                    positions: nv,
-                });
-            }
+        if let Some(n) = &mesh.normals
+            && n.len() != nv
+        {
+            return Err(RenderError::NormalCount {
+                mesh: mi,
+                normals: n.len(),
+                positions: nv,
+            });
         }
         for (t, tri) in mesh.triangles.iter().enumerate() {
             for (corner, &index) in tri.iter().enumerate() {

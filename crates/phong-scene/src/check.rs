@@ -218,10 +218,10 @@ impl Check<'_> {
     }
 
     fn word<'c>(&self, v: &Json, key: &str, list: &[&'c str]) -> Result<&'c str, SceneError> {
-        if let Json::Str(s) = v {
-            if let Some(c) = list.iter().find(|c| **c == s) {
-                return Ok(c);
-            }
+        if let Json::Str(s) = v
+            && let Some(c) = list.iter().find(|c| **c == s)
+        {
+            return Ok(c);
         }
         self.fail(
             key,

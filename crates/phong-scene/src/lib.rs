@@ -74,6 +74,9 @@
 //!
 //! None.
 
+/// The glam this crate takes and returns (0.34): pass its `Vec3` with no conversion.
+pub use glam;
+
 mod build;
 mod camera_spec;
 mod check;
@@ -153,3 +156,8 @@ where
 pub fn read_file(path: &Path) -> io::Result<Vec<u8>> {
     std::fs::read(path)
 }
+
+/// The examples of the crate's `README.md`, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -138,3 +138,8 @@ pub enum StudyError {
         message: String,
     },
 }
+
+/// The examples of the crate's `README.md`, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -20,7 +20,7 @@ pub const BYTES_PER_SAMPLE: u64 = 32;
 pub const BYTES_PER_PIXEL: u64 = 8;
 /// Longest side accepted, in pixels: the renderer's limit (`phong_raster::MAX_DIMENSION`,
 /// set by its fixed-point range).
-pub const MAX_SIDE: u32 = 16_384;
+pub const MAX_SIDE: u32 = phong_raster::MAX_DIMENSION;
 /// Budget used where the available memory cannot be read: 8 GiB.
 pub const FALLBACK_BUDGET: u64 = 8 << 30;
 

@@ -15,27 +15,8 @@ use phong_math::glam::{DVec3, Vec3};
 /// Inputs per batch.
 const N: usize = 1024;
 
-/// A small deterministic generator (`SplitMix64`), so runs are comparable.
-struct Rng(u64);
-
-impl Rng {
-    fn next_f64(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn unit(&mut self) -> DVec3 {
-        let z = 2.0 * self.next_f64() - 1.0;
-        let phi = std::f64::consts::TAU * self.next_f64();
-        let r = (1.0 - z * z).sqrt();
-        DVec3::new(r * phi.cos(), r * phi.sin(), z)
-    }
-    fn point(&mut self) -> DVec3 {
-        DVec3::new(self.next_f64(), self.next_f64(), self.next_f64()) * 2.0 - DVec3::ONE
-    }
-}
+/// The same seeded inputs on every run.
+use phong_testkit::SplitMix64 as Rng;
 
 struct Inputs {
     vectors: Vec<DVec3>,

@@ -6,24 +6,8 @@
 
 use phong_math::glam::{DVec3, Vec3};
 
-/// `SplitMix64`, fixed seed.
-struct Rng(u64);
-
-impl Rng {
-    fn f(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn unit(&mut self) -> DVec3 {
-        let z = 2.0 * self.f() - 1.0;
-        let phi = std::f64::consts::TAU * self.f();
-        let r = (1.0 - z * z).sqrt();
-        DVec3::new(r * phi.cos(), r * phi.sin(), z)
-    }
-}
+/// The same seeded inputs on every run.
+use phong_testkit::SplitMix64 as Rng;
 
 const TRIALS: usize = 20_000;
 
@@ -80,7 +64,7 @@ fn row(case: &str, cells: &[(&str, &Stat, &str)]) {
 fn normalize(r: &mut Rng) {
     let (mut ours, mut glam, mut glam_try) = (Stat::default(), Stat::default(), Stat::default());
     for _ in 0..TRIALS {
-        let v = (r.unit() * 10f64.powf(r.f() * 76.0 - 38.0)).as_vec3();
+        let v = (r.unit() * 10f64.powf(r.next_f64() * 76.0 - 38.0)).as_vec3();
         if v == Vec3::ZERO || !v.is_finite() {
             continue;
         }
@@ -111,13 +95,15 @@ fn triangle_normal(r: &mut Rng) {
     let cases: [(&str, Box<MakeTriangle>); 4] = [
         (
             "triangle_normal, random in [−1,1]³",
-            Box::new(|r: &mut Rng| [r.unit(), r.unit(), r.unit()].map(|v| (v * r.f()).as_vec3())),
+            Box::new(|r: &mut Rng| {
+                [r.unit(), r.unit(), r.unit()].map(|v| (v * r.next_f64()).as_vec3())
+            }),
         ),
         (
             "triangle_normal, sliver 1:10⁶ (length 1000 at 10³)",
             Box::new(|r: &mut Rng| {
                 let (o, d, h) = (r.unit() * 1000.0, r.unit() * 1000.0, r.unit() * 1e-3);
-                [o, o + d, o + d * r.f() + h].map(|v| v.as_vec3())
+                [o, o + d, o + d * r.next_f64() + h].map(|v| v.as_vec3())
             }),
         ),
         (
@@ -159,7 +145,7 @@ fn angle(r: &mut Rng) {
     ] {
         let (mut ours, mut glam, mut naive) = (Stat::default(), Stat::default(), Stat::default());
         for _ in 0..TRIALS {
-            let theta = theta_of(r.f());
+            let theta = theta_of(r.next_f64());
             let (u, v) = r.unit().any_orthonormal_pair();
             let (a, b) = (u.as_vec3(), (u * theta.cos() + v * theta.sin()).as_vec3());
             let (ad, bd) = (a.as_dvec3(), b.as_dvec3());
@@ -195,7 +181,7 @@ fn slerp(r: &mut Rng) {
         for _ in 0..TRIALS {
             let (u, v) = r.unit().any_orthonormal_pair();
             let (a, b) = (u.as_vec3(), (u * theta.cos() + v * theta.sin()).as_vec3());
-            let t = r.f() as f32;
+            let t = r.next_f64() as f32;
             // Reference: the lecture formula in f64 on the same (normalised) f32 inputs.
             let (ad, bd) = (a.as_dvec3().normalize(), b.as_dvec3().normalize());
             let th = ad.cross(bd).length().atan2(ad.dot(bd));

@@ -15,10 +15,8 @@ use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use glam::Vec3;
-use phong_lighting::{Light, Material};
-use phong_raster::{
-    Camera, Mesh, RenderOptions, Renderer, Scene, Shading, SimdPath, icosphere, render,
-};
+use phong_lighting::Material;
+use phong_raster::{Mesh, RenderOptions, Renderer, Scene, Shading, SimdPath, icosphere, render};
 
 include!("support/scene.rs");
 

@@ -22,7 +22,7 @@ use std::process::ExitCode;
 use glam::Vec3;
 use phong_lighting::{Light, Material, SpecularModel};
 use phong_mtl::{ObjOptions, load_obj};
-use phong_raster::{Camera, Mesh, RenderOptions, Renderer, Scene, Shading, SimdPath, icosphere};
+use phong_raster::{Mesh, RenderOptions, Renderer, Scene, Shading, SimdPath, icosphere};
 
 fn mesh(model: &str) -> Result<Mesh, String> {
     if let Some(level) = model.strip_prefix("ico").and_then(|l| l.parse().ok()) {
@@ -94,14 +94,7 @@ fn main() -> ExitCode {
         return ExitCode::from(1);
     }
     let scene = Scene {
-        camera: Camera {
-            eye: Vec3::new(0.0, 0.25, 2.3),
-            target: Vec3::ZERO,
-            up: Vec3::Y,
-            fovy_deg: 45.0,
-            near: 0.1,
-            far: 100.0,
-        },
+        camera: phong_testkit::harness_camera(Vec3::new(0.0, 0.25, 2.3), Vec3::ZERO),
         background: Vec3::ZERO,
         ambient: Vec3::splat(0.2),
         lights: vec![

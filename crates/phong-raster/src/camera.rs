@@ -23,7 +23,7 @@
 //! vertex position cast to fixed point is undefined behaviour in C and a
 //! silent saturation in Rust, and either hides the user's mistake.
 
-use glam::{DMat4, DVec4, Mat4};
+use glam::{DMat4, DVec3, DVec4, Mat4};
 
 use crate::error::RenderError;
 use crate::scene::Camera;
@@ -33,13 +33,24 @@ use crate::scene::Camera;
 /// sin(1e-6 rad) is far below any useful camera and far above f64 rounding.
 const MIN_UP_SINE: f64 = 1e-6;
 
-/// The world → clip matrix of `camera` for an image of aspect `width/height`.
+/// The orthonormal frame of a checked camera (`gluLookAt`'s), in f64: unit
+/// `forward = (target − eye)/|target − eye|`, `side = forward × up` normalised,
+/// and the true `up = side × forward`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct CameraFrame {
+    pub(crate) eye: DVec3,
+    pub(crate) forward: DVec3,
+    pub(crate) side: DVec3,
+    pub(crate) up: DVec3,
+}
+
+/// Checks every field of `camera` (the one place that does) and returns its frame.
 ///
 /// # Errors
 /// [`RenderError::InvalidCamera`] when a field is non-finite, `eye == target`,
 /// `up` is zero or parallel to the view direction, `fovy_deg ∉ (0, 180)`,
 /// `near ≤ 0` or `far ≤ near`.
-pub(crate) fn world_to_clip(camera: &Camera, aspect: f64) -> Result<Mat4, RenderError> {
+pub(crate) fn camera_frame(camera: &Camera) -> Result<CameraFrame, RenderError> {
     let bad = |reason: &'static str| Err(RenderError::InvalidCamera { reason });
     let finite = camera.eye.is_finite()
         && camera.target.is_finite()
@@ -75,7 +86,25 @@ pub(crate) fn world_to_clip(camera: &Camera, aspect: f64) -> Result<Mat4, Render
         return bad("up is parallel to the view direction");
     }
     let s = side.normalize();
-    let u = s.cross(f);
+    Ok(CameraFrame {
+        eye,
+        forward: f,
+        side: s,
+        up: s.cross(f),
+    })
+}
+
+/// The world → clip matrix of `camera` for an image of aspect `width/height`.
+///
+/// # Errors
+/// As [`camera_frame`], and when the matrix overflows f32.
+pub(crate) fn world_to_clip(camera: &Camera, aspect: f64) -> Result<Mat4, RenderError> {
+    let CameraFrame {
+        eye,
+        forward: f,
+        side: s,
+        up: u,
+    } = camera_frame(camera)?;
     let view = DMat4::from_cols(
         DVec4::new(s.x, u.x, -f.x, 0.0),
         DVec4::new(s.y, u.y, -f.y, 0.0),
@@ -92,7 +121,9 @@ pub(crate) fn world_to_clip(camera: &Camera, aspect: f64) -> Result<Mat4, Render
     );
     let m = (proj * view).as_mat4();
     if !m.is_finite() {
-        return bad("the projection overflows f32");
+        return Err(RenderError::InvalidCamera {
+            reason: "the projection overflows f32",
+        });
     }
     Ok(m)
 }

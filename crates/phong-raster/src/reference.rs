@@ -18,14 +18,11 @@ use glam::{DVec3, Vec3};
 use phong_lighting::{Material, SpecularModel, SpecularPower};
 use rayon::prelude::*;
 
+use crate::camera::{CameraFrame, camera_frame};
 use crate::scene::{Camera, Scene};
 
-/// Largest image [`raycast_sphere`] makes: 2²⁶ pixels (1.6 GB of f64 colour).
-const MAX_REFERENCE_PIXELS: u64 = 1 << 26;
-
-/// Smallest accepted `|f × up|` (unit vectors) of a camera; the renderer
-/// rejects the same cameras (up parallel to the view direction).
-const MIN_UP_SINE: f64 = 1e-6;
+/// Largest image [`raycast_sphere`] makes: the renderer's [`MAX_PIXELS`](crate::MAX_PIXELS), 2²⁶ (1.6 GB of f64 colour).
+const MAX_REFERENCE_PIXELS: u64 = crate::MAX_PIXELS;
 
 /// An exact sphere for [`raycast_sphere`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -306,29 +303,12 @@ struct RayCamera {
 
 impl RayCamera {
     fn new(camera: &Camera, w: u32, h: u32) -> Option<Self> {
-        let finite = camera.eye.is_finite()
-            && camera.target.is_finite()
-            && camera.up.is_finite()
-            && camera.fovy_deg.is_finite()
-            && camera.near.is_finite()
-            && camera.far.is_finite();
-        let valid = finite
-            && camera.fovy_deg > 0.0
-            && camera.fovy_deg < 180.0
-            && camera.near > 0.0
-            && camera.far > camera.near;
-        if !valid {
-            return None;
-        }
-        let eye = camera.eye.as_dvec3();
-        let forward = (camera.target.as_dvec3() - eye).try_normalize()?;
-        let up = camera.up.as_dvec3().try_normalize()?;
-        let side = forward.cross(up);
-        if side.length() < MIN_UP_SINE {
-            return None;
-        }
-        let side = side.normalize();
-        let up = side.cross(forward);
+        let CameraFrame {
+            eye,
+            forward,
+            side,
+            up,
+        } = camera_frame(camera).ok()?;
         let t = (f64::from(camera.fovy_deg).to_radians() * 0.5).tan();
         let (wf, hf) = (f64::from(w.max(1)), f64::from(h.max(1)));
         Some(Self {

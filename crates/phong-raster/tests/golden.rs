@@ -23,16 +23,7 @@ const W: u32 = 96;
 const H: u32 = 72;
 
 fn lights() -> Vec<Light> {
-    vec![
-        Light::Point {
-            position: Vec3::new(3.0, 3.0, 4.0),
-            intensity: Vec3::splat(0.8),
-        },
-        Light::Directional {
-            to_light: Vec3::new(-1.0, 0.3, 0.5),
-            intensity: Vec3::new(0.2, 0.25, 0.4),
-        },
-    ]
+    phong_testkit::harness_lights()
 }
 
 fn sphere_scene(mesh: Mesh, material: Material) -> Scene {

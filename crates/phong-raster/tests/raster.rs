@@ -815,16 +815,7 @@ fn output_is_bit_identical_for_any_thread_count() {
         camera: common::camera(Vec3::new(0.2, 0.5, 3.0), Vec3::ZERO),
         background: Vec3::new(0.05, 0.05, 0.1),
         ambient: Vec3::splat(0.2),
-        lights: vec![
-            Light::Point {
-                position: Vec3::new(3.0, 3.0, 4.0),
-                intensity: Vec3::splat(0.8),
-            },
-            Light::Directional {
-                to_light: Vec3::new(-1.0, 0.3, 0.5),
-                intensity: Vec3::new(0.2, 0.25, 0.4),
-            },
-        ],
+        lights: phong_testkit::harness_lights(),
         materials: vec![
             Material::named("jade").expect("built-in"),
             Material::named("polished bronze").expect("built-in"),

@@ -22,7 +22,7 @@ pub(super) fn compare(a: &CompareArgs) -> Result<()> {
         let r = loaded.file.resolution;
         let w = (320.0 * f64::from(r.width) / f64::from(r.height))
             .round()
-            .clamp(1.0, 16_384.0) as u32;
+            .clamp(1.0, f64::from(MAX_SIDE)) as u32;
         FrameSize {
             width: w,
             height: 320,

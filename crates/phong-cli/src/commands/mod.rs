@@ -37,7 +37,7 @@ use crate::cli::{
 };
 use crate::label::{Canvas, Panel, compose};
 use crate::progress::{Progress, interactive};
-use crate::size::{FrameSize, memory_budget};
+use crate::size::{FrameSize, MAX_SIDE, memory_budget};
 use crate::stats::{StageTimes, StatsReport};
 
 /// The built-in scene of `phong render` with no input.

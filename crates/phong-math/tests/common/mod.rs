@@ -5,25 +5,16 @@
 //! shrinking stays on the sphere.
 
 #![allow(dead_code, reason = "each test file uses a different subset")]
+#![allow(
+    unused_imports,
+    reason = "each test file uses a different subset of the shared strategies"
+)]
 
 use phong_math::glam::{DQuat, DVec3, Vec3};
 use proptest::prelude::*;
 
-/// Uniform unit vector in `f64`.
-pub(crate) fn unit_dvec3() -> impl Strategy<Value = DVec3> {
-    (-1.0f64..=1.0, 0.0f64..core::f64::consts::TAU).prop_map(|(z, phi)| {
-        let r = (1.0 - z * z).max(0.0).sqrt();
-        DVec3::new(r * phi.cos(), r * phi.sin(), z)
-    })
-}
-
-/// Uniform unit vector in `f32` (`|v|` within 2⁻²² of 1).
-pub(crate) fn unit_vec3() -> impl Strategy<Value = Vec3> {
-    (-1.0f32..=1.0, 0.0f32..core::f32::consts::TAU).prop_map(|(z, phi)| {
-        let r = (1.0 - z * z).max(0.0).sqrt();
-        Vec3::new(r * phi.cos(), r * phi.sin(), z)
-    })
-}
+/// The unit-vector strategies every crate's tests share.
+pub(crate) use phong_testkit::{unit_dvec3, unit_vec3};
 
 /// A random rotation (unit quaternion from a uniform axis and angle).
 pub(crate) fn rotation() -> impl Strategy<Value = DQuat> {

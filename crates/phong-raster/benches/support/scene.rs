@@ -52,26 +52,10 @@ fn with_normals(mut mesh: Mesh) -> Mesh {
 /// The harness' `scenes/sphere.json` around `mesh`.
 fn scene(mesh: Mesh) -> Scene {
     Scene {
-        camera: Camera {
-            eye: Vec3::new(0.0, 0.0, 3.0),
-            target: Vec3::ZERO,
-            up: Vec3::Y,
-            fovy_deg: 45.0,
-            near: 0.1,
-            far: 100.0,
-        },
+        camera: phong_testkit::harness_camera(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO),
         background: Vec3::ZERO,
         ambient: Vec3::splat(0.2),
-        lights: vec![
-            Light::Point {
-                position: Vec3::new(3.0, 3.0, 4.0),
-                intensity: Vec3::splat(0.8),
-            },
-            Light::Directional {
-                to_light: Vec3::new(-1.0, 0.3, 0.5),
-                intensity: Vec3::new(0.2, 0.25, 0.4),
-            },
-        ],
+        lights: phong_testkit::harness_lights(),
         materials: vec![Material {
             ka: Vec3::new(0.2, 0.05, 0.05),
             kd: Vec3::new(0.7, 0.15, 0.15),

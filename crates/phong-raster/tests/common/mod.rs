@@ -8,11 +8,15 @@
     reason = "each integration test binary uses a subset of the helpers"
 )]
 #![allow(unreachable_pub, reason = "a module shared by several test binaries")]
+#![allow(
+    unused_imports,
+    reason = "each integration test binary uses a subset of the helpers"
+)]
 
 use std::path::{Path, PathBuf};
 
 use glam::Vec3;
-use phong_raster::{Camera, Frame, Mesh};
+use phong_raster::{Frame, Mesh};
 
 /// `crates/phong-raster/tests/`.
 pub fn tests_dir() -> PathBuf {
@@ -27,18 +31,8 @@ pub fn target_dir() -> PathBuf {
     )
 }
 
-/// A camera at `eye` looking at `target`, y up, 45° vertical field of view,
-/// near 0.1, far 100 (the harness' example cameras).
-pub fn camera(eye: Vec3, target: Vec3) -> Camera {
-    Camera {
-        eye,
-        target,
-        up: Vec3::Y,
-        fovy_deg: 45.0,
-        near: 0.1,
-        far: 100.0,
-    }
-}
+/// The harness' example camera (`phong_testkit::harness_camera`).
+pub use phong_testkit::harness_camera as camera;
 
 /// An OBJ file's `v`, `vn` and triangles (`f` polygons fan-triangulated, `v`
 /// indices only, 1-based and negative indices resolved). Only what the test

@@ -12,10 +12,15 @@
 //! - No `material` key: the OBJ's own materials, run by run; faces before the first
 //!   `usemtl`, names no library defines, and generated meshes get the default grey
 //!   (`Material::DEFAULT`: ka 0.2, kd 0.8, ks 0, n 1).
-//! - `computed` normals: per OBJ `v`, the normalised sum of the unit normals of the faces
-//!   around it (the renderer computes them from the world-space mesh).
+//! - `computed` normals: per OBJ `v`, the normalised weighted sum of the unit normals of
+//!   the faces around it (`weighting`, default `uniform`: the lecture's sum), computed once
+//!   from the world-space mesh.
+//! - `crease_deg` (with `computed` normals): the world-space mesh goes through
+//!   `phong_math::split_creases` first, so each smooth fan around a vertex (faces joined
+//!   by edges whose dihedral angle is at most `crease_deg`) gets its own vertex and normal.
 //! - `file` normals: each corner's `vn`; vertices are split on (`v`, `vn`) pairs, and a
-//!   corner without a `vn` (or with a zero one) gets the computed normal of its `v`.
+//!   corner without a `vn` (or with a zero one) gets the computed normal of its `v` (with
+//!   the object's `weighting`).
 //!   Generators: the exact sphere normal.
 //! - Transform `p' = T + Rz·Ry·Rx·(s·p)`, applied in f64 (`phong_raster::Transform`).
 //!
@@ -186,7 +191,7 @@ where
     let mut objects = Vec::new();
     let mut warnings = file.notes();
     for object in &file.objects {
-        let (mut mesh, materials, mut notes) =
+        let (mut mesh, materials, mut notes, split_vertices) =
             object_mesh(&file, object, override_material, &mut files)?;
         let first = u32::try_from(scene.materials.len()).unwrap_or(u32::MAX);
         if mesh.runs.is_empty() && !mesh.triangles.is_empty() {
@@ -213,6 +218,7 @@ where
             vertices: mesh.positions.len(),
             triangles: mesh.triangles.len(),
             normals: object.normals,
+            split_vertices,
             materials: materials.clone(),
         });
         scene
@@ -231,7 +237,9 @@ where
     })
 }
 
-type ObjectParts = (Mesh, Vec<(String, Material)>, Vec<String>);
+/// An object's mesh, its materials, the notes about it, and the vertices the crease split
+/// added.
+type ObjectParts = (Mesh, Vec<(String, Material)>, Vec<String>, usize);
 
 fn object_mesh<R: FnMut(&Path) -> io::Result<Vec<u8>>>(
     file: &SceneFile,
@@ -340,7 +348,7 @@ fn object_mesh<R: FnMut(&Path) -> io::Result<Vec<u8>>>(
                     3 * model.triangles.len()
                 ));
             }
-            obj_mesh(model, object.normals, material)
+            obj_mesh(model, object, material)
         }
     };
     let t = object.transform;
@@ -354,16 +362,41 @@ fn object_mesh<R: FnMut(&Path) -> io::Result<Vec<u8>>>(
     // them: the renderer's own `vertex_normals` call, on the same (already
     // transformed) positions, so the images are unchanged. With an index out
     // of range the mesh is left as it is, and rendering reports the index.
+    let mut split_vertices = 0;
     if mesh.normals.is_none() {
-        let _unchanged_on_error = mesh.compute_normals(phong_math::NormalWeighting::Uniform);
+        if let Some(deg) = object.crease_deg {
+            split_vertices = split_hard_edges(&mut mesh, deg);
+        }
+        let _unchanged_on_error = mesh.compute_normals(object.weighting.to_weighting());
     }
-    Ok((mesh, materials, notes))
+    Ok((mesh, materials, notes, split_vertices))
+}
+
+/// Duplicates the vertices of `mesh` along its edges sharper than `crease_deg` degrees
+/// (`phong_math::split_creases`, the threshold kept in `f64`); returns how many vertices
+/// were added. Triangles keep their count and order, so the material runs still apply.
+/// With an index out of range the mesh is left as it is (rendering reports the index).
+fn split_hard_edges(mesh: &mut Mesh, crease_deg: f64) -> usize {
+    let wide: Vec<glam::DVec3> = mesh.positions.iter().map(|p| p.as_dvec3()).collect();
+    let Ok(split) = phong_math::f64::split_creases(&wide, &mesh.triangles, crease_deg.to_radians())
+    else {
+        return 0;
+    };
+    let added = split.source.len() - mesh.positions.len();
+    // The copies get the f32 positions they copy, bit for bit.
+    mesh.positions = split
+        .source
+        .iter()
+        .map(|&i| mesh.positions[i as usize])
+        .collect();
+    mesh.triangles = split.triangles;
+    added
 }
 
 /// The mesh and materials of an OBJ model for one object.
 fn obj_mesh(
     model: &ObjModel,
-    normals: NormalsName,
+    object: &ObjectSpec,
     material: Option<(String, Material)>,
 ) -> (Mesh, Vec<(String, Material)>) {
     let count = u32::try_from(model.triangles.len()).unwrap_or(u32::MAX);
@@ -392,14 +425,14 @@ fn obj_mesh(
             (runs, materials)
         }
     };
-    let mesh = match normals {
+    let mesh = match object.normals {
         NormalsName::Computed => Mesh {
             positions: model.positions.clone(),
             normals: None,
             triangles: model.triangles.clone(),
             runs,
         },
-        NormalsName::File => split_file_normals(model, runs),
+        NormalsName::File => split_file_normals(model, runs, object.weighting.to_weighting()),
     };
     (mesh, materials)
 }
@@ -430,11 +463,14 @@ fn corners_without_normals(model: &ObjModel) -> usize {
 }
 
 /// Vertices split on (`v`, `vn`) pairs; corners without a usable `vn` keep the computed
-/// normal of their `v`.
-fn split_file_normals(model: &ObjModel, runs: Vec<MaterialRun>) -> Mesh {
-    let computed =
-        phong_math::vertex_normals(&model.positions, &model.triangles, NormalWeighting::Uniform)
-            .unwrap_or_else(|_| vec![Vec3::ZERO; model.positions.len()]);
+/// normal of their `v` (weighted by `weighting`).
+fn split_file_normals(
+    model: &ObjModel,
+    runs: Vec<MaterialRun>,
+    weighting: NormalWeighting,
+) -> Mesh {
+    let computed = phong_math::vertex_normals(&model.positions, &model.triangles, weighting)
+        .unwrap_or_else(|_| vec![Vec3::ZERO; model.positions.len()]);
     let mut index: HashMap<(u32, Option<u32>), u32> = HashMap::new();
     let mut positions = Vec::new();
     let mut normals = Vec::new();

@@ -21,7 +21,7 @@ use crate::json::Json;
 use crate::limits::{MAX_GENERATED_TRIANGLES, MAX_UV_RINGS, MAX_UV_SEGMENTS};
 use crate::{
     CameraSpec, LightSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, Resolution, SceneFile,
-    ShadingName, SpecularName, TransformSpec,
+    ShadingName, SpecularName, TransformSpec, WeightingName,
 };
 
 /// The keys of each object, in the order the format lists them.
@@ -36,7 +36,14 @@ const TOP_KEYS: &[&str] = &[
     "objects",
 ];
 const CAMERA_KEYS: &[&str] = &["eye", "target", "up", "fovy_deg", "near", "far"];
-const OBJECT_KEYS: &[&str] = &["mesh", "material", "transform", "normals"];
+const OBJECT_KEYS: &[&str] = &[
+    "mesh",
+    "material",
+    "transform",
+    "normals",
+    "weighting",
+    "crease_deg",
+];
 const TRANSFORM_KEYS: &[&str] = &["scale", "rotate_deg", "translate"];
 
 /// The checks, each naming `file` and the key.
@@ -428,13 +435,46 @@ impl Check<'_> {
                 _ => NormalsName::Computed,
             },
         };
+        let (weighting, crease_deg) = self.edges(&o, key, normals)?;
         Ok(ObjectSpec {
             key: key.to_owned(),
             mesh,
             material,
             transform,
             normals,
+            weighting,
+            crease_deg,
         })
+    }
+
+    /// `weighting` and `crease_deg` of an object whose `normals` are `normals`.
+    fn edges(
+        &self,
+        o: &Fields<'_>,
+        key: &str,
+        normals: NormalsName,
+    ) -> Result<(WeightingName, Option<f64>), SceneError> {
+        let words: Vec<&str> = WeightingName::ALL.iter().map(|w| w.as_str()).collect();
+        let weighting = match o.get("weighting") {
+            None => WeightingName::default(),
+            Some(v) => {
+                let w = self.word(v, &sub(key, "weighting"), &words)?;
+                WeightingName::from_word(w).unwrap_or_default()
+            }
+        };
+        let Some(v) = o.get("crease_deg") else {
+            return Ok((weighting, None));
+        };
+        let ckey = sub(key, "crease_deg");
+        let deg = self.num(v, &ckey)?;
+        let deg = crate::check_crease_deg(deg).or_else(|m| self.fail(&ckey, m))?;
+        if normals != NormalsName::Computed {
+            return self.fail(
+                &ckey,
+                "needs normals \"computed\" (with \"file\" the OBJ's vn say where the edges are)",
+            );
+        }
+        Ok((weighting, Some(deg)))
     }
 
     fn mesh(&self, v: &Json, key: &str, base_dir: &Path) -> Result<MeshSpec, SceneError> {

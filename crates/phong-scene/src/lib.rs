@@ -99,7 +99,9 @@ pub use light_spec::LightSpec;
 pub use limits::{HARNESS_MAX_LIGHTS, MAX_GENERATED_TRIANGLES, MAX_UV_RINGS, MAX_UV_SEGMENTS};
 pub use loaded_scene::{LoadedScene, ObjectReport};
 pub use names::{ShadingName, SpecularName};
-pub use object_spec::{MaterialSpec, MeshSpec, NormalsName, ObjectSpec, TransformSpec};
+pub use object_spec::{
+    MaterialSpec, MeshSpec, NormalsName, ObjectSpec, TransformSpec, WeightingName, check_crease_deg,
+};
 pub use resolution::{MAX_SIDE, Resolution};
 pub use save::save;
 pub use scene_file::SceneFile;

@@ -13,12 +13,14 @@ pub struct ObjectReport {
     pub key: String,
     /// The mesh's short name ([`MeshSpec::label`](crate::MeshSpec::label)).
     pub label: String,
-    /// Vertices after splitting for `file` normals.
+    /// Vertices after splitting for `file` normals or at creases.
     pub vertices: usize,
     /// Triangles.
     pub triangles: usize,
     /// Normals used (`computed` or `file`).
     pub normals: NormalsName,
+    /// Vertices the `crease_deg` split added (included in `vertices`); 0 without it.
+    pub split_vertices: usize,
     /// The materials of the object, with the name they go by and where they come from.
     pub materials: Vec<(String, Material)>,
 }

@@ -1,4 +1,5 @@
-//! An entry of the `objects` key: its mesh, material, transform and normals.
+//! An entry of the `objects` key: its mesh, material, transform, normals, their weighting
+//! and the crease angle of its hard edges.
 
 use std::path::PathBuf;
 
@@ -17,6 +18,12 @@ pub struct ObjectSpec {
     pub transform: TransformSpec,
     /// `normals`; default [`NormalsName::Computed`].
     pub normals: NormalsName,
+    /// `weighting`: how computed normals (and the fallback of `file`) weight each face at
+    /// a vertex; default [`WeightingName::Uniform`].
+    pub weighting: WeightingName,
+    /// `crease_deg`: edges whose faces meet at more than this angle (degrees, in (0, 180])
+    /// are hard, with `computed` normals only; `None` (the default): no splitting.
+    pub crease_deg: Option<f64>,
 }
 
 /// The `mesh` key of an object.
@@ -122,5 +129,117 @@ impl NormalsName {
             Self::Computed => "computed",
             Self::File => "file",
         }
+    }
+}
+
+/// The `weighting` key of an object: how the unit face normals around a vertex are
+/// weighted in its computed normal (`phong_math::NormalWeighting`).
+///
+/// ```text
+/// n_v = normalize(Σ_f w_f · n̂_f)
+/// uniform  w_f = 1                     (the lecture's sum)
+/// area     w_f = |e₁ × e₂|             (twice the face's area)
+/// angle    w_f = the corner's interior angle            (Thürmer & Wüthrich 1998)
+/// max      w_f = |e₁ × e₂| / (|e₁|²·|e₂|²)              (Max 1999)
+/// ```
+///
+/// with `e₁`, `e₂` the corner's two edges; degenerate faces contribute nothing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Hash)]
+pub enum WeightingName {
+    /// `uniform`: every face counts the same.
+    #[default]
+    Uniform,
+    /// `area`: the face's cross product, area-weighted.
+    Area,
+    /// `angle`: the unit normal times the corner's interior angle.
+    Angle,
+    /// `max`: `e₁×e₂ / (|e₁|²·|e₂|²)`.
+    Max,
+}
+
+impl WeightingName {
+    /// Every value, in the order the format lists them.
+    pub const ALL: [WeightingName; 4] = [Self::Uniform, Self::Area, Self::Angle, Self::Max];
+
+    /// The spelling in scene files.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Uniform => "uniform",
+            Self::Area => "area",
+            Self::Angle => "angle",
+            Self::Max => "max",
+        }
+    }
+
+    /// The value spelled `word` in scene files, exactly (no case folding).
+    pub fn from_word(word: &str) -> Option<WeightingName> {
+        Self::ALL.into_iter().find(|s| s.as_str() == word)
+    }
+
+    /// The weighting of `phong_math::vertex_normals`.
+    pub fn to_weighting(self) -> phong_math::NormalWeighting {
+        use phong_math::NormalWeighting as W;
+        match self {
+            Self::Uniform => W::Uniform,
+            Self::Area => W::Area,
+            Self::Angle => W::Angle,
+            Self::Max => W::Max,
+        }
+    }
+}
+
+/// The range of `crease_deg`: (0, 180].
+///
+/// # Errors
+/// A message for a value outside it (or not finite).
+pub fn check_crease_deg(deg: f64) -> Result<f64, String> {
+    if !deg.is_finite() || deg <= 0.0 {
+        Err(format!("must be > 0, got {deg}"))
+    } else if deg > 180.0 {
+        Err(format!("must be at most 180, got {deg}"))
+    } else {
+        Ok(deg)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn weighting_words_round_trip_and_map_to_phong_math() {
+        use phong_math::NormalWeighting as W;
+        let expected = [W::Uniform, W::Area, W::Angle, W::Max];
+        let words = ["uniform", "area", "angle", "max"];
+        for ((w, word), n) in WeightingName::ALL.iter().zip(words).zip(expected) {
+            assert_eq!(w.as_str(), word, "spelling");
+            assert_eq!(WeightingName::from_word(word), Some(*w), "parse");
+            assert_eq!(w.to_weighting(), n, "phong_math's weighting");
+        }
+        assert_eq!(WeightingName::from_word("Area"), None, "exact words");
+        assert_eq!(WeightingName::default(), WeightingName::Uniform, "default");
+    }
+
+    #[test]
+    fn crease_range_is_open_at_zero_closed_at_180() {
+        assert_eq!(check_crease_deg(180.0), Ok(180.0), "180 included");
+        assert_eq!(check_crease_deg(1e-9), Ok(1e-9), "tiny positive");
+        assert_eq!(
+            check_crease_deg(0.0),
+            Err("must be > 0, got 0".into()),
+            "zero"
+        );
+        assert_eq!(
+            check_crease_deg(-5.0),
+            Err("must be > 0, got -5".into()),
+            "negative"
+        );
+        assert_eq!(
+            check_crease_deg(180.5),
+            Err("must be at most 180, got 180.5".into()),
+            "above 180"
+        );
+        assert!(check_crease_deg(f64::NAN).is_err(), "NaN");
+        assert!(check_crease_deg(f64::INFINITY).is_err(), "infinity");
     }
 }

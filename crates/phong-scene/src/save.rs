@@ -73,6 +73,10 @@ pub fn save(file: &SceneFile) -> String {
                 json!({"scale": t.scale, "rotate_deg": v3(t.rotate_deg), "translate": v3(t.translate)}),
             );
             obj.insert("normals".into(), json!(o.normals.as_str()));
+            obj.insert("weighting".into(), json!(o.weighting.as_str()));
+            if let Some(deg) = o.crease_deg {
+                obj.insert("crease_deg".into(), json!(deg));
+            }
             Value::Object(obj)
         })
         .collect();

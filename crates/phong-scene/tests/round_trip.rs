@@ -1,6 +1,7 @@
 //! `save` then `parse` gives back the scene: the same `SceneFile` and, rendered, the same
 //! image bit for bit, for scenes of every shape (generators and OBJ files, the three
-//! material forms, every shading and specular word, both normals) with arbitrary `f64`
+//! material forms, every shading and specular word, both normals, every weighting, with
+//! and without a crease angle) with arbitrary `f64`
 //! values, not round ones, so the shortest-form printing of every number is tested too.
 
 use std::io;
@@ -10,7 +11,7 @@ use glam::DVec3;
 use phong_raster::render;
 use phong_scene::{
     CameraSpec, LightSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, Resolution, SceneFile,
-    ShadingName, SpecularName, TransformSpec,
+    ShadingName, SpecularName, TransformSpec, WeightingName,
 };
 use proptest::prelude::*;
 
@@ -128,9 +129,13 @@ fn object() -> impl Strategy<Value = ObjectSpec> {
         material(),
         (0.1f64..1.5, vec3(-180.0, 180.0), vec3(-1.0, 1.0)),
         any::<bool>(),
+        proptest::sample::select(WeightingName::ALL.to_vec()),
+        // Crease angles anywhere in (0, 180], 180 itself included; only with computed
+        // normals (the format refuses them with `file`).
+        proptest::option::of(prop_oneof![1e-3f64..180.0, Just(180.0)]),
     )
         .prop_map(
-            |(mesh, material, (scale, rotate_deg, translate), file_normals)| {
+            |(mesh, material, (scale, rotate_deg, translate), file_normals, weighting, crease)| {
                 ObjectSpec {
                     key: String::new(), // numbered by `scene`
                     mesh,
@@ -145,6 +150,8 @@ fn object() -> impl Strategy<Value = ObjectSpec> {
                     } else {
                         NormalsName::Computed
                     },
+                    weighting,
+                    crease_deg: if file_normals { None } else { crease },
                 }
             },
         )

@@ -1,4 +1,4 @@
-//! The command line: `phong render | compare | materials | shininess | info`.
+//! The command line: `phong render | compare | edges | materials | shininess | info`.
 
 use std::path::PathBuf;
 
@@ -6,7 +6,7 @@ use clap::{Args, Parser, Subcommand};
 use phong_output::Destination;
 
 use clap::builder::{EnumValueParser, TypedValueParser};
-use phong_scene::{ShadingName, SpecularName};
+use phong_scene::{ShadingName, SpecularName, WeightingName};
 
 use crate::size::FrameSize;
 
@@ -49,6 +49,13 @@ pub enum Command {
         phong compare model.obj -o compare.png --size 400x400\n  \
         phong compare scene.json --slerp              # adds Phong with spherical interpolation")]
     Compare(CompareArgs),
+    /// The lecture's hard edges: a machined part smooth everywhere against split at a crease
+    /// angle (the vertices duplicated along sharp edges), flat, Gouraud and Phong shaded.
+    #[command(after_help = "Examples:\n  \
+        phong edges -o edges.png                      # the built-in part, split at 30°\n  \
+        phong edges model.obj --crease 45 --weighting angle\n  \
+        phong edges scene.json --size 240x240")]
+    Edges(EdgesArgs),
     /// The lecture's materials table as a picture: one lit sphere per built-in material.
     #[command(after_help = "Examples:\n  \
         phong materials -o materials.png\n  \
@@ -196,11 +203,15 @@ pub struct RenderArgs {
     /// Run every stage N times after one warm-up run and report the medians.
     #[arg(long, default_value_t = 1, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=10_000))]
     pub repeat: u32,
-    /// Also write the scene that was rendered as a scene file (for an OBJ: with the
-    /// automatic camera and lights), to render it on the llvmpipe harness (`-`: to standard
-    /// output, except for the built-in scene, whose bunny is written beside the file).
+    /// Also write the scene that was rendered as a scene file, with every option of this
+    /// command line that changes the picture written in (for an OBJ: with the automatic
+    /// camera and lights), to render it on the llvmpipe harness (`-`: to standard output,
+    /// except for the built-in scene, whose bunny is written beside the file).
     #[arg(long, value_name = "FILE")]
     pub save_scene: Option<Destination>,
+    /// Vertex-normal options.
+    #[command(flatten)]
+    pub edges: EdgeArgs,
 }
 
 /// `phong compare`.
@@ -221,6 +232,9 @@ pub struct CompareArgs {
     /// Timed renders per panel after one warm-up; the label shows the median.
     #[arg(long, default_value_t = 5, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=1000))]
     pub repeat: u32,
+    /// Vertex-normal options.
+    #[command(flatten)]
+    pub edges: EdgeArgs,
 }
 
 /// `phong materials`.
@@ -274,10 +288,96 @@ pub struct StudyArgs {
 pub struct InfoArgs {
     /// A scene file (.json) or a model (.obj); none: the built-in scene.
     pub input: Option<PathBuf>,
+    /// Vertex-normal options (the counts are those after the split).
+    #[command(flatten)]
+    pub edges: EdgeArgs,
+}
+
+/// The words of `--weighting`: those of the scene format's `weighting` key
+/// ([`WeightingName`]), with their help.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum WeightingArg {
+    /// Every face counts the same (the lecture's sum of unit face normals).
+    Uniform,
+    /// Faces weighted by their area.
+    Area,
+    /// Faces weighted by their interior angle at the vertex (Thürmer & Wüthrich 1998).
+    Angle,
+    /// e1×e2 / (|e1|²·|e2|²), exact for vertices on a sphere (Max 1999).
+    Max,
+}
+
+impl From<WeightingArg> for WeightingName {
+    fn from(a: WeightingArg) -> WeightingName {
+        match a {
+            WeightingArg::Uniform => WeightingName::Uniform,
+            WeightingArg::Area => WeightingName::Area,
+            WeightingArg::Angle => WeightingName::Angle,
+            WeightingArg::Max => WeightingName::Max,
+        }
+    }
+}
+
+/// `--crease DEG` or `--crease none`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Crease(pub Option<f64>);
+
+/// Options for the computed vertex normals of every object (`render`, `compare`, `info`,
+/// `edges`): the scene keys `weighting` and `crease_deg`, for every object at once.
+#[derive(Debug, Clone, Default, Args)]
+pub struct EdgeArgs {
+    /// How computed normals weight the faces around a vertex [default: each object's
+    /// `weighting`, else uniform].
+    #[arg(long, value_name = "W", value_parser = EnumValueParser::<WeightingArg>::new().map(WeightingName::from))]
+    pub weighting: Option<WeightingName>,
+    /// Hard edges: duplicate the vertices along edges whose faces meet at more than DEG
+    /// degrees (0 < DEG ≤ 180; 30–60 keeps a machined part's edges), for every object, which
+    /// then gets computed normals; `none` splits nothing [default: each object's
+    /// `crease_deg`, else none].
+    #[arg(long, value_name = "DEG", value_parser = parse_crease)]
+    pub crease: Option<Crease>,
+}
+
+/// `phong edges`.
+#[derive(Debug, Clone, Args)]
+pub struct EdgesArgs {
+    /// A scene file or a model; none: the built-in machined part (flange, shaft, chamfer;
+    /// no vn, no smoothing groups).
+    pub input: Option<PathBuf>,
+    /// Output PNG; `-` is standard output. Symbolic links are followed, devices and named
+    /// pipes written directly.
+    #[arg(short, long, default_value = "edges.png", value_name = "FILE", help = OUTPUT_HELP)]
+    pub output: Destination,
+    /// Frame options (`--size` is the size of each panel, default 300x300).
+    #[command(flatten)]
+    pub frame: FrameArgs,
+    /// The crease angle of the second row, in degrees (0 < DEG ≤ 180).
+    #[arg(long, value_name = "DEG", default_value_t = 30.0, value_parser = parse_crease_deg)]
+    pub crease: f64,
+    /// How computed normals weight the faces around a vertex, in both rows.
+    #[arg(long, value_name = "W", default_value = "uniform", value_parser = EnumValueParser::<WeightingArg>::new().map(WeightingName::from))]
+    pub weighting: WeightingName,
 }
 
 fn parse_size(s: &str) -> Result<FrameSize, String> {
     FrameSize::parse(s).map_err(|e| e.to_string())
+}
+
+/// `--crease`: degrees in (0, 180], or `none`.
+fn parse_crease(s: &str) -> Result<Crease, String> {
+    if s.trim() == "none" {
+        return Ok(Crease(None));
+    }
+    parse_crease_deg(s).map(|d| Crease(Some(d)))
+}
+
+/// A crease angle in degrees, (0, 180].
+fn parse_crease_deg(s: &str) -> Result<f64, String> {
+    let deg: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("expected an angle in degrees or none, got {s:?}"))?;
+    phong_scene::check_crease_deg(deg).map_err(|m| format!("the crease angle {m}"))
 }
 
 fn parse_exponent(s: &str) -> Result<f32, String> {

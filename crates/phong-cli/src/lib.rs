@@ -46,12 +46,15 @@ pub use cli::{
     Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, RenderArgs, ShininessArgs,
     StudyArgs,
 };
+pub use cli::{Crease, EdgeArgs, EdgesArgs};
+pub use commands::PART_OBJ;
 pub use commands::{COMPARE_SCENE, DEFAULT_BUNNY, DEFAULT_SCENE, run};
 pub use label::{
     Canvas, DETAIL_COLOR, FIGURE_BACKGROUND, GAP, Panel, TITLE_COLOR, TextSize, compose, fit_text,
     text_width,
 };
 pub use phong_output::{Destination, OutputError};
+pub use phong_scene::WeightingName;
 pub use phong_scene::{
     CameraSpec, HARNESS_MAX_LIGHTS, LightSpec, LoadedScene, MAX_GENERATED_TRIANGLES, MAX_UV_RINGS,
     MAX_UV_SEGMENTS, MaterialSpec, MeshSpec, NormalsName, ObjectReport, ObjectSpec, SceneError,

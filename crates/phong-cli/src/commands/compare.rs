@@ -15,7 +15,12 @@ pub(super) fn compare(a: &CompareArgs) -> Result<()> {
         width: 320,
         height: 320,
     };
-    let loaded = load(&input, &a.frame, a.frame.size.unwrap_or(default_panel))?;
+    let loaded = load_with(
+        &input,
+        &a.frame,
+        &a.edges,
+        a.frame.size.unwrap_or(default_panel),
+    )?;
     warn_all(&loaded.warnings);
     let size = a.frame.size.unwrap_or_else(|| {
         // Keep the scene's aspect at a panel height of 320 pixels.

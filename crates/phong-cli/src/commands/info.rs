@@ -6,6 +6,13 @@ fn fmt_v(v: glam::Vec3) -> String {
     format!("[{}, {}, {}]", v.x, v.y, v.z)
 }
 
+/// `, hard edges above 30°: 16 vertices added` for an object split at a crease angle.
+fn crease_note(crease_deg: Option<f64>, added: usize) -> String {
+    crease_deg.map_or_else(String::new, |deg| {
+        format!(", hard edges above {deg}°: {added} vertices added")
+    })
+}
+
 /// `phong info`.
 pub(super) fn info(a: &InfoArgs) -> Result<()> {
     let input = Input::from_arg(a.input.as_deref(), DEFAULT_SCENE);
@@ -22,9 +29,10 @@ pub(super) fn info(a: &InfoArgs) -> Result<()> {
         srgb: false,
         quiet: true,
     };
-    let loaded = load(
+    let loaded = load_with(
         &input,
         &frame,
+        &a.edges,
         FrameSize {
             width: 640,
             height: 480,
@@ -81,15 +89,22 @@ pub(super) fn info(a: &InfoArgs) -> Result<()> {
         };
     }
     let mut verts = 0;
-    for o in &loaded.objects {
+    let mut added = 0;
+    for (o, spec) in loaded.objects.iter().zip(&f.objects) {
         verts += o.vertices;
+        added += o.split_vertices;
         let normals = match o.normals {
             NormalsName::Computed => "computed",
             NormalsName::File => "file",
         };
         s += &format!(
-            "  {} {}: {} vertices, {} triangles, normals {normals}\n",
-            o.key, o.label, o.vertices, o.triangles
+            "  {} {}: {} vertices, {} triangles, normals {normals}, weighting {}{}\n",
+            o.key,
+            o.label,
+            o.vertices,
+            o.triangles,
+            spec.weighting.as_str(),
+            crease_note(spec.crease_deg, o.split_vertices)
         );
         for (name, m) in &o.materials {
             s += &format!(
@@ -106,6 +121,9 @@ pub(super) fn info(a: &InfoArgs) -> Result<()> {
         "  total: {verts} vertices, {} triangles\n",
         loaded.triangles()
     );
+    if f.objects.iter().any(|o| o.crease_deg.is_some()) {
+        s += &format!("  hard edges: the crease split added {added} vertices\n");
+    }
     if let Some((centre, r)) = loaded.bounding_sphere() {
         s += &format!(
             "  bounding sphere: centre {} radius {}\n",

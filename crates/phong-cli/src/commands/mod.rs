@@ -2,14 +2,18 @@
 //! encoding, messages) here.
 
 mod compare;
+mod edges;
 mod figure;
 mod info;
 mod materials;
+mod overrides;
 mod render;
 mod shininess;
 mod study;
 
 use compare::compare;
+pub use edges::PART_OBJ;
+use edges::edges;
 use figure::{check_figure, figure_options, opts_shading_name, panel, sphere_world, write_figure};
 use info::info;
 use materials::materials;
@@ -31,6 +35,7 @@ use phong_scene::{
     ShadingName, SpecularName, TransformSpec, builtin_material,
 };
 
+use crate::cli::EdgeArgs;
 use crate::cli::{
     Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, PngSize, RenderArgs,
     ShininessArgs, StudyArgs,
@@ -58,6 +63,7 @@ pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Render(a) => render(&a),
         Command::Compare(a) => compare(&a),
+        Command::Edges(a) => edges(&a),
         Command::Materials(a) => materials(&a),
         Command::Shininess(a) => shininess(&a),
         Command::Study(a) => study(&a),
@@ -121,6 +127,8 @@ fn model_scene(path: &Path, size: FrameSize) -> SceneFile {
             material: None,
             transform: TransformSpec::default(),
             normals: NormalsName::Computed,
+            weighting: phong_scene::WeightingName::Uniform,
+            crease_deg: None,
         }],
     }
 }
@@ -185,6 +193,9 @@ fn read_scene_file(path: &Path) -> std::io::Result<Vec<u8>> {
     if path == Path::new(BUILTIN_LABEL).join("bunny.obj") {
         return Ok(DEFAULT_BUNNY.as_bytes().to_vec());
     }
+    if path == Path::new(BUILTIN_LABEL).join("part.obj") {
+        return Ok(PART_OBJ.as_bytes().to_vec());
+    }
     phong_scene::read_file(path)
 }
 
@@ -196,22 +207,46 @@ fn frame_size(r: Resolution) -> FrameSize {
     }
 }
 
+#[allow(
+    dead_code,
+    reason = "the loader of commands without --weighting and --crease"
+)]
 fn load(input: &Input, frame: &FrameArgs, model_size: FrameSize) -> Result<LoadedScene> {
+    load_with(input, frame, &EdgeArgs::default(), model_size)
+}
+
+/// [`load`] with `--weighting` and `--crease` applied to every object before the build.
+fn load_with(
+    input: &Input,
+    frame: &FrameArgs,
+    edges: &EdgeArgs,
+    model_size: FrameSize,
+) -> Result<LoadedScene> {
+    let with_notes = |mut loaded: LoadedScene, notes: Vec<String>| {
+        loaded.warnings.extend(notes);
+        loaded
+    };
     match input {
         Input::Builtin(text) => {
             let base = PathBuf::from(BUILTIN_LABEL);
-            let file = SceneFile::parse(text, BUILTIN_LABEL, &base)?;
-            Ok(file.build(material_override(frame)?, read_scene_file)?)
+            let mut file = SceneFile::parse(text, BUILTIN_LABEL, &base)?;
+            let notes = edges.apply(&mut file);
+            let loaded = file.build(material_override(frame)?, read_scene_file)?;
+            Ok(with_notes(loaded, notes))
         }
         Input::Scene(path) => {
-            let file = SceneFile::load(path)?;
-            Ok(file.build(material_override(frame)?, read_scene_file)?)
+            let mut file = SceneFile::load(path)?;
+            let notes = edges.apply(&mut file);
+            let loaded = file.build(material_override(frame)?, read_scene_file)?;
+            Ok(with_notes(loaded, notes))
         }
         Input::Model(path) => {
             if !path.is_file() {
                 bail!("{}: OBJ file not found", path.display());
             }
-            let file = model_scene(path, model_size);
+            let mut file = model_scene(path, model_size);
+            // A model's one object has computed normals: no notes.
+            let _none = edges.apply(&mut file);
             // The scene is made up here: messages name the model, or nothing.
             let material = match frame.material.as_deref() {
                 Some(name) => Some(builtin_material(name).map_err(|m| anyhow!("{m}"))?),

@@ -42,7 +42,7 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
     let mut rgba = Vec::new();
     for run in 0..runs {
         let t0 = Instant::now();
-        let loaded = load(&input, &a.frame, model_size)?;
+        let loaded = load_with(&input, &a.frame, &a.edges, model_size)?;
         let load_time = t0.elapsed();
         let size = a.frame.size.unwrap_or(frame_size(loaded.file.resolution));
         let opts = options(
@@ -79,7 +79,15 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
     a.output.write(&png)?;
     let report = StatsReport::from_runs(stats.triangles as u64, stats.pixels_shaded as u64, &times);
     if let Some(p) = &a.save_scene {
-        save_scene(&loaded.file, &input, p)?;
+        let unsaved = overrides::unsaved_options(&a.frame);
+        if !unsaved.is_empty() {
+            warn_all(&[format!(
+                "--save-scene: the scene format has no key for {}; render the saved scene with the same option(s) for this image",
+                unsaved.join(", ")
+            )]);
+        }
+        let rendered = overrides::rendered_scene(&loaded.file, &a.frame, &opts);
+        save_scene(&rendered, &input, p)?;
     }
     if let Some(p) = &a.stats_json {
         p.write(report.to_json().as_bytes())?;
@@ -104,7 +112,7 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
     Ok(())
 }
 
-/// Writes the scene that was rendered, as a scene file.
+/// Writes the scene that was rendered (see [`overrides::rendered_scene`]), as a scene file.
 fn save_scene(file: &SceneFile, input: &Input, out: &Destination) -> Result<()> {
     let text = phong_scene::save(file);
     if let (Input::Builtin(_), Some(path)) = (input, out.as_path()) {

@@ -7,6 +7,7 @@ use std::path::Path;
 
 use glam::Vec3;
 use phong_scene::{NormalsName, SceneFile, WeightingName};
+use proptest::prelude::*;
 
 /// A unit cube, 8 vertices, each side split into two triangles along a diagonal, wound
 /// counter-clockwise seen from outside.
@@ -253,4 +254,45 @@ fn the_keys_are_saved_and_read_back() {
         !plain.contains("crease_deg"),
         "absent stays absent: {plain}"
     );
+}
+
+proptest! {
+    /// Whatever JSON value `weighting` or `crease_deg` gets, the scene parses with that
+    /// value read as the format says, or the error blames that key, located at it.
+    #[test]
+    fn any_value_is_read_or_blamed_on_its_key(
+        key in proptest::sample::select(vec!["weighting", "crease_deg"]),
+        value in prop_oneof![
+            Just("null".to_owned()),
+            any::<bool>().prop_map(|b| b.to_string()),
+            (-400.0f64..400.0).prop_map(|x| format!("{x:?}")),
+            (-400i64..400).prop_map(|i| i.to_string()),
+            "[a-z]{0,8}".prop_map(|s| format!("{s:?}")),
+            proptest::sample::select(vec!["\"uniform\"", "\"area\"", "\"angle\"", "\"max\"", "[]", "{}"])
+                .prop_map(str::to_owned),
+        ],
+    ) {
+        let text = scene(CUBE_MESH, &format!(", \"{key}\": {value}"));
+        match parse(&text) {
+            Ok(f) => {
+                let o = &f.objects[0];
+                if key == "weighting" {
+                    let word = value.trim_matches('"');
+                    prop_assert_eq!(Some(o.weighting), WeightingName::from_word(word));
+                } else {
+                    let deg: f64 = value.parse().map_err(|_| {
+                        TestCaseError::fail(format!("{value} accepted"))
+                    })?;
+                    prop_assert!(deg > 0.0 && deg <= 180.0, "{}", deg);
+                    prop_assert_eq!(o.crease_deg, Some(deg));
+                }
+            }
+            Err(e) => {
+                let expected = format!("objects[0].{key}");
+                prop_assert_eq!(e.key.as_deref(), Some(expected.as_str()));
+                let at = e.location().map(|l| (l.line, l.column));
+                prop_assert_eq!(at, Some((4, 34)), "{}", e);
+            }
+        }
+    }
 }

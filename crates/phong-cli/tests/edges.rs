@@ -1,0 +1,502 @@
+//! Hard edges from the command line (`--weighting`, `--crease`, `phong edges`) and
+//! `--save-scene` writing every override of `render`: good and bad input, through the
+//! real binary.
+//!
+//! The vertex counts of the built-in part are its geometry's, counted by hand: 242
+//! vertices (two cap centres and five rings of 48), its profile corners at 90° (both
+//! flange rims, the step) and 45° (both ends of the chamfer). Split above 30° every ring
+//! vertex lies on two surfaces and is doubled (+240); above 50° only the three 90° rings
+//! are (+144); at 90° or more nothing is.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use phong_cli::{GAP, TextSize};
+
+fn scratch(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("phong-edges-{name}"));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("scratch folder");
+    d
+}
+
+fn phong(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_phong"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+fn part() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenes/part.obj")
+        .display()
+        .to_string()
+}
+
+fn repo_scene(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenes")
+        .join(name)
+        .display()
+        .to_string()
+}
+
+fn ok(args: &[&str]) -> Output {
+    let out = phong(args);
+    assert!(out.status.success(), "{args:?}: {}", text(&out.stderr));
+    out
+}
+
+fn info(args: &[&str]) -> String {
+    let mut all = vec!["info"];
+    all.extend_from_slice(args);
+    text(&ok(&all).stdout)
+}
+
+/// Exit code 2 (a usage error) with every needle in the message, and no panic.
+fn usage_error(args: &[&str], needles: &[&str]) {
+    let out = phong(args);
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{args:?}: {err}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: {n:?} missing from {err}");
+    }
+}
+
+fn png(path: &Path) -> image::RgbImage {
+    image::open(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgb8()
+}
+
+// --- --weighting and --crease ---------------------------------------------------------
+
+#[test]
+fn bad_weighting_and_crease_values_are_usage_errors() {
+    for cmd in ["render", "compare", "info", "edges"] {
+        usage_error(
+            &[cmd, "--weighting", "cotan"],
+            &["--weighting", "cotan", "uniform", "area", "angle", "max"],
+        );
+        usage_error(&[cmd, "--crease", "0"], &["--crease", "must be > 0, got 0"]);
+        usage_error(
+            &[cmd, "--crease", "181"],
+            &["--crease", "must be at most 180, got 181"],
+        );
+        usage_error(
+            &[cmd, "--crease", "sharp"],
+            &["--crease", "expected an angle in degrees or none"],
+        );
+        usage_error(&[cmd, "--crease", "NaN"], &["--crease", "must be > 0"]);
+    }
+    usage_error(&["edges", "--crease", "none"], &["--crease"]);
+}
+
+#[test]
+fn info_reports_the_vertices_the_split_added() {
+    let p = part();
+    let s = info(&[&p]);
+    assert!(
+        s.contains("part: 242 vertices, 480 triangles, normals computed, weighting uniform\n"),
+        "{s}"
+    );
+    assert!(!s.contains("hard edges"), "no split without --crease: {s}");
+    let s = info(&[&p, "--crease", "30"]);
+    assert!(
+        s.contains("482 vertices, 480 triangles, normals computed, weighting uniform, hard edges above 30°: 240 vertices added"),
+        "{s}"
+    );
+    assert!(
+        s.contains("hard edges: the crease split added 240 vertices"),
+        "{s}"
+    );
+    let s = info(&[&p, "--crease", "50", "--weighting", "angle"]);
+    assert!(
+        s.contains("386 vertices, 480 triangles, normals computed, weighting angle, hard edges above 50°: 144 vertices added"),
+        "{s}"
+    );
+    let s = info(&[&p, "--crease", "90"]);
+    assert!(s.contains("above 90°: 0 vertices added"), "{s}");
+    assert!(
+        info(&[&p, "--crease", "none"]).contains("242 vertices"),
+        "none"
+    );
+}
+
+#[test]
+fn scene_keys_are_reported_and_overridden() {
+    let scene = repo_scene("part_hard_edges.json");
+    let s = info(&[&scene]);
+    assert!(
+        s.contains("weighting angle, hard edges above 30°: 240 vertices added"),
+        "the scene's own keys: {s}"
+    );
+    let s = info(&[&scene, "--crease", "none", "--weighting", "max"]);
+    assert!(
+        s.contains("part: 242 vertices, 480 triangles, normals computed, weighting max\n"),
+        "--crease none and --weighting win: {s}"
+    );
+}
+
+#[test]
+fn crease_on_file_normals_switches_them_to_computed_with_a_note() {
+    let dir = scratch("file-normals");
+    let scene = dir.join("s.json");
+    std::fs::write(
+        &scene,
+        format!(
+            r#"{{"resolution": [32, 32],
+  "camera": {{"eye": [0, 1, 3], "target": [0, 0, 0], "up": [0, 1, 0], "fovy_deg": 45, "near": 0.1, "far": 10}},
+  "objects": [{{"mesh": {{"path": {:?}}}, "normals": "file"}}]}}"#,
+            part()
+        ),
+    )
+    .expect("scene");
+    let out = ok(&["info", scene.to_str().expect("utf-8"), "--crease", "30"]);
+    let s = text(&out.stdout);
+    assert!(
+        s.contains("482 vertices, 480 triangles, normals computed"),
+        "{s}"
+    );
+    assert!(
+        s.contains("objects[0]: --crease 30: computed normals instead of the file's"),
+        "the note: {s}"
+    );
+}
+
+#[test]
+fn render_and_compare_apply_the_crease() {
+    let dir = scratch("render");
+    let (smooth, hard) = (dir.join("smooth.png"), dir.join("hard.png"));
+    let p = part();
+    for (out, crease) in [(&smooth, "none"), (&hard, "30")] {
+        ok(&[
+            "render",
+            &p,
+            "--size",
+            "96x72",
+            "--crease",
+            crease,
+            "-o",
+            out.to_str().expect("utf-8"),
+        ]);
+    }
+    let (a, b) = (png(&smooth), png(&hard));
+    let differ = a
+        .pixels()
+        .zip(b.pixels())
+        .filter(|(x, y)| x.0.iter().zip(y.0).any(|(p, q)| p.abs_diff(q) > 8))
+        .count();
+    assert!(
+        differ > 200,
+        "hard edges change the shading of the rims: {differ} pixels"
+    );
+    let c = dir.join("c.png");
+    ok(&[
+        "compare",
+        &p,
+        "--size",
+        "64x64",
+        "--repeat",
+        "1",
+        "--crease",
+        "30",
+        "--weighting",
+        "angle",
+        "-o",
+        c.to_str().expect("utf-8"),
+    ]);
+    assert!(png(&c).width() > 3 * 64, "three panels");
+}
+
+// --- phong edges ----------------------------------------------------------------------
+
+/// The panel at `(col, row)` of a figure of `side`² panels with a heading (the layout of
+/// `phong_cli::compose`).
+fn panel(fig: &image::RgbImage, col: u32, row: u32, side: u32) -> Vec<[u8; 3]> {
+    let label = 4 + TextSize::Title.height() + TextSize::Small.height() + 4;
+    let head = TextSize::Heading.height() + GAP / 2;
+    let x0 = GAP + col * (side + GAP);
+    let y0 = GAP + head + row * (side + label + GAP);
+    let mut out = Vec::new();
+    for y in y0..y0 + side {
+        for x in x0..x0 + side {
+            out.push(fig.get_pixel(x, y).0);
+        }
+    }
+    out
+}
+
+#[test]
+fn edges_figure_changes_gouraud_and_phong_but_not_flat() {
+    let dir = scratch("figure");
+    let f = dir.join("edges.png");
+    ok(&["edges", "--size", "96x96", "-o", f.to_str().expect("utf-8")]);
+    let fig = png(&f);
+    let side = 96;
+    let lit = |p: &[[u8; 3]]| p.iter().filter(|c| c.iter().any(|&v| v > 40)).count();
+    for col in 0..3 {
+        for row in 0..2 {
+            let share = lit(&panel(&fig, col, row, side)) as f64 / f64::from(side * side);
+            assert!(
+                (0.2..0.8).contains(&share),
+                "panel ({col}, {row}) shows the part: {share}"
+            );
+        }
+    }
+    assert_eq!(
+        panel(&fig, 0, 0, side),
+        panel(&fig, 0, 1, side),
+        "flat shading uses face normals only: both rows are the same picture"
+    );
+    for (col, name) in [(1, "Gouraud"), (2, "Phong")] {
+        let (top, bottom) = (panel(&fig, col, 0, side), panel(&fig, col, 1, side));
+        let differ = top
+            .iter()
+            .zip(&bottom)
+            .filter(|(a, b)| a.iter().zip(*b).any(|(p, q)| p.abs_diff(*q) > 8))
+            .count();
+        assert!(
+            differ > 300,
+            "{name}: split vs smooth differ in {differ} pixels"
+        );
+    }
+    let canvas_w = GAP + 3 * (side + GAP);
+    assert!(
+        fig.width() >= canvas_w,
+        "three columns: {} < {canvas_w}",
+        fig.width()
+    );
+}
+
+#[test]
+fn edges_refuses_shading_and_takes_a_model() {
+    let out = phong(&["edges", "--shading", "flat", "-o", "never.png"]);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("--shading does not apply to `phong edges`"),
+        "{}",
+        text(&out.stderr)
+    );
+    assert!(!Path::new("never.png").exists(), "nothing written");
+    let dir = scratch("figure-model");
+    let f = dir.join("e.png");
+    let out = ok(&[
+        "edges",
+        &part(),
+        "--size",
+        "48x48",
+        "--crease",
+        "50",
+        "--weighting",
+        "area",
+        "-o",
+        f.to_str().expect("utf-8"),
+    ]);
+    assert!(text(&out.stderr).contains("wrote"), "{}", text(&out.stderr));
+    assert!(png(&f).width() > 3 * 48, "three columns");
+    let out = phong(&["edges", "no/such.obj", "-o", f.to_str().expect("utf-8")]);
+    assert_eq!(out.status.code(), Some(1), "missing model");
+    assert!(text(&out.stderr).contains("no/such.obj"), "names the file");
+}
+
+// --- --save-scene writes every override -------------------------------------------------
+
+/// Renders `input` with `overrides` and `--save-scene`, renders the saved scene with no
+/// options, and checks that both images are the same bit for bit; returns the saved text.
+fn saved_renders_the_same(name: &str, input: Option<&str>, overrides: &[&str]) -> String {
+    let dir = scratch(&format!("save-{name}"));
+    let (a, b, s) = (dir.join("a.png"), dir.join("b.png"), dir.join("s.json"));
+    let mut args = vec!["render"];
+    args.extend(input);
+    args.extend_from_slice(overrides);
+    args.extend_from_slice(&[
+        "-o",
+        a.to_str().expect("utf-8"),
+        "--save-scene",
+        s.to_str().expect("utf-8"),
+    ]);
+    ok(&args);
+    ok(&[
+        "render",
+        s.to_str().expect("utf-8"),
+        "-o",
+        b.to_str().expect("utf-8"),
+    ]);
+    let (ia, ib) = (png(&a), png(&b));
+    assert_eq!(ia.dimensions(), ib.dimensions(), "{name}: size");
+    assert!(
+        ia.as_raw() == ib.as_raw(),
+        "{name}: the saved scene renders bit-identically"
+    );
+    std::fs::read_to_string(&s).expect("saved scene")
+}
+
+#[test]
+fn every_render_override_goes_into_the_saved_scene() {
+    let p = part();
+    let small = ["--size", "80x60"];
+    let cases: [(&str, &[&str], &str); 7] = [
+        (
+            "shading",
+            &["--shading", "gouraud"],
+            "\"shading\": \"gouraud\"",
+        ),
+        ("flat", &["--shading", "flat"], "\"shading\": \"flat\""),
+        (
+            "specular",
+            &["--specular", "half-vector", "--material", "chrome"],
+            "\"specular\": \"half-vector\"",
+        ),
+        (
+            "material",
+            &["--material", "jade"],
+            "\"material\": \"jade\"",
+        ),
+        (
+            "size",
+            &["--size", "72x40"],
+            "\"resolution\": [\n    72,\n    40\n  ]",
+        ),
+        (
+            "weighting",
+            &["--weighting", "max"],
+            "\"weighting\": \"max\"",
+        ),
+        ("crease", &["--crease", "30"], "\"crease_deg\": 30.0"),
+    ];
+    for (name, options, expected) in cases {
+        let mut all: Vec<&str> = Vec::new();
+        if !options.contains(&"--size") {
+            all.extend_from_slice(&small);
+        }
+        all.extend_from_slice(options);
+        let saved = saved_renders_the_same(name, Some(&p), &all);
+        assert!(saved.contains(expected), "{name}: {expected} in\n{saved}");
+    }
+    // All of them at once, on a scene file whose own keys they replace.
+    let saved = saved_renders_the_same(
+        "all",
+        Some(&p),
+        &[
+            "--size",
+            "64x48",
+            "--shading",
+            "phong-slerp",
+            "--specular",
+            "half-vector",
+            "--material",
+            "polished gold",
+            "--weighting",
+            "angle",
+            "--crease",
+            "45.5",
+        ],
+    );
+    for key in [
+        "\"shading\": \"phong-slerp\"",
+        "\"specular\": \"half-vector\"",
+        "\"material\": \"polished gold\"",
+        "\"weighting\": \"angle\"",
+        "\"crease_deg\": 45.5",
+    ] {
+        assert!(saved.contains(key), "{key} in\n{saved}");
+    }
+}
+
+#[test]
+fn the_builtin_scene_saves_its_overrides_too() {
+    let saved = saved_renders_the_same(
+        "builtin",
+        None,
+        &[
+            "--size",
+            "100x60",
+            "--shading",
+            "gouraud",
+            "--specular",
+            "half-vector",
+            "--material",
+            "jade",
+            "--crease",
+            "40",
+        ],
+    );
+    assert!(saved.contains("\"shading\": \"gouraud\""), "{saved}");
+    assert!(
+        !saved.contains("\"material\": {"),
+        "every object jade: {saved}"
+    );
+}
+
+#[test]
+fn crease_none_removes_a_scenes_crease_from_the_saved_scene() {
+    let dir = scratch("save-none");
+    let s = dir.join("s.json");
+    let scene = repo_scene("part_hard_edges.json");
+    ok(&[
+        "render",
+        &scene,
+        "--size",
+        "40x30",
+        "--crease",
+        "none",
+        "-o",
+        dir.join("a.png").to_str().expect("utf-8"),
+        "--save-scene",
+        s.to_str().expect("utf-8"),
+    ]);
+    let saved = std::fs::read_to_string(&s).expect("saved");
+    assert!(!saved.contains("crease_deg"), "{saved}");
+    assert!(
+        saved.contains("\"weighting\": \"angle\""),
+        "the scene's own: {saved}"
+    );
+}
+
+#[test]
+fn options_the_format_cannot_hold_are_named() {
+    let dir = scratch("save-unsaved");
+    let s = dir.join("s.json");
+    let out = ok(&[
+        "render",
+        &part(),
+        "--size",
+        "40x30",
+        "--supersample",
+        "2",
+        "--cull-backfaces",
+        "-o",
+        dir.join("a.png").to_str().expect("utf-8"),
+        "--save-scene",
+        s.to_str().expect("utf-8"),
+    ]);
+    let err = text(&out.stderr);
+    assert!(
+        err.contains(
+            "warning: --save-scene: the scene format has no key for --supersample 2, --cull-backfaces"
+        ),
+        "{err}"
+    );
+    assert!(s.exists(), "the scene is still written");
+    let out = ok(&[
+        "render",
+        &part(),
+        "--size",
+        "40x30",
+        "-o",
+        dir.join("b.png").to_str().expect("utf-8"),
+        "--save-scene",
+        s.to_str().expect("utf-8"),
+    ]);
+    assert!(
+        !text(&out.stderr).contains("no key for"),
+        "no warning without them"
+    );
+}

@@ -127,6 +127,12 @@ fn info_reports_the_vertices_the_split_added() {
         info(&[&p, "--crease", "none"]).contains("242 vertices"),
         "none"
     );
+    for w in ["uniform", "area", "angle", "max"] {
+        assert!(
+            info(&[&p, "--weighting", w]).contains(&format!("normals computed, weighting {w}\n")),
+            "--weighting {w}"
+        );
+    }
 }
 
 #[test]
@@ -472,6 +478,7 @@ fn options_the_format_cannot_hold_are_named() {
         "--supersample",
         "2",
         "--cull-backfaces",
+        "--srgb",
         "-o",
         dir.join("a.png").to_str().expect("utf-8"),
         "--save-scene",
@@ -480,7 +487,7 @@ fn options_the_format_cannot_hold_are_named() {
     let err = text(&out.stderr);
     assert!(
         err.contains(
-            "warning: --save-scene: the scene format has no key for --supersample 2, --cull-backfaces"
+            "warning: --save-scene: the scene format has no key for --supersample 2, --cull-backfaces, --srgb;"
         ),
         "{err}"
     );

@@ -57,6 +57,7 @@
 //! None.
 
 mod diagnostic;
+mod encoding;
 mod error;
 mod lexer;
 mod mtl_defaults;

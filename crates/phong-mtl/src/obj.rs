@@ -37,6 +37,7 @@ use glam::Vec3;
 use phong_lighting::Material;
 use phong_math::NormalWeighting;
 
+use crate::encoding;
 use crate::lexer::{self, Token};
 use crate::parse_mtl::{Ctx, number};
 use crate::{
@@ -156,6 +157,10 @@ pub fn load_obj(path: impl AsRef<Path>, options: &ObjOptions) -> Result<ObjModel
 /// - `usemtl` applies to the faces after it; names are resolved after all
 ///   libraries are loaded, so a `usemtl` before its `mtllib` works. An
 ///   unknown name is a warning and its faces use the default material.
+/// - A file that starts with a UTF-16 byte-order mark (as some Windows tools
+///   write) is decoded from UTF-16 first, its MTL libraries likewise; a UTF-32
+///   one is an error naming the encoding. A coordinate beyond the range of
+///   `f32` (`v 1e39 0 0`) is an error saying the number is too large.
 /// - `s n` sets the smoothing group of the following faces (see
 ///   [`ObjModel::smoothing_groups`]).
 ///
@@ -190,8 +195,15 @@ pub fn parse_obj<R>(
 where
     R: FnMut(&str) -> io::Result<Vec<u8>>,
 {
+    if let Some(encoding) = encoding::unsupported(bytes) {
+        return Err(ObjError::Malformed {
+            errors: vec![encoding::error(file, encoding)],
+            warnings: Vec::new(),
+        });
+    }
+    let text = encoding::to_utf8(bytes);
     let mut pass = PrePass::new(file, options.strictness);
-    for line in lexer::lines(bytes) {
+    for line in lexer::lines(&text) {
         let toks = lexer::tokens(&line.text);
         pass.statement(line.number, &line.text, &toks);
     }

@@ -4,6 +4,7 @@ use std::path::Path;
 
 use glam::Vec3;
 
+use crate::encoding;
 use crate::lexer::{self, Line, Token};
 use crate::{
     Channel, ColorSpec, Diagnostic, Dissolve, MapKind, MtlError, MtlErrors, MtlMaterial,
@@ -34,7 +35,10 @@ impl MtlLibrary {
 /// `file` is only used in diagnostics. Every statement of the Wavefront MTL
 /// spec is recognised (see [`MtlMaterial`]); unknown statements are kept and
 /// reported as warnings. Keywords are matched ignoring ASCII case (`KD` reads
-/// as `Kd`, with a warning). The text need not be UTF-8: each line is decoded
+/// as `Kd`, with a warning). A file that starts with a UTF-16 byte-order mark is
+/// decoded from UTF-16 first (a UTF-32 one is an error naming the encoding); a
+/// number beyond the range of `f32` (`1e39`) is an error saying it is too large.
+/// The text need not be UTF-8: each line is decoded
 /// on its own, and a name with invalid bytes is converted lossily with a
 /// warning, while a number with invalid bytes is an error. What counts as an
 /// error or a warning is listed on [`Strictness`].
@@ -77,8 +81,14 @@ pub fn parse_mtl(
         seen: Vec::new(),
         by_name: std::collections::HashMap::new(),
     };
-    for line in lexer::lines(bytes) {
-        p.line(&line);
+    if let Some(encoding) = encoding::unsupported(bytes) {
+        p.ctx
+            .errors
+            .push(MtlError::Malformed(encoding::error(file, encoding)));
+    } else {
+        for line in lexer::lines(&encoding::to_utf8(bytes)) {
+            p.line(&line);
+        }
     }
     let library = MtlLibrary {
         materials: p.materials,
@@ -202,6 +212,11 @@ impl Ctx<'_> {
 pub(crate) fn number(tok: &Token<'_>) -> Result<f32, String> {
     match tok.text.parse::<f32>() {
         Ok(v) if v.is_finite() => Ok(v),
+        // "1e39" is finite but beyond f32 (which rounds it to infinity): say so.
+        Ok(_) if tok.text.parse::<f64>().is_ok_and(f64::is_finite) => Err(format!(
+            "the number \"{}\" is too large: values are 32-bit floats, at most ±3.4028235e38",
+            tok.text
+        )),
         Ok(_) => Err(format!("expected a finite number, found \"{}\"", tok.text)),
         Err(_) => Err(format!("expected a number, found \"{}\"", tok.text)),
     }

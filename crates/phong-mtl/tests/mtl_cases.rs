@@ -447,3 +447,45 @@ fn load_mtl_reports_io_errors_and_names_the_path() {
     .expect("readable");
     assert_eq!(ok.materials.len(), 2, "both materials");
 }
+
+#[test]
+fn utf16_mtl_with_bom_reads_like_utf8() {
+    let text = "newmtl red\r\nKd 1 0 0\r\nNs 60\r\n";
+    for big_endian in [false, true] {
+        let mut b = if big_endian {
+            vec![0xFE, 0xFF]
+        } else {
+            vec![0xFF, 0xFE]
+        };
+        for u in text.encode_utf16() {
+            b.extend(if big_endian {
+                u.to_be_bytes()
+            } else {
+                u.to_le_bytes()
+            });
+        }
+        let lib = parse_mtl(&b, "u16.mtl", Strictness::Strict).expect("UTF-16 is read");
+        assert_eq!(lib.materials[0].name, "red", "big-endian {big_endian}");
+        assert_eq!(lib.materials[0].kd, rgb(1.0, 0.0, 0.0), "Kd");
+        assert_eq!(lib.materials[0].ns, Some(60.0), "Ns");
+    }
+}
+
+#[test]
+fn utf32_mtl_is_named() {
+    let b = [0u8, 0, 0xFE, 0xFF, 0, 0, 0, b'K'];
+    let err = parse_mtl(&b, "u32.mtl", Strictness::Lenient).expect_err("UTF-32");
+    assert_eq!(
+        err.errors[0].to_string(),
+        "u32.mtl: the file is UTF-32 (big-endian), which is not read; save it as UTF-8 (or UTF-16)"
+    );
+}
+
+#[test]
+fn number_beyond_f32_says_too_large() {
+    let err = parse_mtl(b"newmtl a\nNs 1e39\n", "big.mtl", Strictness::Lenient).expect_err("1e39");
+    assert_eq!(
+        err.errors[0].to_string(),
+        "big.mtl:2:4: Ns: the number \"1e39\" is too large: values are 32-bit floats, at most ±3.4028235e38"
+    );
+}

@@ -383,3 +383,84 @@ fn smoothing_groups_make_hard_edges() {
     assert_eq!(flat.normals.len(), 6, "three normals per flat triangle");
     assert_eq!(hard.positions.len(), 4, "positions stay one per v");
 }
+
+/// `text` as UTF-16 with a byte-order mark (`big_endian` or little-endian).
+fn utf16(text: &str, big_endian: bool) -> Vec<u8> {
+    let mut out = if big_endian {
+        vec![0xFE, 0xFF]
+    } else {
+        vec![0xFF, 0xFE]
+    };
+    for u in text.encode_utf16() {
+        out.extend(if big_endian {
+            u.to_be_bytes()
+        } else {
+            u.to_le_bytes()
+        });
+    }
+    out
+}
+
+#[test]
+fn utf16_obj_with_bom_reads_like_utf8() {
+    // As Windows tools write it: BOM, CRLF, a material library in UTF-16 too.
+    let obj =
+        "# exported\r\nmtllib m.mtl\r\nv 0 0 0\r\nv 1 0 0\r\nv 1 1 0\r\nusemtl red\r\nf 1 2 3\r\n";
+    let mtl = utf16("newmtl red\r\nKd 1 0 0\r\n", true);
+    for big_endian in [false, true] {
+        let m = parse_obj(
+            &utf16(obj, big_endian),
+            "u16.obj",
+            &ObjOptions::default(),
+            |_| Ok(mtl.clone()),
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(m.triangles, [[0, 1, 2]], "big-endian {big_endian}");
+        assert_eq!(m.positions[1], Vec3::X, "big-endian {big_endian}");
+        assert_eq!(m.materials[0].1.kd, Vec3::X, "the UTF-16 MTL is read too");
+        assert!(m.warnings.is_empty(), "{:?}", m.warnings);
+    }
+    // Line numbers are those of the text: the bad number on line 4 is reported there.
+    let bad = utf16("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 1 x 0\nf 1 2 3\n", false);
+    let err = parse_obj(&bad, "u16.obj", &ObjOptions::default(), no_mtl).expect_err("x");
+    assert_eq!(
+        err.to_string(),
+        "u16.obj:4:5: v: expected a number, found \"x\"",
+        "line and column in the decoded text"
+    );
+}
+
+#[test]
+fn utf32_obj_is_named_not_nothing_to_draw() {
+    let mut b = vec![0xFF, 0xFE, 0, 0];
+    for c in "v 0 0 0\n".chars() {
+        b.extend((c as u32).to_le_bytes());
+    }
+    let err = parse_obj(&b, "u32.obj", &ObjOptions::default(), no_mtl).expect_err("UTF-32");
+    assert_eq!(
+        err.to_string(),
+        "u32.obj: the file is UTF-32 (little-endian), which is not read; save it as UTF-8 (or UTF-16)"
+    );
+}
+
+#[test]
+fn coordinate_beyond_f32_says_too_large_not_infinite() {
+    let obj = b"v 1e39 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    let err = parse_obj(obj, "big.obj", &ObjOptions::default(), no_mtl).expect_err("1e39");
+    assert_eq!(
+        err.to_string(),
+        "big.obj:1:3: v: the number \"1e39\" is too large: values are 32-bit floats, at most ±3.4028235e38"
+    );
+    // The largest f32 itself is accepted; a literal infinity keeps its message.
+    let ok = b"v 3.4028235e38 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    assert!(
+        parse_obj(ok, "max.obj", &ObjOptions::default(), no_mtl).is_ok(),
+        "f32::MAX"
+    );
+    let inf = b"v inf 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    let err = parse_obj(inf, "inf.obj", &ObjOptions::default(), no_mtl).expect_err("inf");
+    assert_eq!(
+        err.to_string(),
+        "inf.obj:1:3: v: expected a finite number, found \"inf\""
+    );
+}

@@ -9,21 +9,21 @@
 #
 # Usage: scripts/compare-llvmpipe.sh [SCENE.json | FOLDER]...
 #   Default: every *.json in ../shared/peers/scenes/project/ and in scenes/.
-#   Images (ours.png, llvmpipe.png, diff.png = |d| x8) are kept under
-#   target/llvmpipe-compare/<scene>/.
+#   Images (ours.png, llvmpipe.png, heatmap.png = `phong diff`'s heat map) and
+#   the metrics (diff.json) are kept under target/llvmpipe-compare/<scene>/.
+#   The comparison is `phong diff --max-mean 0.5 --max-over 2:0.1`.
 #
 # Environment: PEERS_DIR (default ../shared/peers), PEERS_VENV (as for glref).
 #
 # Exit status: 0 all scenes pass, or the harness is not set up (skipped, with
 # a message); 1 a scene fails the thresholds or the harness fails on it;
-# 2 our CLI (package phong-cli, subcommand `render`) is missing or fails.
+# 2 our CLI (package phong-cli, subcommands `render` and `diff`) is missing or fails.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 PEERS="${PEERS_DIR:-$ROOT/../shared/peers}"
 GLREF="$PEERS/glref"
-COMPARE="$PEERS/tools/compare.py"
 OUT="${CARGO_TARGET_DIR:-$ROOT/target}/llvmpipe-compare"
 
 MAX_MEAN=0.5      # in 1/255
@@ -31,7 +31,7 @@ MAX_OFF_PCT=0.1   # percent of pixels
 OFF_LIMIT=2       # in 1/255
 
 # --- 1. the harness: skip cleanly when it is not there --------------------
-if [ ! -x "$GLREF" ] || [ ! -f "$COMPARE" ]; then
+if [ ! -x "$GLREF" ]; then
   echo "compare-llvmpipe: skipped: no llvmpipe harness at $PEERS"
   exit 0
 fi
@@ -39,15 +39,6 @@ if ! "$GLREF" info >/dev/null 2>&1; then
   echo "compare-llvmpipe: skipped: the llvmpipe harness is not set up (run 'bash $PEERS/setup.sh' once)"
   exit 0
 fi
-PY=""
-for v in "${PEERS_VENV:-}" "$PEERS/.venv" "${XDG_CACHE_HOME:-$HOME/.cache}/phong-peers/venv"; do
-  if [ -n "$v" ] && [ -x "$v/bin/python" ]; then PY="$v/bin/python"; break; fi
-done
-if [ -z "$PY" ]; then
-  echo "compare-llvmpipe: skipped: the harness' Python venv was not found (run 'bash $PEERS/setup.sh')"
-  exit 0
-fi
-
 # --- 2. our CLI: fail clearly when it is missing ---------------------------
 # Built once, then run directly: `cargo run` would re-check (and, in a
 # working tree that is being edited, rebuild) before every scene.
@@ -63,10 +54,12 @@ if [ -z "$PHONG" ] || [ ! -x "$PHONG" ]; then
   echo "compare-llvmpipe: error: package phong-cli built no 'phong' executable" >&2
   exit 2
 fi
-if ! "$PHONG" render --help >/dev/null 2>&1; then
-  echo "compare-llvmpipe: error: '$PHONG render' is not available" >&2
-  exit 2
-fi
+for sub in render diff; do
+  if ! "$PHONG" "$sub" --help >/dev/null 2>&1; then
+    echo "compare-llvmpipe: error: '$PHONG $sub' is not available" >&2
+    exit 2
+  fi
+done
 
 # --- 3. the scenes ----------------------------------------------------------
 args=("$@")
@@ -89,26 +82,6 @@ if [ ${#scenes[@]} -eq 0 ]; then
   exit 1
 fi
 
-# Mean |d| (1/255), max |d| (1/255), pixels off by > OFF_LIMIT/255 and their
-# share in percent, with the harness' own image reader.
-metrics() {
-  "$PY" - "$COMPARE" "$1" "$2" "$OFF_LIMIT" <<'PYEOF'
-import importlib.util, sys
-import numpy as np
-spec = importlib.util.spec_from_file_location("compare", sys.argv[1])
-m = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(m)
-a, _ = m.read_any(sys.argv[2])
-b, _ = m.read_any(sys.argv[3])
-if a.shape != b.shape:
-    print(f"shape {a.shape} vs {b.shape}")
-    sys.exit(3)
-d = np.abs(a - b)
-off = int((d.max(axis=2) > float(sys.argv[4]) / 255.0 + 1e-9).sum())
-print(f"{d.mean() * 255:.4f} {d.max() * 255:.0f} {off} {100.0 * off / d.shape[0] / d.shape[1]:.3f}")
-PYEOF
-}
-
 # --- 4. render, compare, tabulate -------------------------------------------
 failed=0
 rows=()
@@ -128,16 +101,24 @@ for scene in "${scenes[@]}"; do
     continue
   fi
   gl_ms="$(tail -n 1 "$dir/llvmpipe.log")"
-  "$PY" "$COMPARE" "$dir/llvmpipe.png" "$dir/ours.png" --diff "$dir/diff.png" >"$dir/compare.txt" 2>&1 || true
-  if ! m="$(metrics "$dir/llvmpipe.png" "$dir/ours.png")"; then
-    rows+=("| $name | $m | | | | FAIL |")
+  # phong diff: 0 within the thresholds, 1 exceeded, 2 trouble (sizes, unreadable image).
+  set +e
+  "$PHONG" diff "$dir/llvmpipe.png" "$dir/ours.png" --quiet \
+    --max-mean "$MAX_MEAN" --max-over "$OFF_LIMIT:$MAX_OFF_PCT" \
+    --heatmap "$dir/heatmap.png" --json "$dir/diff.json" >"$dir/diff.txt" 2>&1
+  status=$?
+  set -e
+  if [ "$status" -ge 2 ]; then
+    rows+=("| $name | ($(tail -n 1 "$dir/diff.txt")) | | | | FAIL |")
     failed=1
     continue
   fi
-  read -r mean max off pct <<<"$m"
-  verdict="$("$PY" -c "print('ok' if $mean <= $MAX_MEAN and $pct <= $MAX_OFF_PCT else 'FAIL')")"
-  [ "$verdict" = ok ] || failed=1
-  rows+=("| $name | $mean | $max | $off ($pct %) | $gl_ms | $verdict |")
+  verdict=ok
+  [ "$status" -eq 0 ] || { verdict=FAIL; failed=1; }
+  mean="$(grep '^mean |d|' "$dir/diff.txt" | awk '{print $3}')"
+  max="$(grep '^max |d|' "$dir/diff.txt" | awk '{printf "%.0f", $3}')"
+  off="$(grep "^pixels off by > $OFF_LIMIT/255:" "$dir/diff.txt" | head -n 1 | sed 's/^[^:]*: //')"
+  rows+=("| $name | $mean | $max | $off | $gl_ms | $verdict |")
 done
 
 echo
@@ -147,7 +128,7 @@ echo "| scene | mean abs diff (/255) | max (/255) | pixels > $OFF_LIMIT/255 | ll
 echo "|---|---:|---:|---:|---:|---|"
 printf '%s\n' "${rows[@]}"
 echo
-echo "images: $OUT/<scene>/{ours,llvmpipe,diff}.png"
+echo "images: $OUT/<scene>/{ours,llvmpipe,heatmap}.png, metrics: $OUT/<scene>/diff.json"
 if [ "$failed" -ne 0 ]; then
   echo "compare-llvmpipe: FAILED"
   exit 1

@@ -71,6 +71,29 @@ pub enum Command {
         phong info scene.json\n  \
         phong info                                    # the built-in scene")]
     Info(InfoArgs),
+    /// Compare two images pixel by pixel: mean |d|, RMSE, max |d|, pixels off by more than
+    /// k/255, PSNR, ΔE*ab; a heat map; thresholds for scripts (exit 1 when exceeded).
+    #[command(after_help = "Examples:\n  \
+        phong diff ours.png theirs.png\n  \
+        phong diff a.png b.png --heatmap d.png --json d.json\n  \
+        phong diff a.png b.png --max-mean 0.5 --max-over 2:0.1   # exit 1 when exceeded\n\n\
+        Exit status: 0 within the thresholds, 1 a threshold exceeded, 2 trouble (a file \
+        missing or not a PNG, sizes that differ, a bad command line), 3 internal error.")]
+    Diff(DiffArgs),
+    /// Render a scene and compare it with an image of the same scene from another renderer,
+    /// as `phong diff` does.
+    #[command(after_help = "Examples:\n  \
+        phong check scene.json theirs.png\n  \
+        phong check scene.json theirs.png --max-mean 0.5 --max-over 2:0.1 --heatmap d.png\n\n\
+        Exit status: as `phong diff`.")]
+    Check(CheckArgs),
+    /// Mach bands measured: the intensity along one image row for flat, Gouraud and Phong
+    /// shading, plotted under the three images with the kinks marked.
+    #[command(after_help = "Examples:\n  \
+        phong profile -o profile.png                   # the low-polygon sphere\n  \
+        phong profile --row 150 --csv profile.csv\n  \
+        phong profile scene.json -o profile.png")]
+    Profile(ProfileArgs),
 }
 
 /// The words of `--shading`: those of the scene format's `shading` key
@@ -416,4 +439,139 @@ pub enum PngSize {
     Fast,
     /// The best deflate and the Sub filter: the smallest file.
     Small,
+}
+
+/// A `--max-over K:P` threshold: at most `P` percent of the pixels may have a channel off
+/// by more than `K`/255.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OverLimit {
+    /// `K`, in 1/255.
+    pub k: u32,
+    /// `P`, in percent of the pixels.
+    pub percent: f64,
+}
+
+fn parse_over(s: &str) -> Result<OverLimit, String> {
+    let (k, p) = s
+        .split_once(':')
+        .ok_or_else(|| format!("expected K:PERCENT (e.g. 2:0.1), got {s:?}"))?;
+    let k: u32 = k
+        .trim()
+        .parse()
+        .ok()
+        .filter(|k| *k <= 255)
+        .ok_or_else(|| format!("K must be an integer from 0 to 255, got {k:?}"))?;
+    let percent = parse_limit(p)?;
+    if percent > 100.0 {
+        return Err(format!("PERCENT must be at most 100, got {p}"));
+    }
+    Ok(OverLimit { k, percent })
+}
+
+fn parse_limit(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err(format!("expected a finite number ≥ 0, got {s:?}")),
+    }
+}
+
+/// What `phong diff` and `phong check` share: outputs and thresholds.
+#[derive(Debug, Clone, Args)]
+pub struct DiffOptions {
+    /// Write a false-colour heat map of the largest channel difference, with a legend.
+    #[arg(long, value_name = "FILE")]
+    pub heatmap: Option<Destination>,
+    /// In the heat map, colour only the pixels that differ; the others show the first
+    /// image in dim grey.
+    #[arg(long)]
+    pub differing_only: bool,
+    /// Top of the heat map's scale, in 1/255 [default: the largest difference, at least 1].
+    #[arg(long, value_name = "K", value_parser = parse_scale)]
+    pub scale: Option<f64>,
+    /// Write the metrics (and the thresholds' verdicts) as JSON (`-`: standard output).
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<Destination>,
+    /// Fail (exit 1) if the mean |d| over all pixels and channels exceeds X/255.
+    #[arg(long, value_name = "X", value_parser = parse_limit)]
+    pub max_mean: Option<f64>,
+    /// Fail if the RMSE over all pixels and channels exceeds X/255.
+    #[arg(long, value_name = "X", value_parser = parse_limit)]
+    pub max_rmse: Option<f64>,
+    /// Fail if any channel of any pixel is off by more than X/255.
+    #[arg(long, value_name = "X", value_parser = parse_limit)]
+    pub max_abs: Option<f64>,
+    /// Fail if more than P percent of the pixels have a channel off by more than K/255
+    /// (K:P, e.g. 2:0.1; repeatable).
+    #[arg(long, value_name = "K:P", value_parser = parse_over)]
+    pub max_over: Vec<OverLimit>,
+    /// Fail if the mean CIE 1976 ΔE*ab exceeds X (2.3 is about a just-noticeable difference).
+    #[arg(long, value_name = "X", value_parser = parse_limit)]
+    pub max_delta_e: Option<f64>,
+    /// Fail if the PSNR is below DB decibels (identical images have an infinite PSNR).
+    #[arg(long, value_name = "DB", value_parser = parse_limit)]
+    pub min_psnr: Option<f64>,
+}
+
+fn parse_scale(s: &str) -> Result<f64, String> {
+    match parse_limit(s)? {
+        v if v > 0.0 => Ok(v),
+        _ => Err(format!("the scale must be above 0, got {s:?}")),
+    }
+}
+
+/// `phong diff`.
+#[derive(Debug, Clone, Args)]
+pub struct DiffArgs {
+    /// The first image (PNG; 8 or 16 bits, grey or colour; alpha is ignored).
+    pub a: PathBuf,
+    /// The second image, of the same size.
+    pub b: PathBuf,
+    /// The images hold sRGB-encoded values (decoded before ΔE*ab; |d| stays in stored
+    /// units). Default: linear values, round(255·I), as `phong render` writes them.
+    #[arg(long)]
+    pub srgb: bool,
+    /// No heat-map or JSON "wrote" lines.
+    #[arg(long, short)]
+    pub quiet: bool,
+    /// Outputs and thresholds.
+    #[command(flatten)]
+    pub diff: DiffOptions,
+}
+
+/// `phong check`.
+#[derive(Debug, Clone, Args)]
+pub struct CheckArgs {
+    /// The scene file (.json) or model (.obj) to render.
+    pub input: PathBuf,
+    /// The other renderer's image of it (PNG).
+    pub theirs: PathBuf,
+    /// Also write our render here.
+    #[arg(long, value_name = "FILE")]
+    pub ours: Option<Destination>,
+    /// Frame options (as `phong render`; `--srgb` means both images are sRGB-encoded).
+    #[command(flatten)]
+    pub frame: FrameArgs,
+    /// Outputs and thresholds.
+    #[command(flatten)]
+    pub diff: DiffOptions,
+}
+
+/// `phong profile`.
+#[derive(Debug, Clone, Args)]
+pub struct ProfileArgs {
+    /// A scene file or a model; none: the low-polygon sphere of `phong compare`.
+    pub input: Option<PathBuf>,
+    /// Output PNG: the three images with the row marked, the plot below.
+    #[arg(short, long, default_value = "profile.png", value_name = "FILE", help = OUTPUT_HELP)]
+    pub output: Destination,
+    /// The image row to follow (0 = top) [default: the middle row].
+    #[arg(long, value_name = "Y")]
+    pub row: Option<u32>,
+    /// Also write the profiles as CSV: x, then the intensity and the kink flag of each
+    /// shading.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<Destination>,
+    /// Frame options (`--size` is the size of each panel, default 320x320).
+    #[command(flatten)]
+    pub frame: FrameArgs,
 }

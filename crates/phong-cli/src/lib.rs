@@ -42,10 +42,12 @@ mod progress;
 mod size;
 mod stats;
 
+pub use cli::{CheckArgs, DiffArgs, DiffOptions, OverLimit, ProfileArgs};
 pub use cli::{
     Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, RenderArgs, ShininessArgs,
     StudyArgs,
 };
+pub use commands::ThresholdsExceeded;
 pub use commands::{COMPARE_SCENE, DEFAULT_BUNNY, DEFAULT_SCENE, run};
 pub use label::{
     Canvas, DETAIL_COLOR, FIGURE_BACKGROUND, GAP, Panel, TITLE_COLOR, TextSize, compose, fit_text,

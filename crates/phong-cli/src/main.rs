@@ -8,6 +8,10 @@ use clap::Parser;
 const EXIT_ERROR: u8 = 1;
 /// Exit code of a command line clap rejects (its convention).
 const EXIT_USAGE: u8 = 2;
+/// Exit code of `phong diff` and `phong check` when a threshold is exceeded (as `cmp`).
+const EXIT_DIFFERENT: u8 = 1;
+/// Exit code of `phong diff` and `phong check` for any other error (as `cmp`: trouble).
+const EXIT_DIFF_TROUBLE: u8 = 2;
 /// Exit code of an internal error (a bug): a panic caught at the top.
 const EXIT_INTERNAL: u8 = 3;
 
@@ -33,11 +37,23 @@ fn main() -> ExitCode {
             };
         }
     };
+    let compares = matches!(
+        cli.command,
+        phong_cli::Command::Diff(_) | phong_cli::Command::Check(_)
+    );
     match std::panic::catch_unwind(|| phong_cli::run(cli)) {
         Ok(Ok(())) => ExitCode::SUCCESS,
+        Ok(Err(e)) if e.is::<phong_cli::ThresholdsExceeded>() => {
+            eprintln!("{e}");
+            ExitCode::from(EXIT_DIFFERENT)
+        }
         Ok(Err(e)) => {
             eprintln!("error: {e:#}");
-            ExitCode::from(EXIT_ERROR)
+            ExitCode::from(if compares {
+                EXIT_DIFF_TROUBLE
+            } else {
+                EXIT_ERROR
+            })
         }
         Err(_) => ExitCode::from(EXIT_INTERNAL),
     }

@@ -91,14 +91,11 @@ impl Frame {
     }
 }
 
-/// The sRGB transfer function (IEC 61966-2-1) of a linear value in [0, 1].
+/// The sRGB transfer function (IEC 61966-2-1) of a linear value in [0, 1]:
+/// `phong_metrics::srgb_encode_f32` (computed in f64, rounded once).
 #[inline(always)]
 fn srgb(c: f32) -> f32 {
-    if c <= 0.003_130_8 {
-        12.92 * c
-    } else {
-        1.055 * c.powf(1.0 / 2.4) - 0.055
-    }
+    phong_metrics::srgb_encode_f32(c)
 }
 
 /// `color` as 8-bit RGBA into `out` (`4·color.len()` bytes), each channel

@@ -16,6 +16,7 @@
 
 use glam::{DVec3, Vec3};
 use phong_lighting::{Light, Material, SpecularModel, SpecularPower};
+use phong_metrics::DiffAccumulator;
 use rayon::prelude::*;
 
 use crate::scene::{Camera, Scene};
@@ -133,40 +134,34 @@ impl ReferenceImage {
     /// [`Frame::color`](crate::Frame)) with this reference.
     ///
     /// Returns `None` if `rendered` does not have `width·height` pixels.
-    /// The sums are formed in f64 (exact to ~1e-16 relative per term).
+    /// The metrics are `phong_metrics::Difference`'s (compensated f64 sums: within
+    /// 4ε relative of the exact values); rendered colours are clamped to [0, 1] (NaN
+    /// → 0) as they are compared, as the reference's are.
     #[must_use]
     pub fn compare(&self, rendered: &[Vec3], margin: u32) -> Option<ReferenceDifference> {
         if rendered.len() != self.color.len() {
             return None;
         }
         let interior = self.interior(margin);
-        let (mut sum_all, mut sum_in, mut sum_out, mut max_in) = (0.0, 0.0, 0.0, 0.0f64);
-        let mut n_in = 0usize;
-        for ((r, e), &inside) in rendered.iter().zip(&self.color).zip(&interior) {
-            let d = r.as_dvec3() - *e;
-            let sq = d.length_squared();
-            sum_all += sq;
-            if inside {
-                sum_in += sq;
-                n_in += 1;
-                max_in = max_in.max(d.abs().max_element());
+        let mut all = DiffAccumulator::linear_only();
+        let mut inside = DiffAccumulator::linear_only();
+        let mut outside = DiffAccumulator::linear_only();
+        for ((r, e), &is_inside) in rendered.iter().zip(&self.color).zip(&interior) {
+            let (r, e) = (r.as_dvec3().to_array(), e.to_array());
+            all.add(r, e);
+            if is_inside {
+                inside.add(r, e);
             } else {
-                sum_out += sq;
+                outside.add(r, e);
             }
         }
-        let rms = |sum: f64, n: usize| {
-            if n == 0 {
-                0.0
-            } else {
-                (sum / (3.0 * n as f64)).sqrt()
-            }
-        };
+        let inside = inside.finish();
         Some(ReferenceDifference {
-            rmse: rms(sum_all, self.color.len()),
-            rmse_interior: rms(sum_in, n_in),
-            max_interior: max_in,
-            interior_pixels: n_in,
-            rmse_outside: rms(sum_out, self.color.len() - n_in),
+            rmse: all.finish().rmse_all(),
+            rmse_interior: inside.rmse_all(),
+            max_interior: inside.max_abs_all(),
+            interior_pixels: inside.pixels as usize,
+            rmse_outside: outside.finish().rmse_all(),
         })
     }
 }

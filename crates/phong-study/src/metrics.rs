@@ -8,6 +8,7 @@
 //! *both* images; the pixels covered by exactly one of them are counted.
 
 use glam::{DVec3, Vec3};
+use phong_metrics::DiffAccumulator;
 
 use crate::StudyError;
 
@@ -20,7 +21,7 @@ use crate::StudyError;
 /// ```text
 /// rmse           = √( Σ_{p∈P} Σ_c (a_pc − t_pc)² / (3·|P|) )
 /// max_lsb        = 255 · max_{p∈P, c} |a_pc − t_pc|
-/// frac_over_lsb  = |{p ∈ P : max_c |a_pc − t_pc| > 1/255}| / |P|
+/// frac_over_lsb  = |{p ∈ P : max_c |a_pc − t_pc| > 1/255 + 1e-9}| / |P|
 /// peak_lsb       = 255 · max_c | max_{p∈P} a_pc − max_{p∈P} t_pc |
 /// srgb_max_lsb   = 255 · max_{p∈P, c} |srgb(a_pc) − srgb(t_pc)|
 /// interior_rmse  = rmse over P∩I                           (I: the interior mask)
@@ -34,6 +35,10 @@ use crate::StudyError;
 /// pixel sees a different point of the mesh than of the sphere; `srgb_max_lsb` is the largest difference in display (sRGB-encoded) units.
 /// A ΔE*ab of about 2.3 is a just-noticeable difference (Sharma, *Digital Color
 /// Imaging Handbook*, 2003). With no pixel in `P`, every shading metric is 0.
+///
+/// The metrics are those of `phong_metrics::Difference` (one implementation for the
+/// study, `phong diff` and the rasterizer's reference comparison), whose docs give
+/// their error bounds; the 1e-9 margin is `phong_metrics::OVER_TOLERANCE`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ErrorMetrics {
     /// Pixels covered by both images, `|P|`.
@@ -105,17 +110,9 @@ pub fn compare(
             });
         }
     }
+    let mut all = DiffAccumulator::new();
+    let mut inside = DiffAccumulator::linear_only();
     let mut m = ErrorMetrics::default();
-    let mut sum_sq = 0.0;
-    let mut max_err: f64 = 0.0;
-    let mut max_interior: f64 = 0.0;
-    let mut sum_sq_interior = 0.0;
-    let mut n_interior = 0u64;
-    let mut max_srgb: f64 = 0.0;
-    let mut over = 0u64;
-    let mut sum_de = 0.0;
-    let mut peak_a = DVec3::ZERO;
-    let mut peak_t = DVec3::ZERO;
     for i in 0..n {
         match (reference_covered[i], candidate_covered[i]) {
             (true, true) => {}
@@ -129,88 +126,25 @@ pub fn compare(
             }
             (false, false) => continue,
         }
-        m.pixels_compared += 1;
-        let t = sanitize(reference[i]);
-        let a = sanitize(candidate[i].as_dvec3());
-        let d = (a - t).abs();
-        sum_sq += d.length_squared();
-        let e = d.max_element();
-        max_err = max_err.max(e);
+        let t = reference[i].to_array();
+        let a = candidate[i].as_dvec3().to_array();
+        all.add(a, t);
         if interior[i] {
-            max_interior = max_interior.max(e);
-            sum_sq_interior += d.length_squared();
-            n_interior += 1;
+            inside.add(a, t);
         }
-        if e > 1.0 / 255.0 {
-            over += 1;
-        }
-        let ds = (srgb_encode(a) - srgb_encode(t)).abs().max_element();
-        max_srgb = max_srgb.max(ds);
-        sum_de += delta_e76(a, t);
-        peak_a = peak_a.max(a);
-        peak_t = peak_t.max(t);
     }
-    if m.pixels_compared > 0 {
-        let p = m.pixels_compared as f64;
-        m.rmse = (sum_sq / (3.0 * p)).sqrt();
-        m.max_lsb = 255.0 * max_err;
-        m.interior_max_lsb = 255.0 * max_interior;
-        if n_interior > 0 {
-            m.interior_rmse = (sum_sq_interior / (3.0 * n_interior as f64)).sqrt();
-        }
-        m.frac_over_lsb = over as f64 / p;
-        m.peak_lsb = 255.0 * (peak_a - peak_t).abs().max_element();
-        m.srgb_max_lsb = 255.0 * max_srgb;
-        m.mean_delta_e = sum_de / p;
-    }
+    let d = all.finish();
+    let d_in = inside.finish();
+    m.pixels_compared = d.pixels;
+    m.rmse = d.rmse_all();
+    m.max_lsb = 255.0 * d.max_abs_all();
+    m.interior_max_lsb = 255.0 * d_in.max_abs_all();
+    m.interior_rmse = d_in.rmse_all();
+    m.frac_over_lsb = d.fraction_over(1);
+    m.peak_lsb = 255.0 * d.peak_abs();
+    m.srgb_max_lsb = 255.0 * d.srgb_max_abs.unwrap_or(0.0);
+    m.mean_delta_e = d.delta_e.map_or(0.0, |e| e.mean);
     Ok(m)
-}
-
-/// Clamps each channel to [0, 1]; NaN becomes 0.
-fn sanitize(c: DVec3) -> DVec3 {
-    let f = |x: f64| if x.is_nan() { 0.0 } else { x.clamp(0.0, 1.0) };
-    DVec3::new(f(c.x), f(c.y), f(c.z))
-}
-
-/// The sRGB transfer function (IEC 61966-2-1), per channel, for values in [0, 1].
-///
-/// ```text
-/// srgb(x) = 12.92·x                   for x ≤ 0.0031308
-///         = 1.055·x^(1/2.4) − 0.055   otherwise
-/// ```
-fn srgb_encode(c: DVec3) -> DVec3 {
-    let f = |x: f64| {
-        if x <= 0.003_130_8 {
-            12.92 * x
-        } else {
-            1.055 * x.powf(1.0 / 2.4) - 0.055
-        }
-    };
-    DVec3::new(f(c.x), f(c.y), f(c.z))
-}
-
-/// CIE 1976 L*a*b* of a linear sRGB colour (D65 white, IEC 61966-2-1 primaries).
-fn linear_srgb_to_lab(c: DVec3) -> DVec3 {
-    // Linear sRGB → XYZ (IEC 61966-2-1), then divide by the D65 white point.
-    let x = (0.412_456_4 * c.x + 0.357_576_1 * c.y + 0.180_437_5 * c.z) / 0.950_47;
-    let y = 0.212_672_9 * c.x + 0.715_152_2 * c.y + 0.072_175_0 * c.z;
-    let z = (0.019_333_9 * c.x + 0.119_192_0 * c.y + 0.950_304_1 * c.z) / 1.088_83;
-    // f(t) = t^(1/3) above (6/29)³, its linear extension below (CIE 15:2004).
-    let f = |t: f64| {
-        const D: f64 = 6.0 / 29.0;
-        if t > D * D * D {
-            t.cbrt()
-        } else {
-            t / (3.0 * D * D) + 4.0 / 29.0
-        }
-    };
-    let (fx, fy, fz) = (f(x), f(y), f(z));
-    DVec3::new(116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz))
-}
-
-/// ΔE*ab (CIE 1976): Euclidean distance in L*a*b*.
-fn delta_e76(a: DVec3, b: DVec3) -> f64 {
-    linear_srgb_to_lab(a).distance(linear_srgb_to_lab(b))
 }
 
 #[cfg(test)]
@@ -218,6 +152,17 @@ mod tests {
     use super::*;
     use approx::assert_relative_eq;
     use proptest::prelude::*;
+
+    // The conversions live in phong-metrics; these tests keep checking them here.
+    fn linear_srgb_to_lab(c: DVec3) -> DVec3 {
+        DVec3::from_array(phong_metrics::linear_srgb_to_lab(c.to_array()))
+    }
+    fn srgb_encode(c: DVec3) -> DVec3 {
+        DVec3::from_array(c.to_array().map(phong_metrics::srgb_encode))
+    }
+    fn delta_e76(a: DVec3, b: DVec3) -> f64 {
+        phong_metrics::delta_e76(a.to_array(), b.to_array())
+    }
 
     /// Sums of a few hundred squares in f64: relative error far below 1e-12.
     const EXACT: f64 = 1e-12;

@@ -1,18 +1,25 @@
 //! The subcommands: one file each, and what they share (loading, render options, PNG
 //! encoding, messages) here.
 
+mod check;
 mod compare;
+mod diff;
 mod figure;
 mod info;
 mod materials;
+mod profile;
 mod render;
 mod shininess;
 mod study;
 
+use check::check;
 use compare::compare;
+pub use diff::ThresholdsExceeded;
+use diff::diff;
 use figure::{check_figure, figure_options, opts_shading_name, panel, sphere_world, write_figure};
 use info::info;
 use materials::materials;
+use profile::profile;
 use render::render;
 use shininess::shininess;
 use study::study;
@@ -62,6 +69,9 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Shininess(a) => shininess(&a),
         Command::Study(a) => study(&a),
         Command::Info(a) => info(&a),
+        Command::Diff(a) => diff(&a),
+        Command::Check(a) => check(&a),
+        Command::Profile(a) => profile(&a),
     }
 }
 

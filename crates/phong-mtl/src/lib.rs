@@ -60,6 +60,7 @@
 pub use glam;
 
 mod diagnostic;
+mod encoding;
 mod error;
 mod lexer;
 mod mtl_defaults;

@@ -37,7 +37,8 @@ use glam::Vec3;
 use phong_math::normalize;
 
 use crate::float::Real;
-use crate::{FLUSH_THRESHOLD, Illum, Light, Material, Power, ShadeOptions, SpecularModel};
+use crate::power::Power;
+use crate::{FLUSH_THRESHOLD, Illum, Light, Material, ShadeOptions, SpecularModel};
 
 /// The number of surface points [`shade_lanes`] evaluates at once.
 ///
@@ -492,7 +493,7 @@ fn pow_integer(x: Lanes, mut e: u32) -> Lanes {
 /// the threshold by more than any option's error), else 0 (no skipping);
 /// 0 for Schlick's rational lobe, which is not a power.
 #[inline(always)]
-fn power_floor(power: Power) -> f32 {
+fn power_floor(power: Power<f32>) -> f32 {
     let n = match power {
         Power::Powf(n) | Power::Fast(n) => n,
         #[expect(clippy::cast_precision_loss, reason = "a bound, rounded down below")]
@@ -508,7 +509,7 @@ fn power_floor(power: Power) -> f32 {
 
 /// The power for one material, evaluated in every lane.
 #[inline(always)]
-fn eval_power(x: Lanes, power: Power) -> Lanes {
+fn eval_power(x: Lanes, power: Power<f32>) -> Lanes {
     match power {
         Power::Powf(n) => x.map(|x| pow_accurate(x, n)),
         Power::Integer(e) => pow_integer(x, e),

@@ -77,7 +77,7 @@ pub use options::{ShadeOptions, SpecularModel, SpecularPower};
 material::material_items!(f32, Vec3, "phong_lighting");
 light::light_items!(f32, Vec3);
 surface_point::surface_point_items!(f32, Vec3);
-power::power_items!(f32, u32, 23, 127, "phong_lighting");
+power::power_items!(f32, "phong_lighting");
 shade::shade_items!(f32, Vec3, "phong_lighting");
 
 /// The same names as the crate root, in f64 (`glam::DVec3`): the reference
@@ -96,7 +96,6 @@ shade::shade_items!(f32, Vec3, "phong_lighting");
 /// ```
 pub mod f64 {
     use glam::DVec3;
-    use phong_math::f64::normalize;
 
     pub use crate::illum::Illum;
     pub use crate::names::closest_material_names;
@@ -105,9 +104,8 @@ pub mod f64 {
     crate::material::material_items!(f64, DVec3, "phong_lighting::f64");
     crate::light::light_items!(f64, DVec3);
     crate::surface_point::surface_point_items!(f64, DVec3);
-    crate::power::power_items!(f64, u64, 52, 1023, "phong_lighting::f64");
+    crate::power::power_items!(f64, "phong_lighting::f64");
     crate::shade::shade_items!(f64, DVec3, "phong_lighting::f64");
 }
 
 use glam::Vec3;
-use phong_math::normalize;

@@ -1,11 +1,174 @@
 //! `xⁿ` for the specular term: the reference and the faster options.
+//!
+//! One body for both precisions, generic over [`Real`]; `power_items!`
+//! only declares the public constant and the forwarding function of each.
 
-/// Defines `FLUSH_THRESHOLD`, `specular_power` and the private `Power` for one float type.
-///
-/// `$U` is the unsigned integer of the same width, `$mant` the number of
-/// explicit mantissa bits, `$bias` the exponent bias.
+use crate::float::Real;
+
+/// `n` as the option needs it, computed once per material.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Power<T> {
+    Powf(T),
+    /// An integer exponent, evaluated by squaring.
+    Integer(u32),
+    Fast(T),
+    Schlick(T),
+}
+
+impl<T: Real> Power<T> {
+    /// Sanitises `n` (negative or NaN → 0) and picks the evaluation.
+    #[inline(always)]
+    pub(crate) fn new(n: T, power: crate::SpecularPower) -> Self {
+        let zero = T::lit(0.0);
+        let n = if n > zero { n } else { zero };
+        match power {
+            crate::SpecularPower::Powf => Self::Powf(n),
+            crate::SpecularPower::Integer => {
+                // `n < 2³²` so that the cast is exact; `as` saturates anyway.
+                if n < T::lit(4_294_967_296.0) && T::from_u32(n.to_u32()) == n {
+                    Self::Integer(n.to_u32())
+                } else {
+                    Self::Powf(n)
+                }
+            }
+            crate::SpecularPower::Fast => Self::Fast(n),
+            crate::SpecularPower::Schlick => Self::Schlick(n),
+        }
+    }
+
+    /// `xⁿ` with the common policy: x ≤ 0 (or NaN) → 0, x ≥ 1 → 1, results
+    /// below `FLUSH_THRESHOLD` → 0.
+    #[inline(always)]
+    #[expect(
+        clippy::neg_cmp_op_on_partial_ord,
+        reason = "NaN must take the early return"
+    )]
+    pub(crate) fn eval(self, x: T) -> T {
+        let one = T::lit(1.0);
+        if !(x > T::lit(0.0)) {
+            return T::lit(0.0);
+        }
+        if x >= one {
+            return one;
+        }
+        match self {
+            Self::Powf(n) => flush(x.pow_(n)),
+            Self::Integer(e) => pow_integer(x, e),
+            Self::Fast(n) => pow_fast(x, n),
+            Self::Schlick(n) => flush(x / (n * (one - x) + x)),
+        }
+    }
+}
+
+/// `p`, or 0 below `FLUSH_THRESHOLD`.
+#[inline(always)]
+fn flush<T: Real>(p: T) -> T {
+    if p < T::FLUSH_THRESHOLD {
+        T::lit(0.0)
+    } else {
+        p
+    }
+}
+
+/// `xᵉ` for x in (0, 1) by binary exponentiation in f64, returning 0 as
+/// soon as the result is known to be below `FLUSH_THRESHOLD` (so no
+/// intermediate is ever below 2⁻⁶⁴).
+#[inline(always)]
+fn pow_integer<T: Real>(x: T, mut e: u32) -> T {
+    let threshold = T::FLUSH_THRESHOLD.to_f64();
+    let mut base = x.to_f64();
+    let mut acc = 1.0_f64;
+    loop {
+        if e & 1 == 1 {
+            acc *= base;
+            if acc < threshold {
+                return T::lit(0.0);
+            }
+        }
+        e >>= 1;
+        if e == 0 {
+            return T::from_f64(acc);
+        }
+        if base < threshold {
+            // Every remaining factor is below the threshold and acc ≤ 1.
+            return T::lit(0.0);
+        }
+        base *= base;
+    }
+}
+
+/// `log₂ x` for finite x > 0: exponent from the bits, mantissa m in
+/// [√½, √2) through the series
+/// `log₂ m = (2/ln 2)·(t + t³/3 + t⁵/5 + t⁷/7)`, `t = (m − 1)/(m + 1)`,
+/// |t| ≤ 0.1716; truncation error ≤ (2/(9 ln 2))·t⁹ ≤ 4.2e-8.
+#[inline(always)]
+fn log2_fast<T: Real>(x: T) -> T {
+    let one = T::lit(1.0);
+    // 2^(mantissa bits + 2): lifts subnormals into the normal range.
+    let (x, lifted) = if x < T::MIN_POSITIVE {
+        (x * T::LIFT, T::MANT as i32 + 2)
+    } else {
+        (x, 0)
+    };
+    let bits = x.to_bits64();
+    #[expect(
+        clippy::cast_possible_truncation,
+        reason = "the sign and exponent fields"
+    )]
+    let mut e = (bits >> T::MANT) as i32 - T::BIAS - lifted;
+    #[expect(clippy::cast_sign_loss, reason = "the bias is positive")]
+    let mut m = T::from_bits64((bits & T::MANT_MASK) | ((T::BIAS as u64) << T::MANT));
+    if m > T::SQRT_2 {
+        m = m * T::lit(0.5);
+        e += 1;
+    }
+    // m − 1 is exact (Sterbenz), so t keeps full relative accuracy near x = 1.
+    let t = (m - one) / (m + one);
+    let t2 = t * t;
+    let [c1, c3, c5, c7] = T::LOG2_SERIES;
+    let series = t * (c1 + t2 * (c3 + t2 * (c5 + t2 * c7)));
+    T::from_i32(e) + series
+}
+
+/// `2ʸ` for y in [−32, 0]: `2ᵏ·2ᶠ`, k = round(y), f in [−½, ½], with the
+/// degree-7 Taylor polynomial of `e^(f·ln 2)` (truncation ≤ 5.3e-9 relative).
+#[inline(always)]
+fn exp2_fast<T: Real>(y: T) -> T {
+    let one = T::lit(1.0);
+    // y − ½ in [−32.5, −½]; `as` truncates towards zero.
+    let k = (y - T::lit(0.5)).to_i32();
+    let f = (y - T::from_i32(k)) * T::LN_2;
+    let [p2, p3, p4, p5, p6, p7] = T::EXP2_SERIES;
+    let p = one + f * (one + f * (p2 + f * (p3 + f * (p4 + f * (p5 + f * (p6 + f * p7))))));
+    #[expect(clippy::cast_sign_loss, reason = "k + bias ≥ 94 for y ≥ −32")]
+    let scale = T::from_bits64(((k + T::BIAS) as u64) << T::MANT);
+    p * scale
+}
+
+/// `xⁿ = 2^(n·log₂ x)` for x in (0, 1), zero below `FLUSH_THRESHOLD`.
+#[inline(always)]
+#[expect(
+    clippy::neg_cmp_op_on_partial_ord,
+    reason = "NaN must take the early return"
+)]
+fn pow_fast<T: Real>(x: T, n: T) -> T {
+    let y = n * log2_fast(x);
+    // 2ʸ < 2⁻³² = FLUSH_THRESHOLD exactly when y < −32 (also catches −∞).
+    if !(y >= T::lit(-32.0)) {
+        return T::lit(0.0);
+    }
+    exp2_fast(y)
+}
+
+/// The body of `specular_power` for both precisions.
+#[inline(always)]
+pub(crate) fn specular_power<T: Real>(x: T, n: T, power: crate::SpecularPower) -> T {
+    Power::new(n, power).eval(x)
+}
+
+/// Declares `FLUSH_THRESHOLD` and `specular_power` for one float type.
 macro_rules! power_items {
-    ($t:ident, $U:ident, $mant:literal, $bias:literal, $path:literal) => {
+    ($t:ident, $path:literal) => {
         /// Specular powers below this value are returned as exactly 0.
         ///
         /// ```text
@@ -19,157 +182,7 @@ macro_rules! power_items {
         /// 1.2e-38 in f32), whose arithmetic was measured 35× slower; with it,
         /// every intermediate of every option stays ≥ 2⁻⁶⁴ (normal). The same
         /// value in f32 and f64 so both paths put their zeros in the same places.
-        pub const FLUSH_THRESHOLD: $t = 1.0 / 4_294_967_296.0;
-
-        /// `n` as the option needs it, computed once per material.
-        #[derive(Debug, Clone, Copy)]
-        enum Power {
-            Powf($t),
-            /// An integer exponent, evaluated by squaring.
-            Integer(u32),
-            Fast($t),
-            Schlick($t),
-        }
-
-        impl Power {
-            /// Sanitises `n` (negative or NaN → 0) and picks the evaluation.
-            #[inline(always)]
-            fn new(n: $t, power: crate::SpecularPower) -> Self {
-                let n = if n > 0.0 { n } else { 0.0 };
-                match power {
-                    crate::SpecularPower::Powf => Self::Powf(n),
-                    crate::SpecularPower::Integer => {
-                        // `n < 2³²` so that the cast is exact; `as` saturates anyway.
-                        if n < 4_294_967_296.0 && ((n as u32) as $t) == n {
-                            Self::Integer(n as u32)
-                        } else {
-                            Self::Powf(n)
-                        }
-                    }
-                    crate::SpecularPower::Fast => Self::Fast(n),
-                    crate::SpecularPower::Schlick => Self::Schlick(n),
-                }
-            }
-
-            /// `xⁿ` with the common policy: x ≤ 0 (or NaN) → 0, x ≥ 1 → 1, results
-            /// below `FLUSH_THRESHOLD` → 0.
-            #[inline(always)]
-            #[expect(
-                clippy::neg_cmp_op_on_partial_ord,
-                reason = "NaN must take the early return"
-            )]
-            fn eval(self, x: $t) -> $t {
-                if !(x > 0.0) {
-                    return 0.0;
-                }
-                if x >= 1.0 {
-                    return 1.0;
-                }
-                match self {
-                    Self::Powf(n) => flush(crate::float::Real::pow_(x, n)),
-                    Self::Integer(e) => pow_integer(x, e),
-                    Self::Fast(n) => pow_fast(x, n),
-                    Self::Schlick(n) => flush(x / (n * (1.0 - x) + x)),
-                }
-            }
-        }
-
-        #[inline(always)]
-        fn flush(p: $t) -> $t {
-            if p < FLUSH_THRESHOLD { 0.0 } else { p }
-        }
-
-        /// `xᵉ` for x in (0, 1) by binary exponentiation in f64, returning 0 as
-        /// soon as the result is known to be below `FLUSH_THRESHOLD` (so no
-        /// intermediate is ever below 2⁻⁶⁴).
-        #[inline(always)]
-        fn pow_integer(x: $t, mut e: u32) -> $t {
-            let threshold = FLUSH_THRESHOLD as f64;
-            let mut base = x as f64;
-            let mut acc = 1.0_f64;
-            loop {
-                if e & 1 == 1 {
-                    acc *= base;
-                    if acc < threshold {
-                        return 0.0;
-                    }
-                }
-                e >>= 1;
-                if e == 0 {
-                    return acc as $t;
-                }
-                if base < threshold {
-                    // Every remaining factor is below the threshold and acc ≤ 1.
-                    return 0.0;
-                }
-                base *= base;
-            }
-        }
-
-        /// `log₂ x` for finite x > 0: exponent from the bits, mantissa m in
-        /// [√½, √2) through the series
-        /// `log₂ m = (2/ln 2)·(t + t³/3 + t⁵/5 + t⁷/7)`, `t = (m − 1)/(m + 1)`,
-        /// |t| ≤ 0.1716; truncation error ≤ (2/(9 ln 2))·t⁹ ≤ 4.2e-8.
-        #[inline(always)]
-        fn log2_fast(x: $t) -> $t {
-            const MANT_MASK: $U = (1 << $mant) - 1;
-            // 2^(mantissa bits + 2): lifts subnormals into the normal range.
-            const LIFT: $t = (1u64 << ($mant + 2)) as $t;
-            let (x, lifted) = if x < $t::MIN_POSITIVE {
-                (x * LIFT, ($mant + 2) as i32)
-            } else {
-                (x, 0)
-            };
-            let bits = x.to_bits();
-            let mut e = (bits >> $mant) as i32 - $bias - lifted;
-            let mut m = $t::from_bits((bits & MANT_MASK) | (($bias as $U) << $mant));
-            if m > core::$t::consts::SQRT_2 {
-                m *= 0.5;
-                e += 1;
-            }
-            // m − 1 is exact (Sterbenz), so t keeps full relative accuracy near x = 1.
-            let t = (m - 1.0) / (m + 1.0);
-            let t2 = t * t;
-            const C1: $t = 2.0 / core::$t::consts::LN_2;
-            const C3: $t = C1 / 3.0;
-            const C5: $t = C1 / 5.0;
-            const C7: $t = C1 / 7.0;
-            let series = t * (C1 + t2 * (C3 + t2 * (C5 + t2 * C7)));
-            e as $t + series
-        }
-
-        /// `2ʸ` for y in [−32, 0]: `2ᵏ·2ᶠ`, k = round(y), f in [−½, ½], with the
-        /// degree-7 Taylor polynomial of `e^(f·ln 2)` (truncation ≤ 5.3e-9 relative).
-        #[inline(always)]
-        fn exp2_fast(y: $t) -> $t {
-            // y − ½ in [−32.5, −½]; `as` truncates towards zero.
-            let k = (y - 0.5) as i32;
-            let f = (y - k as $t) * core::$t::consts::LN_2;
-            const P2: $t = 1.0 / 2.0;
-            const P3: $t = 1.0 / 6.0;
-            const P4: $t = 1.0 / 24.0;
-            const P5: $t = 1.0 / 120.0;
-            const P6: $t = 1.0 / 720.0;
-            const P7: $t = 1.0 / 5040.0;
-            let p = 1.0 + f * (1.0 + f * (P2 + f * (P3 + f * (P4 + f * (P5 + f * (P6 + f * P7))))));
-            let scale = $t::from_bits(((k + $bias) as $U) << $mant);
-            p * scale
-        }
-
-        /// `xⁿ = 2^(n·log₂ x)` for x in (0, 1), zero below `FLUSH_THRESHOLD`.
-        #[inline(always)]
-        #[expect(
-            clippy::neg_cmp_op_on_partial_ord,
-            reason = "NaN must take the early return"
-        )]
-        fn pow_fast(x: $t, n: $t) -> $t {
-            let y = n * log2_fast(x);
-            // 2ʸ < 2⁻³² = FLUSH_THRESHOLD exactly when y < −32 (also catches −∞).
-            if !(y >= -32.0) {
-                return 0.0;
-            }
-            exp2_fast(y)
-        }
+        pub const FLUSH_THRESHOLD: $t = <$t as crate::float::Real>::FLUSH_THRESHOLD;
 
         /// `xⁿ` for the specular term, evaluated as `power` says.
         ///
@@ -211,7 +224,7 @@ macro_rules! power_items {
         #[inline]
         #[must_use]
         pub fn specular_power(x: $t, n: $t, power: crate::SpecularPower) -> $t {
-            Power::new(n, power).eval(x)
+            crate::power::specular_power(x, n, power)
         }
     };
 }

@@ -156,6 +156,42 @@ macro_rules! analytic_tests {
                 }
             }
 
+            /// "Only lights with L·N > 0 contribute": a light exactly at the
+            /// horizon (L·N = 0) adds nothing, although its mirror direction
+            /// R = −L and its half vector both lean towards this viewer
+            /// (R·V = 0.6, N·H = 0.89), and a point light behind the surface
+            /// adds nothing either.
+            #[test]
+            fn light_at_the_horizon_contributes_nothing() {
+                let m = Material {
+                    ke: $V::new(0.05, 0.0, 0.1),
+                    ..plastic(1.0)
+                };
+                let p = SurfacePoint {
+                    position: $V::new(3.0, -2.0, 5.0),
+                    normal: $V::Z,
+                    to_viewer: $V::new(-0.6, 0.0, 0.8),
+                };
+                let base = m.ke + m.ka * IA;
+                let horizon = [
+                    sun($V::X, IL),
+                    Light::Point {
+                        position: p.position + $V::new(4.0, 0.0, 0.0),
+                        intensity: IL,
+                    },
+                    Light::Point {
+                        position: p.position - $V::new(0.0, 0.0, 1.0),
+                        intensity: IL,
+                    },
+                ];
+                for options in all_options() {
+                    for light in horizon {
+                        let i = shade(&m, IA, &[light], &p, &options);
+                        assert_eq!(i, base, "{light:?} {options:?}");
+                    }
+                }
+            }
+
             #[test]
             fn mirror_direction_gives_exactly_ks_il_for_every_n() {
                 // L = V = N: R·V = 1 and N·H = 1 exactly.

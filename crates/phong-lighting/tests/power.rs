@@ -73,6 +73,65 @@ fn cosine_one_gives_exactly_one_for_every_n() {
     }
 }
 
+/// "x ≥ 1 gives exactly 1 for every n" includes n = +∞: no ∞·0 = NaN from
+/// the logarithm of 1 (Fast) or from n·(1 − x) (Schlick). Both precisions.
+#[test]
+fn cosine_one_gives_one_even_for_infinite_n() {
+    for power in ALL {
+        assert_eq!(specular_power(1.0, f32::INFINITY, power), 1.0, "{power:?}");
+        assert_eq!(
+            phong_lighting::f64::specular_power(1.0, f64::INFINITY, power),
+            1.0,
+            "f64 {power:?}"
+        );
+    }
+}
+
+/// Subnormal cosines (below 2⁻¹²⁶ in f32, 2⁻¹⁰²² in f64) with the small n
+/// that keeps xⁿ above the flush: Fast lifts them into the normal range
+/// before taking the logarithm, and stays within its documented 1e-5
+/// relative there; Powf within its 2 ULP.
+#[test]
+fn fast_and_powf_are_accurate_on_subnormal_cosines() {
+    let mut checked = 0;
+    for x in [1e-45f32, 3e-43, 1e-40, 1.1e-38] {
+        assert!(x < f32::MIN_POSITIVE, "{x} is subnormal");
+        for n in [0.02f32, 0.1, 0.2] {
+            let e = exact(x, n);
+            if e < 2.0 * f64::from(FLUSH_THRESHOLD) {
+                continue;
+            }
+            let fast = f64::from(specular_power(x, n, SpecularPower::Fast));
+            assert!(
+                (fast - e).abs() <= FAST_REL * e,
+                "Fast x {x:e} n {n}: {fast:e} vs {e:e}"
+            );
+            let powf = f64::from(specular_power(x, n, SpecularPower::Powf));
+            assert!(
+                (powf - e).abs() <= POWF_REL_F32 * e,
+                "Powf x {x:e} n {n}: {powf:e} vs {e:e}"
+            );
+            checked += 1;
+        }
+    }
+    for x in [5e-324f64, 1e-315, 2e-309] {
+        assert!(x < f64::MIN_POSITIVE, "{x} is subnormal");
+        for n in [0.005f64, 0.01, 0.02] {
+            let e = x.powf(n);
+            if e < 2.0 * phong_lighting::f64::FLUSH_THRESHOLD {
+                continue;
+            }
+            let fast = phong_lighting::f64::specular_power(x, n, SpecularPower::Fast);
+            assert!(
+                (fast - e).abs() <= FAST_REL * e,
+                "f64 Fast x {x:e} n {n}: {fast:e} vs {e:e}"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 12, "enough unflushed cases: {checked}");
+}
+
 #[test]
 fn n_zero_gives_one_and_negative_n_counts_as_zero() {
     for power in ALL {

@@ -230,6 +230,50 @@ proptest! {
     }
 }
 
+/// The bit-for-bit claim at the cosines where the logarithm's range
+/// reduction has a choice: mantissas exactly at the rounded √2 (the split
+/// between `m` and `m/2`), just beside it, and subnormal cosines (lifted
+/// into the normal range first), for Integer, Fast and Schlick.
+#[test]
+fn other_powers_equal_the_scalar_function_at_the_range_reduction_edges() {
+    let sqrt2 = core::f32::consts::SQRT_2;
+    let mut xs = Vec::new();
+    for k in 1..=40 {
+        let x = sqrt2 * 0.5f32.powi(k);
+        xs.extend([
+            x,
+            f32::from_bits(x.to_bits() - 1),
+            f32::from_bits(x.to_bits() + 1),
+        ]);
+    }
+    xs.extend([1e-45f32, 3e-43, 1e-40, 1.1e-38, f32::MIN_POSITIVE]);
+    let mut compared = 0;
+    for n in [
+        0.02f32, 0.1, 0.25, 0.5, 1.0, 2.5, 3.0, 7.0, 10.0, 31.0, 76.8,
+    ] {
+        for chunk in xs.chunks(LANES) {
+            let mut x = Lanes::splat(0.5);
+            x.0[..chunk.len()].copy_from_slice(chunk);
+            for power in [
+                SpecularPower::Integer,
+                SpecularPower::Fast,
+                SpecularPower::Schlick,
+            ] {
+                if uses_powf(power, n) {
+                    continue;
+                }
+                let p = specular_power_lanes(x, n, power);
+                for (i, &xi) in chunk.iter().enumerate() {
+                    let s = specular_power(xi, n, power);
+                    assert_eq!(p.0[i].to_bits(), s.to_bits(), "{power:?} x {xi:e} n {n}");
+                    compared += usize::from(s > 0.0);
+                }
+            }
+        }
+    }
+    assert!(compared > 500, "enough unflushed comparisons: {compared}");
+}
+
 /// The grid of `power.rs`, in lanes: the bound at every x of the grid and
 /// at the largest f32 below 1, for the exponents users pick.
 #[test]

@@ -267,6 +267,52 @@ mod tests {
         }
     }
 
+    /// Clipping happens in homogeneous space, so it cannot depend on the
+    /// scale of `(x, y, z, w)`: the huge triangle with every vertex scaled by
+    /// `w` (the same points, seen at another depth) clips to the same
+    /// polygon after the divide, and every new vertex lies on a guard plane
+    /// `|x| = gₓ·w` or `|y| = g_y·w`.
+    #[test]
+    fn guard_clipping_is_the_same_at_any_w() {
+        let g = guard();
+        let corners = [(-1e7, -1e7), (1e7, -1e7), (0.0, 1e7)];
+        let clip_at = |w: f32| {
+            let v: [ClipVertex; 3] =
+                core::array::from_fn(|i| cv(corners[i].0 * w, corners[i].1 * w, 0.0, w, i));
+            let codes = v.map(|v| g.outcode(v.pos));
+            let mut out = [v[0]; MAX_POLY];
+            let n = g.clip(v, codes[0] | codes[1] | codes[2], &mut out);
+            out[..n].to_vec()
+        };
+        let unit = clip_at(1.0);
+        assert!(unit.len() >= 4, "cut by the guard planes: {unit:?}");
+        for w in [0.25f32, 2.0, 7.5] {
+            let scaled = clip_at(w);
+            assert_eq!(scaled.len(), unit.len(), "w {w}: {scaled:?}");
+            for (a, b) in unit.iter().zip(&scaled) {
+                let (pa, pb) = (a.pos / a.pos.w, b.pos / b.pos.w);
+                let scale = g.gx.max(g.gy);
+                assert!(
+                    (pa - pb).abs().max_element() <= PLANE_TOL * scale,
+                    "w {w}: {pa} vs {pb}"
+                );
+                assert!(
+                    (a.bary - b.bary).abs().max_element() <= PLANE_TOL,
+                    "w {w}: {} vs {}",
+                    a.bary,
+                    b.bary
+                );
+                let on_plane = [b.pos.x.abs() / (g.gx * w), b.pos.y.abs() / (g.gy * w)]
+                    .iter()
+                    .any(|r| (r - 1.0).abs() <= PLANE_TOL);
+                let original = corners
+                    .iter()
+                    .any(|c| (c.0 * w, c.1 * w) == (b.pos.x, b.pos.y));
+                assert!(on_plane || original, "w {w}: {b:?} on a guard plane");
+            }
+        }
+    }
+
     #[test]
     fn shared_edge_clips_to_identical_vertices() {
         let g = guard();

@@ -205,3 +205,19 @@ fn every_name_suggests_itself_first() {
         assert_eq!(closest_material_names(&upper, 1), [entry.name], "{upper}");
     }
 }
+
+/// Extra letters in the query cost one edit each (Levenshtein deletions):
+/// a table name followed by twelve more letters is 12 edits from it, beyond
+/// the `max(2, |candidate|/2)` cut-off, so it is not suggested; with two
+/// extra letters it is, at distance 2.
+#[test]
+fn extra_letters_in_the_query_each_cost_an_edit() {
+    let far = closest_material_names("jadejadejadejade", 5);
+    assert!(!far.contains(&"jade"), "12 deletions from jade: {far:?}");
+    let near = closest_material_names("jadeee", 5);
+    assert_eq!(
+        near.first(),
+        Some(&"jade"),
+        "2 deletions from jade: {near:?}"
+    );
+}

@@ -48,6 +48,9 @@
 //! - `std` (default): use the standard library's `sqrt` and `powf`.
 //! - `libm`: for `no_std` builds, use the `libm` crate instead. One of the two
 //!   must be enabled.
+//!
+//! On `wasm32-unknown-unknown` the default (`std`) builds and runs as it is
+//! (CI builds it for that target; the web page runs it).
 #![no_std]
 
 #[cfg(feature = "std")]

@@ -54,6 +54,10 @@
 //!
 //! Results can differ in the last bit between `std` and `libm` (their `sin`
 //! and `atan2` round differently); the error bounds hold for both.
+//!
+//! On `wasm32-unknown-unknown` the default (`std`) builds and runs as it is:
+//! nothing here reads a clock, a file or a thread (CI builds it for that
+//! target).
 
 #![no_std]
 

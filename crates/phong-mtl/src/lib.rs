@@ -54,7 +54,10 @@
 //!
 //! # Feature flags
 //!
-//! None.
+//! None. On `wasm32-unknown-unknown` (checked in CI) the parsers run as
+//! anywhere; `load_mtl` and `load_obj` read files with `std::fs`, which
+//! returns an error on that target, so there pass the bytes to
+//! [`parse_mtl`] and [`parse_obj`] (with an MTL reader of your own).
 
 mod diagnostic;
 mod error;

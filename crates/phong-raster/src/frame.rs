@@ -3,8 +3,8 @@
 use std::time::Duration;
 
 use glam::Vec3;
-use rayon::prelude::*;
 
+use crate::par::prelude::*;
 use crate::simd::SimdPath;
 
 /// Timings and counts of one frame.
@@ -18,13 +18,44 @@ pub struct RenderStats {
     /// so hidden fragments are never shaded.
     pub pixels_shaded: usize,
     /// Validation, vertex transform, normals, per-vertex or per-face
-    /// lighting, clipping, triangle setup and binning.
+    /// lighting, clipping, triangle setup and binning. Zero without the
+    /// `timing` feature and on `wasm32-unknown-unknown` (no clock).
     pub setup: Duration,
     /// Rasterization, depth test, per-pixel shading and the resolve into
-    /// [`Frame::color`] (or the caller's RGBA8 buffer).
+    /// [`Frame::color`] (or the caller's RGBA8 buffer). Zero without the
+    /// `timing` feature and on `wasm32-unknown-unknown` (no clock).
     pub raster: Duration,
     /// The instruction-set path the tiles ran with (never `Auto`).
     pub simd: SimdPath,
+}
+
+/// When a stage of the frame started, for the timings of [`RenderStats`].
+///
+/// With the `timing` feature (a default) on a target with a clock it holds
+/// a [`std::time::Instant`]; otherwise it holds nothing and every duration
+/// is zero. `wasm32-unknown-unknown` has no clock (`Instant::now` panics
+/// there), so timing is off on that target whatever the features say: a
+/// page times its frames with the browser's `performance.now()`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Stopwatch(Option<std::time::Instant>);
+
+/// Whether [`Stopwatch`] reads the clock: the `timing` feature, on a target
+/// that has one.
+pub(crate) const HAS_CLOCK: bool = cfg!(all(
+    feature = "timing",
+    not(all(target_arch = "wasm32", target_os = "unknown"))
+));
+
+impl Stopwatch {
+    /// Starts timing now (reads the clock only when [`HAS_CLOCK`]).
+    pub(crate) fn start() -> Stopwatch {
+        Stopwatch(HAS_CLOCK.then(std::time::Instant::now))
+    }
+
+    /// The time since [`Stopwatch::start`], or zero without a clock.
+    pub(crate) fn elapsed(self) -> Duration {
+        self.0.map_or(Duration::ZERO, |start| start.elapsed())
+    }
 }
 
 /// One rendered image.
@@ -150,6 +181,26 @@ pub(crate) fn quantize(v: f32) -> u8 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_stopwatch_reads_the_clock_exactly_when_timing_is_on() {
+        let watch = Stopwatch::start();
+        std::thread::sleep(Duration::from_millis(3));
+        let elapsed = watch.elapsed();
+        assert_eq!(
+            HAS_CLOCK,
+            cfg!(feature = "timing"),
+            "natively, the clock is on exactly with the `timing` feature"
+        );
+        if HAS_CLOCK {
+            assert!(
+                elapsed >= Duration::from_millis(3),
+                "slept 3 ms, measured {elapsed:?}"
+            );
+        } else {
+            assert_eq!(elapsed, Duration::ZERO, "no clock: every duration is zero");
+        }
+    }
 
     fn frame(c: Vec3) -> Frame {
         Frame {

@@ -48,7 +48,25 @@
 //!
 //! # Feature flags
 //!
-//! None: the crate always uses `std` (threads, timing).
+//! The crate always uses `std`. Both features are on by default; neither
+//! changes a pixel.
+//!
+//! - `parallel` (default): the frame's steps run on rayon's thread pool
+//!   (`RenderOptions::threads`). Without it there is no rayon dependency and
+//!   every step runs in the same order on the calling thread (the frame's
+//!   pieces do not depend on the thread count, so the image is bit-identical);
+//!   `threads: Some(n)` is then accepted for any `n ≥ 1` and means one thread.
+//! - `timing` (default): [`RenderStats::setup`] and [`RenderStats::raster`]
+//!   are measured with `std::time::Instant`. Without it, and always on
+//!   `wasm32-unknown-unknown` (which has no clock: `Instant::now` panics
+//!   there), they are zero; time the call from outside instead (in a web
+//!   page, `performance.now()` around it).
+//!
+//! On `wasm32-unknown-unknown` build with `default-features = false`: rayon
+//! would compile, but only fall back to the calling thread at run time. The
+//! lane paths ([`SimdPath`]) run the target's baseline there: scalar code,
+//! or 128-bit vectors when built with `-C target-feature=+simd128` (same
+//! bits either way).
 
 mod camera;
 mod clip;
@@ -58,6 +76,7 @@ mod fixed;
 mod frame;
 mod generators;
 mod options;
+mod par;
 mod raster;
 mod reference;
 mod render;

@@ -52,10 +52,10 @@
 use glam::Vec3;
 use phong_lighting::{LANES, LaneMask, Lanes, SurfaceLanes, Vec3Lanes, shade_lanes};
 use pulp::{Simd, WithSimd};
-use rayon::prelude::*;
 
 use crate::frame::quantize;
 use crate::options::Shading;
+use crate::par::prelude::*;
 use crate::setup::{Chunk, Payload, SetupTri, TILE};
 use crate::shader::{PixelShader, clamp01_lanes, unit_lanes};
 use crate::simd::{SimdPath, dispatch};

@@ -16,8 +16,8 @@
 
 use glam::{DVec3, Vec3};
 use phong_lighting::{Light, Material, SpecularModel, SpecularPower};
-use rayon::prelude::*;
 
+use crate::par::prelude::*;
 use crate::scene::{Camera, Scene};
 
 /// Largest image [`raycast_sphere`] makes: 2²⁶ pixels (1.6 GB of f64 colour).

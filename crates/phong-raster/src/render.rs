@@ -14,16 +14,16 @@
 //! rayon pool of `n` threads.
 
 use std::borrow::Cow;
-use std::time::Instant;
 
 use glam::{Mat4, Vec3, Vec4};
 use phong_lighting::{Light, Material, ShadeOptions};
-use rayon::prelude::*;
 
 use crate::camera::world_to_clip;
 use crate::error::{MAX_DIMENSION, MAX_PIXELS, RenderError};
-use crate::frame::{Frame, RenderStats};
+use crate::frame::{Frame, RenderStats, Stopwatch};
 use crate::options::{RenderOptions, Shading};
+use crate::par::prelude::*;
+use crate::par::{ThreadPool, build_pool};
 use crate::raster::{Floats, Rgba8, Tiles};
 use crate::scene::{Mesh, Scene};
 use crate::setup::{CHUNK_TRIS, Chunk, Payload, PhongAttrs, Source, TILE, Viewport, setup_chunk};
@@ -98,7 +98,7 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderErr
 #[derive(Debug, Default)]
 pub struct Renderer {
     /// A local pool for `RenderOptions::threads = Some(n)`, and its size.
-    pool: Option<(usize, rayon::ThreadPool)>,
+    pool: Option<(usize, ThreadPool)>,
     /// Supersampled float samples, kept between frames.
     samples: Vec<Vec3>,
     /// `render_rgba8` with supersampling: the resolved float frame.
@@ -237,11 +237,12 @@ impl Renderer {
 }
 
 /// The local pool for `threads` (built, or rebuilt for another size, in
-/// `slot`), or `None` for rayon's global pool.
+/// `slot`), or `None` for rayon's global pool. Without the `parallel`
+/// feature every pool is the calling thread, and `Some(0)` is still refused.
 fn pool_for(
-    slot: &mut Option<(usize, rayon::ThreadPool)>,
+    slot: &mut Option<(usize, ThreadPool)>,
     threads: Option<usize>,
-) -> Result<Option<&rayon::ThreadPool>, RenderError> {
+) -> Result<Option<&ThreadPool>, RenderError> {
     match threads {
         None => Ok(None),
         Some(0) => Err(RenderError::Threads {
@@ -249,12 +250,7 @@ fn pool_for(
         }),
         Some(t) => {
             if slot.as_ref().is_none_or(|(n, _)| *n != t) {
-                let pool = rayon::ThreadPoolBuilder::new()
-                    .num_threads(t)
-                    .build()
-                    .map_err(|e| RenderError::Threads {
-                        reason: e.to_string(),
-                    })?;
+                let pool = build_pool(t).map_err(|reason| RenderError::Threads { reason })?;
                 *slot = Some((t, pool));
             }
             Ok(slot.as_ref().map(|(_, p)| p))
@@ -300,7 +296,7 @@ fn reuse_or_zero(buf: &mut Vec<Vec3>, n: usize) -> bool {
 }
 
 /// Runs `f` in `pool`, or on rayon's global pool for `None`.
-fn install<R: Send>(pool: Option<&rayon::ThreadPool>, f: impl FnOnce() -> R + Send) -> R {
+fn install<R: Send>(pool: Option<&ThreadPool>, f: impl FnOnce() -> R + Send) -> R {
     match pool {
         None => f(),
         Some(pool) => pool.install(f),
@@ -370,12 +366,12 @@ struct Prepared<'a> {
 /// the time the frame started (validation counts as setup).
 struct Checked {
     to_clip: Mat4,
-    start: Instant,
+    start: Stopwatch,
 }
 
 /// Every check that can refuse a frame, done before any buffer is touched.
 fn check(scene: &Scene, options: &RenderOptions) -> Result<Checked, RenderError> {
-    let start = Instant::now();
+    let start = Stopwatch::start();
     let aspect = f64::from(options.width) / f64::from(options.height);
     let to_clip = world_to_clip(&scene.camera, aspect)?;
     validate(scene)?;
@@ -439,7 +435,7 @@ fn render_sized(
         .collect();
     let setup = start.elapsed();
 
-    let raster_start = Instant::now();
+    let raster_start = Stopwatch::start();
     let background = clamp01(scene.background);
     let shader = PixelShader { shading, lighting };
     let w = iw as usize;

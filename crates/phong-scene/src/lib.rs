@@ -72,7 +72,13 @@
 //!
 //! # Feature flags
 //!
-//! None.
+//! None of its own. It depends on `phong-raster` without that crate's
+//! default features (`parallel`, `timing`), so the program that renders
+//! chooses them with its own `phong-raster` dependency. On
+//! `wasm32-unknown-unknown` (checked in CI; the web page builds its scenes
+//! this way) use [`parse`] or [`SceneFile::build`] with a resolver that
+//! serves the files: [`load`] and [`read_file`] read the file system, which
+//! that target does not have (they return an error, never panic).
 
 mod build;
 mod camera_spec;

@@ -2,12 +2,14 @@
 """Loads a page in headless Chromium and prints the text of one element once it exists.
 
   scripts/web-browser.py URL ELEMENT_ID [--timeout S] [--chromium PATH]
+                         [--screenshot OUT.png --size WxH]
 
 Talks to Chromium over the DevTools protocol on a pipe (--remote-debugging-pipe: JSON
 messages ending in NUL on file descriptors 3 and 4), so it needs nothing beyond Python's
 standard library, and the page runs in real time: performance.now() measures (Chromium's
 --virtual-time-budget, the other way to wait for a page, freezes the clock while scripts run).
-Exit code 1, with the page's error text, if the element does not appear in time.
+With --screenshot, the viewport (--size, default 1120x760) is saved as a PNG once the element
+exists. Exit code 1, with the page's error text, if the element does not appear in time.
 """
 import argparse
 import json
@@ -52,6 +54,8 @@ def main():
     ap.add_argument("element")
     ap.add_argument("--timeout", type=float, default=120.0)
     ap.add_argument("--chromium", default=shutil.which("chromium") or "chromium")
+    ap.add_argument("--screenshot")
+    ap.add_argument("--size", default="1120x760")
     args = ap.parse_args()
     to_chrome_r, to_chrome_w = os.pipe()
     from_chrome_r, from_chrome_w = os.pipe()
@@ -75,6 +79,9 @@ def main():
     try:
         target = pipe.send("Target.createTarget", {"url": args.url})["targetId"]
         session = pipe.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
+        width, height = (int(v) for v in args.size.split("x"))
+        pipe.send("Emulation.setDeviceMetricsOverride",
+                  {"width": width, "height": height, "deviceScaleFactor": 1, "mobile": False}, session)
         expr = (f"(() => {{ const e = document.getElementById({json.dumps(args.element)}); "
                 "return e ? e.textContent : null; })()")
         deadline = time.monotonic() + args.timeout
@@ -82,6 +89,11 @@ def main():
             value = pipe.send("Runtime.evaluate", {"expression": expr, "returnByValue": True},
                               session)["result"].get("value")
             if value is not None:
+                if args.screenshot:
+                    import base64
+                    png = pipe.send("Page.captureScreenshot", {"format": "png"}, session)["data"]
+                    with open(args.screenshot, "wb") as fh:
+                        fh.write(base64.b64decode(png))
                 sys.stdout.write(value + "\n")
                 return 0
             time.sleep(0.2)

@@ -201,7 +201,7 @@ if (params.has("test")) {
   out.textContent = JSON.stringify({ wasm: wasmFile, results });
   document.body.append(out);
 } else if (params.has("bench")) {
-  // Median frame time over N frames of each technique (640×480).
+  // Median and fastest frame time over N frames of each technique (640×480).
   const n = Math.max(1, Number(params.get("bench")));
   const report = {};
   for (const code of ["0", "1", "2", "3"]) {
@@ -215,14 +215,24 @@ if (params.has("test")) {
       times.push(t.render + t.put);
     }
     times.sort((a, b) => a - b);
-    report[$("shading").selectedOptions[0].text] = times[Math.floor(n / 2)];
+    report[$("shading").selectedOptions[0].text] = {
+      median: Number(times[Math.floor(n / 2)].toFixed(1)), fastest: Number(times[0].toFixed(1)) };
   }
   const out = document.createElement("pre");
   out.id = "bench";
-  out.textContent = JSON.stringify({ wasm: wasmFile, triangles: w.phong_triangles(), median_ms: report });
+  out.textContent = JSON.stringify({ wasm: wasmFile, triangles: w.phong_triangles(), ms: report });
   document.body.append(out);
 } else {
   if (params.has("side")) setControl("side", true);
   if (params.has("mesh")) setControl("mesh", params.get("mesh"));
   draw();
+  // The first frame is up (scripts/web-browser.py waits for this for its screenshots);
+  // a second one measures a warm frame.
+  requestAnimationFrame(() => {
+    draw();
+    const ready = document.createElement("span");
+    ready.id = "ready";
+    ready.hidden = true;
+    document.body.append(ready);
+  });
 }

@@ -17,9 +17,9 @@
 use glam::{DVec3, Vec3};
 use phong_lighting::{Material, SpecularModel, SpecularPower};
 use phong_metrics::DiffAccumulator;
-use rayon::prelude::*;
 
 use crate::camera::{CameraFrame, camera_frame};
+use crate::par::prelude::*;
 use crate::scene::{Camera, Scene};
 
 /// Largest image [`raycast_sphere`] makes: the renderer's [`MAX_PIXELS`](crate::MAX_PIXELS), 2²⁶ (1.6 GB of f64 colour).

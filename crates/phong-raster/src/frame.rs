@@ -25,6 +25,24 @@ pub struct RenderStats {
     pub raster: Duration,
     /// The instruction-set path the tiles ran with (never `Auto`).
     pub simd: SimdPath,
+    /// Triangles and pixels shaded flat (all of a `Shading::Flat` frame;
+    /// with `Shading::Adaptive`, those whose bound allowed it).
+    pub flat: TechniqueStats,
+    /// Triangles and pixels shaded Gouraud.
+    pub gouraud: TechniqueStats,
+    /// Triangles and pixels lit per pixel (Phong and Phong-SLERP).
+    pub phong: TechniqueStats,
+}
+
+/// What one shading technique did in a frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct TechniqueStats {
+    /// Source triangles that reached the rasterizer (covered a pixel centre
+    /// or were too large to test) with this technique.
+    pub triangles: usize,
+    /// Pixels (samples, with supersampling) shaded with it; the three sum to
+    /// [`RenderStats::pixels_shaded`].
+    pub pixels: usize,
 }
 
 /// One rendered image.
@@ -51,6 +69,9 @@ impl PartialEq for Frame {
             && self.color == o.color
             && self.stats.triangles == o.stats.triangles
             && self.stats.pixels_shaded == o.stats.pixels_shaded
+            && self.stats.flat == o.stats.flat
+            && self.stats.gouraud == o.stats.gouraud
+            && self.stats.phong == o.stats.phong
     }
 }
 

@@ -50,6 +50,7 @@
 //!
 //! None: the crate always uses `std` (threads, timing).
 
+mod adaptive;
 mod camera;
 mod clip;
 mod edge;
@@ -67,14 +68,15 @@ mod shader;
 mod simd;
 mod transform;
 
+pub use adaptive::{Budget, Technique};
 pub use error::{MAX_DIMENSION, MAX_PIXELS, RenderError};
-pub use frame::{Frame, RenderStats};
+pub use frame::{Frame, RenderStats, TechniqueStats};
 pub use generators::{icosphere, uv_sphere};
 pub use options::{RenderOptions, Shading};
 pub use reference::{
     AnalyticSphere, ReferenceDifference, ReferenceImage, ReferenceOptions, raycast_sphere,
 };
-pub use render::{Renderer, render};
+pub use render::{Renderer, adaptive_choices, render};
 pub use scene::{Camera, MaterialRun, Mesh, Scene};
 pub use simd::SimdPath;
 pub use transform::Transform;

@@ -3,6 +3,7 @@
 
 use phong_lighting::{SpecularModel, SpecularPower};
 
+use crate::adaptive::Budget;
 use crate::simd::SimdPath;
 
 /// Where the lighting equation is evaluated (the four techniques of the lecture).
@@ -12,6 +13,8 @@ use crate::simd::SimdPath;
 /// Gouraud     I = Σ λᵢ·clamp(shade(pᵢ, N̂ᵢ))                         once per vertex
 /// Phong       I = clamp(shade(Σ λᵢpᵢ, normalize(Σ λᵢN̂ᵢ)))            once per pixel
 /// PhongSlerp  I = clamp(shade(Σ λᵢpᵢ, barycentric_slerp(N̂ᵢ, λᵢ)))    once per pixel
+/// Adaptive    per triangle, Flat, Gouraud or Phong: the cheapest whose
+///             error bound against Phong is within the budget
 /// ```
 ///
 /// `λᵢ` are the perspective-correct barycentric weights of the pixel centre.
@@ -32,6 +35,24 @@ pub enum Shading {
     /// As [`Shading::Phong`] with spherical interpolation of the normals
     /// (`phong_math::barycentric_slerp`).
     PhongSlerp,
+    /// Per triangle the cheapest of [`Shading::Flat`], [`Shading::Gouraud`]
+    /// and [`Shading::Phong`] whose error against per-pixel Phong is
+    /// provably within the [`Budget`] (in 8-bit steps) at every pixel; the
+    /// bound is derived in the docs of `adaptive.rs` (`docs/adaptive-shading.md`).
+    /// Its Phong pixels are bit for bit those of [`Shading::Phong`], its
+    /// Gouraud pixels those of [`Shading::Gouraud`].
+    Adaptive(Budget),
+}
+
+impl Shading {
+    /// Whether the lighting runs per pixel for some triangles (vertex
+    /// normals needed, the per-pixel queue used).
+    pub(crate) fn per_pixel(self) -> bool {
+        matches!(
+            self,
+            Shading::Phong | Shading::PhongSlerp | Shading::Adaptive(_)
+        )
+    }
 }
 
 /// Options of one [`render`](crate::render) call.

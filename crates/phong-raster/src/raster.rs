@@ -222,19 +222,19 @@ pub(crate) struct Tiles<'a, 'b> {
 
 impl Tiles<'_, '_> {
     /// Renders every band (one per tile row, in order) in parallel; returns
-    /// the pixels shaded.
+    /// the pixels shaded flat, Gouraud and per pixel.
     pub(crate) fn run<T: Sink + Send>(
         &self,
         bands: impl IndexedParallelIterator<Item = T>,
-    ) -> usize {
+    ) -> Shaded {
         bands
             .enumerate()
             .map(|(ty, band)| self.band(ty, band))
-            .sum()
+            .reduce(|| [0; 3], |a, b| [a[0] + b[0], a[1] + b[1], a[2] + b[2]])
     }
 
     /// Renders tile row `ty` into `band` (rows `ty·TILE ..`, full width),
-    /// returning the number of pixels shaded.
+    /// returning the number of pixels shaded with each technique.
     ///
     /// Every pixel of the band is written once: with its triangle's colour,
     /// or with the sink's background where no triangle covers it. Tiles that
@@ -242,7 +242,7 @@ impl Tiles<'_, '_> {
     /// background (a zeroed frame, a +0 background), so a sparse frame costs
     /// little more than its allocation. `simd` picks the compiled body:
     /// `Scalar` the per-pixel reference, the others the lanes.
-    fn band(&self, ty: usize, band: impl Sink) -> usize {
+    fn band(&self, ty: usize, band: impl Sink) -> Shaded {
         match self.simd {
             SimdPath::Scalar => band_tiles::<false>(self, ty, band),
             path => dispatch(
@@ -265,10 +265,24 @@ struct BandOp<'a, 'b, 'c, T> {
 }
 
 impl<T: Sink> WithSimd for BandOp<'_, '_, '_, T> {
-    type Output = usize;
+    type Output = Shaded;
     #[inline(always)]
-    fn with_simd<S: Simd>(self, _simd: S) -> usize {
+    fn with_simd<S: Simd>(self, _simd: S) -> Shaded {
         band_tiles::<true>(self.tiles, self.ty, self.band)
+    }
+}
+
+/// Pixels shaded flat, Gouraud and per pixel (counted per run of one
+/// triangle, never per pixel).
+pub(crate) type Shaded = [usize; 3];
+
+/// The index in [`Shaded`] of a payload's technique.
+#[inline(always)]
+fn kind(p: &Payload) -> usize {
+    match p {
+        Payload::Flat(_) => 0,
+        Payload::Gouraud(_) => 1,
+        Payload::Phong { .. } => 2,
     }
 }
 
@@ -279,7 +293,7 @@ fn band_tiles<const LANES_PATH: bool>(
     tiles: &Tiles<'_, '_>,
     ty: usize,
     mut band: impl Sink,
-) -> usize {
+) -> Shaded {
     let &Tiles {
         chunks,
         shader,
@@ -293,8 +307,8 @@ fn band_tiles<const LANES_PATH: bool>(
     let skip_empty = band.holds_background();
     let mut depth = [1.0f32; TILE_PIXELS];
     let mut ids = [NONE; TILE_PIXELS];
-    let mut shaded = 0;
-    let per_pixel = matches!(shader.shading, Shading::Phong | Shading::PhongSlerp);
+    let mut shaded = [0; 3];
+    let per_pixel = shader.shading.per_pixel();
     let mut queue = (LANES_PATH && per_pixel).then(PhongQueue::new);
     #[expect(
         clippy::cast_possible_truncation,
@@ -329,7 +343,7 @@ fn band_tiles<const LANES_PATH: bool>(
             }
         }
         if let Some(q) = queue.as_deref_mut() {
-            shaded += q.shade_tile(
+            let s = q.shade_tile(
                 chunks,
                 shader,
                 &ids,
@@ -338,6 +352,9 @@ fn band_tiles<const LANES_PATH: bool>(
                 tx * tile,
                 w,
             );
+            for (a, b) in shaded.iter_mut().zip(s) {
+                *a += b;
+            }
             continue;
         }
         for y in 0..rows {
@@ -358,9 +375,9 @@ fn band_tiles<const LANES_PATH: bool>(
                     continue;
                 };
                 // A run of pixels of one triangle: four at a time, then one by one.
-                shaded += end - x;
                 let chunk = &chunks[(id >> 16) as usize];
                 let t = &chunk.tris[(id & 0xffff) as usize];
+                shaded[kind(&t.payload)] += end - x;
                 #[expect(
                     clippy::cast_possible_truncation,
                     clippy::cast_possible_wrap,
@@ -579,10 +596,10 @@ impl PhongQueue {
         out: &mut impl Sink,
         origin: usize,
         stride: usize,
-    ) -> usize {
+    ) -> Shaded {
         let tile = TILE as usize;
         let slerp = shader.shading == Shading::PhongSlerp;
-        let mut shaded = 0;
+        let mut shaded = [0; 3];
         self.len = 0;
         for y in 0..rows {
             let row_ids = &ids[y * tile..y * tile + cols];
@@ -600,11 +617,18 @@ impl PhongQueue {
                     x = end;
                     continue;
                 };
-                shaded += end - x;
                 let chunk = &chunks[(id >> 16) as usize];
                 let t = &chunk.tris[(id & 0xffff) as usize];
-                if let Payload::Phong { attr, material } = t.payload {
-                    self.push_run(
+                shaded[kind(&t.payload)] += end - x;
+                let at = origin + y * stride + x;
+                #[expect(
+                    clippy::cast_possible_truncation,
+                    clippy::cast_possible_wrap,
+                    reason = "< TILE"
+                )]
+                let px = x0 + x as i32;
+                match t.payload {
+                    Payload::Phong { attr, material } => self.push_run(
                         chunk,
                         t,
                         attr,
@@ -612,17 +636,36 @@ impl PhongQueue {
                         (x0, py),
                         (y * tile, x, end),
                         slerp,
-                    );
-                } else {
-                    // Not reached: every payload of a Phong frame is Phong.
-                    for k in x..end {
-                        #[expect(
-                            clippy::cast_possible_truncation,
-                            clippy::cast_possible_wrap,
-                            reason = "< TILE"
-                        )]
-                        let px = x0 + k as i32;
-                        out.set(origin + y * stride + k, shader.shade(chunk, t, px, py));
+                    ),
+                    // Adaptive frames only: the runs of the cheaper
+                    // techniques, as their own frames shade them.
+                    Payload::Flat(c) => out.fill_color(at, end - x, c),
+                    Payload::Gouraud(c) if end - x >= LANES / 2 => {
+                        gouraud_run(out, t, c, (px, py), at, end - x);
+                    }
+                    Payload::Gouraud(_) => {
+                        let mut k = 0;
+                        while k + 4 <= end - x {
+                            #[expect(
+                                clippy::cast_possible_truncation,
+                                clippy::cast_possible_wrap,
+                                reason = "< TILE"
+                            )]
+                            let c = shader.shade4(chunk, t, px + k as i32, py);
+                            for (i, c) in c.into_iter().enumerate() {
+                                out.set(at + k + i, c);
+                            }
+                            k += 4;
+                        }
+                        while k < end - x {
+                            #[expect(
+                                clippy::cast_possible_truncation,
+                                clippy::cast_possible_wrap,
+                                reason = "< TILE"
+                            )]
+                            out.set(at + k, shader.shade(chunk, t, px + k as i32, py));
+                            k += 1;
+                        }
                     }
                 }
                 x = end;

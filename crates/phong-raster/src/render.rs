@@ -20,9 +20,10 @@ use glam::{Mat4, Vec3, Vec4};
 use phong_lighting::{Light, Material, ShadeOptions};
 use rayon::prelude::*;
 
+use crate::adaptive::{Budget, Technique, TriangleInput, bounds};
 use crate::camera::world_to_clip;
 use crate::error::{MAX_DIMENSION, MAX_PIXELS, RenderError};
-use crate::frame::{Frame, RenderStats};
+use crate::frame::{Frame, RenderStats, TechniqueStats};
 use crate::options::{RenderOptions, Shading};
 use crate::raster::{Floats, Rgba8, Tiles};
 use crate::scene::{Mesh, Scene};
@@ -364,6 +365,8 @@ struct Prepared<'a> {
     vertex_colors: Vec<(u32, Vec<Vec3>)>,
     /// Flat: the clamped colour of every face.
     face_colors: Vec<Vec3>,
+    /// Adaptive: (material, unclamped colour per vertex) for each material used.
+    vertex_raw: Vec<(u32, Vec<Vec3>)>,
 }
 
 /// A scene and options that passed every check, with the camera matrix and
@@ -390,16 +393,7 @@ fn render_sized(
     target: Target<'_>,
 ) -> Result<RenderStats, RenderError> {
     let (to_clip, start) = (checked.to_clip, checked.start);
-    let lighting = Lighting {
-        materials: &scene.materials,
-        ambient: scene.ambient,
-        lights: &scene.lights,
-        options: ShadeOptions {
-            specular: options.specular,
-            power: options.power,
-        },
-        eye: scene.camera.eye,
-    };
+    let lighting = lighting_of(scene, options);
     let shading = options.shading;
     let simd = options.simd.resolve();
     let prepared = scene
@@ -423,20 +417,31 @@ fn render_sized(
     if jobs.len() > MAX_CHUNKS {
         return Err(RenderError::TooManyTriangles);
     }
-    let chunks: Vec<Chunk> = jobs
+    let (chunks, triangle_counts): (Vec<Chunk>, Vec<[usize; 3]>) = jobs
         .par_iter()
         .map(|&(mi, s, e)| {
             let mesh = &scene.meshes[mi];
             let prep = &prepared[mi];
             let tris = &mesh.triangles[s..e];
-            setup_chunk(
+            let mut counts = [0usize; 3];
+            let chunk = setup_chunk(
                 &vp,
                 e - s,
                 |i| tris[i].map(|k| prep.clip[k as usize]),
-                |i| payload(mesh, prep, s + i, shading),
-            )
+                |i| {
+                    let source = payload(mesh, prep, s + i, shading, &lighting);
+                    counts[match source {
+                        Source::Ready(Payload::Flat(_)) => 0,
+                        Source::Ready(Payload::Gouraud(_)) => 1,
+                        Source::Ready(Payload::Phong { .. }) | Source::Phong(..) => 2,
+                    }] += 1;
+                    source
+                },
+            );
+            (chunk, counts)
         })
-        .collect();
+        .unzip();
+    let triangles_by = |k: usize| triangle_counts.iter().map(|c| c[k]).sum::<usize>();
     let setup = start.elapsed();
 
     let raster_start = Instant::now();
@@ -451,7 +456,7 @@ fn render_sized(
         tiles_x: vp.tiles_x,
         simd,
     };
-    let pixels_shaded = match target {
+    let pixels = match target {
         Target::Float { color, fresh } => {
             tiles.run(color.par_chunks_mut(band_len).map(|pixels| Floats {
                 pixels,
@@ -464,22 +469,132 @@ fn render_sized(
                 .map(|bytes| Rgba8::new(bytes, background)),
         ),
     };
+    let by = |k: usize| TechniqueStats {
+        triangles: triangles_by(k),
+        pixels: pixels[k],
+    };
     Ok(RenderStats {
         triangles: scene.meshes.iter().map(|m| m.triangles.len()).sum(),
-        pixels_shaded,
+        pixels_shaded: pixels.iter().sum(),
         setup,
         raster: raster_start.elapsed(),
         simd,
+        flat: by(0),
+        gouraud: by(1),
+        phong: by(2),
     })
+}
+
+/// The technique [`Shading::Adaptive`] gives every triangle of every mesh
+/// (`[mesh][triangle]`), whether or not it is visible: what the frame of
+/// `scene` with `options` uses, for debug views and tests. Other shadings
+/// give their own technique for every triangle (Phong-SLERP as
+/// [`Technique::Phong`]).
+///
+/// # Errors
+/// As [`render`] (the same checks; nothing is rasterized).
+pub fn adaptive_choices(
+    scene: &Scene,
+    options: &RenderOptions,
+) -> Result<Vec<Vec<Technique>>, RenderError> {
+    check_size(options)?;
+    let checked = check(scene, options)?;
+    let run = || {
+        let lighting = lighting_of(scene, options);
+        let simd = options.simd.resolve();
+        scene
+            .meshes
+            .iter()
+            .enumerate()
+            .map(|(mi, mesh)| {
+                let prep = prepare(mi, mesh, &checked.to_clip, options.shading, &lighting, simd)?;
+                Ok((0..mesh.triangles.len())
+                    .into_par_iter()
+                    .map(|t| match options.shading {
+                        Shading::Flat => Technique::Flat,
+                        Shading::Gouraud => Technique::Gouraud,
+                        Shading::Phong | Shading::PhongSlerp => Technique::Phong,
+                        Shading::Adaptive(budget) => choose(mesh, &prep, t, &lighting, budget),
+                    })
+                    .collect())
+            })
+            .collect()
+    };
+    let mut pool = None;
+    install(pool_for(&mut pool, options.threads)?, run)
+}
+
+/// The lighting context of a frame.
+fn lighting_of<'a>(scene: &'a Scene, options: &RenderOptions) -> Lighting<'a> {
+    Lighting {
+        materials: &scene.materials,
+        ambient: scene.ambient,
+        lights: &scene.lights,
+        options: ShadeOptions {
+            specular: options.specular,
+            power: options.power,
+        },
+        eye: scene.camera.eye,
+    }
+}
+
+/// The face normal flat shading uses (zero for a degenerate face).
+fn face_normal([p0, p1, p2]: [Vec3; 3]) -> Vec3 {
+    phong_math::triangle_normal(p0, p1, p2).unwrap_or(Vec3::ZERO)
+}
+
+/// The technique of triangle `t` of a mesh under [`Shading::Adaptive`].
+fn choose(
+    mesh: &Mesh,
+    prep: &Prepared<'_>,
+    t: usize,
+    lighting: &Lighting<'_>,
+    budget: Budget,
+) -> Technique {
+    let idx = mesh.triangles[t].map(|i| i as usize);
+    let material = prep.materials.get(t);
+    let raw = prep
+        .vertex_raw
+        .iter()
+        .find(|(m, _)| *m == material)
+        .map_or(&[][..], |(_, c)| &c[..]);
+    let positions = idx.map(|i| mesh.positions[i]);
+    let input = TriangleInput {
+        positions,
+        normals: idx.map(|i| prep.normals[i]),
+        face_normal: face_normal(positions),
+        corner_colors: idx.map(|i| raw.get(i).copied().unwrap_or(Vec3::INFINITY)),
+    };
+    bounds(lighting, &lighting.materials[material as usize], &input).choose(budget)
 }
 
 /// The shading payload of triangle `t` of mesh `mi` (called once per
 /// triangle that reaches the rasterizer).
-fn payload(mesh: &Mesh, prep: &Prepared<'_>, t: usize, shading: Shading) -> Source {
+fn payload(
+    mesh: &Mesh,
+    prep: &Prepared<'_>,
+    t: usize,
+    shading: Shading,
+    lighting: &Lighting<'_>,
+) -> Source {
     let idx = mesh.triangles[t].map(|i| i as usize);
     let material = prep.materials.get(t);
     match shading {
         Shading::Flat => Source::Ready(Payload::Flat(prep.face_colors[t])),
+        Shading::Adaptive(budget) => match choose(mesh, prep, t, lighting, budget) {
+            Technique::Flat => {
+                // As `face_colors`: the centroid and the face normal.
+                let p = idx.map(|i| mesh.positions[i]);
+                let centroid = (p[0] + p[1] + p[2]) / 3.0;
+                Source::Ready(Payload::Flat(lighting.lit(
+                    material,
+                    centroid,
+                    face_normal(p),
+                )))
+            }
+            Technique::Gouraud => payload(mesh, prep, t, Shading::Gouraud, lighting),
+            Technique::Phong => payload(mesh, prep, t, Shading::Phong, lighting),
+        },
         Shading::Gouraud => {
             let colors = prep
                 .vertex_colors
@@ -542,7 +657,9 @@ fn prepare<'a>(
     };
     let materials = resolve_runs(mesh);
     let mut vertex_colors = Vec::new();
-    if shading == Shading::Gouraud {
+    let mut vertex_raw = Vec::new();
+    let adaptive = matches!(shading, Shading::Adaptive(_));
+    if shading == Shading::Gouraud || adaptive {
         let used: Vec<u32> = match &materials.per_tri {
             None => vec![0],
             Some(per) => {
@@ -578,6 +695,32 @@ fn prepare<'a>(
                     }
                 }
             }
+            if adaptive {
+                // The unclamped corner colours of the bound (scalar `shade`:
+                // the same on every instruction-set path).
+                let material = &lighting.materials[m as usize];
+                let mut raw = vec![Vec3::ZERO; mesh.positions.len()];
+                raw.par_chunks_mut(LIGHT_CHUNK)
+                    .zip(mesh.positions.par_chunks(LIGHT_CHUNK))
+                    .zip(normals.par_chunks(LIGHT_CHUNK))
+                    .for_each(|((out, p), n)| {
+                        for ((o, &p), &n) in out.iter_mut().zip(p).zip(n) {
+                            let point = phong_lighting::SurfacePoint {
+                                position: p,
+                                normal: phong_math::normalize(n).unwrap_or(Vec3::ZERO),
+                                to_viewer: crate::shader::unit(lighting.eye - p),
+                            };
+                            *o = phong_lighting::shade(
+                                material,
+                                lighting.ambient,
+                                lighting.lights,
+                                &point,
+                                &lighting.options,
+                            );
+                        }
+                    });
+                vertex_raw.push((m, raw));
+            }
             vertex_colors.push((m, colors));
         }
     }
@@ -592,6 +735,7 @@ fn prepare<'a>(
         materials,
         vertex_colors,
         face_colors,
+        vertex_raw,
     })
 }
 

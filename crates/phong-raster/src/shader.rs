@@ -347,7 +347,7 @@ impl PixelShader<'_> {
                 let [b0, b1, b2] = t.barycentrics4(x, y);
                 clamp01_soa(Soa3::combine(c[0], b0, c[1], b1, c[2], b2))
             }
-            Payload::Phong { attr, material } if self.shading == Shading::Phong => {
+            Payload::Phong { attr, material } if self.shading != Shading::PhongSlerp => {
                 let [b0, b1, b2] = t.barycentrics4(x, y);
                 let a = &chunk.phong[attr as usize];
                 // p = p₀ + e₁β₁ + e₂β₂, as the scalar path.

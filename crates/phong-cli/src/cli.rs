@@ -85,6 +85,9 @@ enum ShadingArg {
     Phong,
     /// As phong, with spherical (SLERP) interpolation of the normals.
     PhongSlerp,
+    /// Per triangle the cheapest of flat, Gouraud and Phong whose error against per-pixel
+    /// Phong is provably within --budget.
+    Adaptive,
 }
 
 impl From<ShadingArg> for ShadingName {
@@ -94,6 +97,7 @@ impl From<ShadingArg> for ShadingName {
             ShadingArg::Gouraud => ShadingName::Gouraud,
             ShadingArg::Phong => ShadingName::Phong,
             ShadingArg::PhongSlerp => ShadingName::PhongSlerp,
+            ShadingArg::Adaptive => ShadingName::Adaptive(phong_raster::Budget::DEFAULT),
         }
     }
 }
@@ -132,6 +136,11 @@ pub struct FrameArgs {
     /// reflection].
     #[arg(long, value_parser = EnumValueParser::<SpecularArg>::new().map(SpecularName::from))]
     pub specular: Option<SpecularName>,
+    /// With --shading adaptive: the largest error, in 8-bit steps (1/255), that it may add
+    /// against per-pixel Phong at any pixel, in [0, 255] [default: the scene's
+    /// `adaptive_budget`, else 0.5].
+    #[arg(long, value_name = "STEPS", value_parser = parse_budget)]
+    pub budget: Option<phong_raster::Budget>,
     /// Image size `WxH` [default: the scene's resolution, else 640x480].
     #[arg(
         long,
@@ -182,15 +191,19 @@ pub struct RenderArgs {
     /// Frame options.
     #[command(flatten)]
     pub frame: FrameArgs,
-    /// Print triangles, pixels shaded and the time of each stage.
+    /// Print triangles, pixels shaded (in all and per technique) and the time of each stage.
     #[arg(long)]
     pub stats: bool,
-    /// Write `{"triangles", "pixels_shaded", "times_ms": {"load", "setup", "raster", "encode"}}`
+    /// With --shading adaptive: colour each triangle by the technique it got (blue flat,
+    /// green Gouraud, red Phong), shaded flat so the triangles show.
+    #[arg(long)]
+    pub show_choice: bool,
+    /// Write `{"triangles", "pixels_shaded", "techniques", "times_ms": {"load", "setup", "raster", "encode"}}`
     /// (`-`: to standard output).
     #[arg(
         long,
         value_name = "FILE",
-        help = "Write {\"triangles\", \"pixels_shaded\", \"times_ms\": {\"load\", \"setup\", \"raster\", \"encode\"}} as JSON (- for standard output)"
+        help = "Write {\"triangles\", \"pixels_shaded\", \"techniques\": {\"flat\", \"gouraud\", \"phong\": {\"triangles\", \"pixels\"}}, \"times_ms\": {\"load\", \"setup\", \"raster\", \"encode\"}} as JSON (- for standard output)"
     )]
     pub stats_json: Option<Destination>,
     /// Run every stage N times after one warm-up run and report the medians.
@@ -406,6 +419,15 @@ fn parse_simd(s: &str) -> Result<phong_raster::SimdPath, String> {
             "unknown instruction-set path {s:?}: expected auto, avx512, avx2, baseline or scalar"
         )
     })
+}
+
+/// `--budget`: a number of 8-bit steps in [0, 255].
+fn parse_budget(s: &str) -> Result<phong_raster::Budget, String> {
+    s.trim()
+        .parse::<f64>()
+        .ok()
+        .and_then(phong_raster::Budget::new)
+        .ok_or_else(|| format!("expected a number of 8-bit steps in [0, 255], got {s:?}"))
 }
 
 /// How hard the PNG encoder works.

@@ -61,4 +61,4 @@ pub use size::{
     BYTES_PER_PIXEL, BYTES_PER_SAMPLE, FALLBACK_BUDGET, FrameSize, MAX_SIDE, SizeError,
     memory_budget,
 };
-pub use stats::{StageTimes, StatsReport, TimesMs, median};
+pub use stats::{StageTimes, StatsReport, TechniqueCount, Techniques, TimesMs, median};

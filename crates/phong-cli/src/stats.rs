@@ -4,8 +4,13 @@
 //!
 //! ```text
 //! {"triangles": u64, "pixels_shaded": u64,
+//!  "techniques": {"flat": {"triangles": u64, "pixels": u64}, "gouraud": {..}, "phong": {..}},
 //!  "times_ms": {"load": f64, "setup": f64, "raster": f64, "encode": f64}}
 //! ```
+//!
+//! `techniques` counts, per shading technique, the triangles that reached the
+//! rasterizer and the pixels shaded with it (`RenderStats::flat`, `gouraud`,
+//! `phong`): all in one technique except with `--shading adaptive`.
 //!
 //! - `load`: reading and checking the scene, OBJ and MTL files and building the meshes;
 //! - `setup`: the renderer's transforms, normals and binning (`RenderStats::setup`);
@@ -46,6 +51,41 @@ pub struct TimesMs {
     pub encode: f64,
 }
 
+/// Triangles and pixels of one technique.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct TechniqueCount {
+    /// Triangles that reached the rasterizer with it.
+    pub triangles: u64,
+    /// Pixels (samples) shaded with it.
+    pub pixels: u64,
+}
+
+/// [`TechniqueCount`] of each technique.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Techniques {
+    /// Flat.
+    pub flat: TechniqueCount,
+    /// Gouraud.
+    pub gouraud: TechniqueCount,
+    /// Per pixel (Phong, Phong-SLERP).
+    pub phong: TechniqueCount,
+}
+
+impl Techniques {
+    /// The counts of a frame.
+    pub fn of(stats: &phong_raster::RenderStats) -> Techniques {
+        let c = |t: phong_raster::TechniqueStats| TechniqueCount {
+            triangles: t.triangles as u64,
+            pixels: t.pixels as u64,
+        };
+        Techniques {
+            flat: c(stats.flat),
+            gouraud: c(stats.gouraud),
+            phong: c(stats.phong),
+        }
+    }
+}
+
 /// The report of `--stats` and `--stats-json`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct StatsReport {
@@ -53,6 +93,8 @@ pub struct StatsReport {
     pub triangles: u64,
     /// Pixels (samples) whose colour was computed.
     pub pixels_shaded: u64,
+    /// Triangles and pixels per technique.
+    pub techniques: Techniques,
     /// Median time of each stage.
     pub times_ms: TimesMs,
 }
@@ -81,6 +123,7 @@ impl StatsReport {
         StatsReport {
             triangles,
             pixels_shaded,
+            techniques: Techniques::default(),
             times_ms: TimesMs {
                 load: stage(|t| t.load),
                 setup: stage(|t| t.setup),
@@ -88,6 +131,12 @@ impl StatsReport {
                 encode: stage(|t| t.encode),
             },
         }
+    }
+
+    /// The report with the per-technique counts `techniques`.
+    #[must_use]
+    pub fn with_techniques(self, techniques: Techniques) -> StatsReport {
+        StatsReport { techniques, ..self }
     }
 
     /// The JSON text (one line, with a final newline).
@@ -105,8 +154,21 @@ impl StatsReport {
         } else {
             String::new()
         };
+        let k = &self.techniques;
+        let row = |name: &str, c: TechniqueCount| {
+            format!(
+                "  {name:<8}{:>9} triangles {:>10} pixels\n",
+                c.triangles, c.pixels
+            )
+        };
+        let techniques = format!(
+            "techniques\n{}{}{}",
+            row("flat", k.flat),
+            row("gouraud", k.gouraud),
+            row("phong", k.phong)
+        );
         format!(
-            "triangles      {}\npixels shaded  {}\ntimes{what}\n  load    {:9.3} ms\n  setup   {:9.3} ms\n  raster  {:9.3} ms\n  encode  {:9.3} ms\n  frame   {:9.3} ms (setup + raster)\n",
+            "triangles      {}\npixels shaded  {}\n{techniques}times{what}\n  load    {:9.3} ms\n  setup   {:9.3} ms\n  raster  {:9.3} ms\n  encode  {:9.3} ms\n  frame   {:9.3} ms (setup + raster)\n",
             self.triangles,
             self.pixels_shaded,
             t.load,
@@ -125,6 +187,42 @@ mod tests {
 
     fn d(ms: u64) -> Duration {
         Duration::from_millis(ms)
+    }
+
+    #[test]
+    fn techniques_are_reported_in_text_and_json() {
+        let k = Techniques {
+            flat: TechniqueCount {
+                triangles: 3,
+                pixels: 40,
+            },
+            gouraud: TechniqueCount {
+                triangles: 5,
+                pixels: 600,
+            },
+            phong: TechniqueCount {
+                triangles: 7,
+                pixels: 8000,
+            },
+        };
+        let r = StatsReport::from_runs(15, 8640, &[StageTimes::default()]).with_techniques(k);
+        assert_eq!(r.techniques, k);
+        let text = r.to_text(1);
+        assert!(
+            text.contains("  gouraud         5 triangles        600 pixels"),
+            "{text}"
+        );
+        assert!(
+            text.contains("  phong           7 triangles       8000 pixels"),
+            "{text}"
+        );
+        let v: serde_json::Value = serde_json::from_str(&r.to_json()).expect("JSON");
+        assert_eq!(v["techniques"]["flat"]["pixels"], 40);
+        assert_eq!(v["techniques"]["phong"]["triangles"], 7);
+        assert_eq!(
+            Techniques::of(&phong_raster::RenderStats::default()),
+            Techniques::default()
+        );
     }
 
     #[test]
@@ -162,9 +260,16 @@ mod tests {
         let top: Vec<_> = v.as_object().expect("object").keys().cloned().collect();
         assert_eq!(
             top,
-            ["pixels_shaded", "times_ms", "triangles"],
+            ["pixels_shaded", "techniques", "times_ms", "triangles"],
             "top-level keys (sorted by serde_json)"
         );
+        let techniques: Vec<_> = v["techniques"]
+            .as_object()
+            .expect("object")
+            .keys()
+            .cloned()
+            .collect();
+        assert_eq!(techniques, ["flat", "gouraud", "phong"], "technique keys");
         let times: Vec<_> = v["times_ms"]
             .as_object()
             .expect("object")

@@ -510,9 +510,15 @@ fn stats_json_has_exactly_the_documented_shape() {
     keys.sort_unstable();
     assert_eq!(
         keys,
-        ["pixels_shaded", "times_ms", "triangles"],
+        ["pixels_shaded", "techniques", "times_ms", "triangles"],
         "top-level keys"
     );
+    // The scene is Phong: every pixel counts as Phong.
+    assert_eq!(
+        v["techniques"]["phong"]["pixels"], v["pixels_shaded"],
+        "per technique"
+    );
+    assert_eq!(v["techniques"]["gouraud"]["pixels"], 0, "no Gouraud pixel");
     let times = v["times_ms"].as_object().expect("times");
     let mut tk: Vec<&str> = times.keys().map(String::as_str).collect();
     tk.sort_unstable();
@@ -622,4 +628,88 @@ fn info_reports_counts_materials_and_warnings() {
     let out = phong(&["info", bunny.to_str().expect("utf-8")]);
     let s = text(&out.stdout);
     assert!(s.contains("1839 vertices, 3674 triangles"), "{s}");
+}
+
+/// `--shading adaptive --budget`, `--show-choice` and the per-technique
+/// counts of `--stats-json`; `--budget` and `--show-choice` are refused
+/// without adaptive shading.
+#[test]
+fn adaptive_shading_budget_and_show_choice() {
+    let dir = scratch("adaptive");
+    let path = |name: &str| dir.join(name).to_string_lossy().into_owned();
+    let scene = path("s.json");
+    std::fs::write(
+        &scene,
+        r#"{"resolution": [96, 96],
+ "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "up": [0, 1, 0], "fovy_deg": 45, "near": 0.1, "far": 10},
+ "ambient": [0.2, 0.2, 0.2],
+ "lights": [{"type": "point", "position": [3, 3, 4], "intensity": [1, 1, 1]}],
+ "shading": "adaptive", "adaptive_budget": 1,
+ "objects": [{"mesh": {"generator": "icosphere", "level": 3},
+   "material": {"ka": [0.2, 0.2, 0.2], "kd": [0.6, 0.45, 0.3], "ks": [0.4, 0.4, 0.4], "shininess": 500}}]}"#,
+    )
+    .expect("write scene");
+    let (json, png, choice) = (path("stats.json"), path("a.png"), path("c.png"));
+    let r = phong(&["render", &scene, "-q", "-o", &png, "--stats-json", &json]);
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    let v: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&json).expect("stats file")).expect("JSON");
+    let t = &v["techniques"];
+    let pixels = ["flat", "gouraud", "phong"].map(|k| t[k]["pixels"].as_u64().expect("a count"));
+    assert_eq!(
+        pixels.iter().sum::<u64>(),
+        v["pixels_shaded"].as_u64().expect("a count")
+    );
+    assert!(
+        pixels[1] > 0 && pixels[2] > 0,
+        "Gouraud and Phong both used: {t}"
+    );
+    // --show-choice: green (Gouraud) and red (Phong) triangles appear.
+    let r = phong(&[
+        "render",
+        &scene,
+        "-q",
+        "--show-choice",
+        "--budget",
+        "1",
+        "-o",
+        &choice,
+    ]);
+    assert!(r.status.success(), "{}", text(&r.stderr));
+    let img = image::open(&choice).expect("a PNG").to_rgb8();
+    let mut seen = [0usize; 4];
+    for p in img.pixels() {
+        let [r, g, b] = p.0;
+        let k = if g > r.saturating_add(40) && g > b.saturating_add(40) {
+            1
+        } else if r > g.saturating_add(40) && r > b.saturating_add(40) {
+            2
+        } else if b > r.saturating_add(40) && b > g.saturating_add(40) {
+            0
+        } else {
+            3
+        };
+        seen[k] += 1;
+    }
+    assert!(
+        seen[1] > 100 && seen[2] > 10,
+        "green and red triangles: {seen:?}"
+    );
+    // Refused without adaptive shading, or out of range.
+    for (args, needle) in [
+        (&["--shading", "phong", "--budget", "1"][..], "--budget"),
+        (
+            &["--shading", "gouraud", "--show-choice"][..],
+            "--show-choice",
+        ),
+        (&["--budget", "300"][..], "[0, 255]"),
+    ] {
+        let mut a = vec!["render", scene.as_str(), "-q"];
+        a.extend(args);
+        a.extend(["-o", png.as_str()]);
+        let r = phong(&a);
+        assert!(!r.status.success(), "{args:?} must be refused");
+        let e = text(&r.stderr);
+        assert!(e.contains(needle), "{args:?}: {e}");
+    }
 }

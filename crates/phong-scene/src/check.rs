@@ -15,6 +15,7 @@
 use std::path::Path;
 
 use glam::DVec3;
+use phong_raster::Budget;
 
 use crate::error::{ErrorKind, Location, SceneError};
 use crate::json::Json;
@@ -34,6 +35,7 @@ const TOP_KEYS: &[&str] = &[
     "shading",
     "specular",
     "objects",
+    "adaptive_budget",
 ];
 const CAMERA_KEYS: &[&str] = &["eye", "target", "up", "fovy_deg", "near", "far"];
 const OBJECT_KEYS: &[&str] = &["mesh", "material", "transform", "normals"];
@@ -256,6 +258,30 @@ impl Check<'_> {
             Some(v) => {
                 let w = self.word(v, "shading", &shading_words)?;
                 ShadingName::from_word(w).unwrap_or_default()
+            }
+        };
+        let shading = match (top.get("adaptive_budget"), shading) {
+            (None, s) => s,
+            (Some(v), ShadingName::Adaptive(_)) => {
+                let b = self.num(v, "adaptive_budget")?;
+                match Budget::new(b) {
+                    Some(b) => ShadingName::Adaptive(b),
+                    None => {
+                        return self.fail(
+                            "adaptive_budget",
+                            format!("must be in [0, {}] (8-bit steps), got {b}", Budget::MAX),
+                        );
+                    }
+                }
+            }
+            (Some(_), s) => {
+                return self.fail(
+                    "adaptive_budget",
+                    format!(
+                        "only with \"shading\": \"adaptive\" (the file has \"{}\")",
+                        s.as_str()
+                    ),
+                );
             }
         };
         let specular_words: Vec<&str> = SpecularName::ALL.iter().map(|s| s.as_str()).collect();

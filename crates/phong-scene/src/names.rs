@@ -1,7 +1,7 @@
 //! The words of the `shading` and `specular` keys.
 
 use phong_lighting::SpecularModel;
-use phong_raster::Shading;
+use phong_raster::{Budget, Shading};
 
 /// The `shading` key (the `phong` command's `--shading` takes the same words).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Hash)]
@@ -15,11 +15,22 @@ pub enum ShadingName {
     Phong,
     /// As phong, with spherical (SLERP) interpolation of the normals.
     PhongSlerp,
+    /// Per triangle the cheapest of flat, Gouraud and Phong within the
+    /// budget (the `adaptive_budget` key, in 8-bit steps; absent:
+    /// [`Budget::DEFAULT`]). The llvmpipe harness renders it as `phong`.
+    Adaptive(Budget),
 }
 
 impl ShadingName {
     /// Every value, in the order the format lists them.
-    pub const ALL: [ShadingName; 4] = [Self::Flat, Self::Gouraud, Self::Phong, Self::PhongSlerp];
+    /// `Adaptive` with the default budget.
+    pub const ALL: [ShadingName; 5] = [
+        Self::Flat,
+        Self::Gouraud,
+        Self::Phong,
+        Self::PhongSlerp,
+        Self::Adaptive(Budget::DEFAULT),
+    ];
 
     /// The spelling in scene files.
     pub fn as_str(self) -> &'static str {
@@ -28,12 +39,22 @@ impl ShadingName {
             Self::Gouraud => "gouraud",
             Self::Phong => "phong",
             Self::PhongSlerp => "phong-slerp",
+            Self::Adaptive(_) => "adaptive",
         }
     }
 
-    /// The value spelled `word` in scene files, exactly (no case folding).
+    /// The value spelled `word` in scene files, exactly (no case folding);
+    /// `adaptive` with the default budget.
     pub fn from_word(word: &str) -> Option<ShadingName> {
         Self::ALL.into_iter().find(|s| s.as_str() == word)
+    }
+
+    /// The budget of `Adaptive`, `None` for the others.
+    pub fn budget(self) -> Option<Budget> {
+        match self {
+            Self::Adaptive(b) => Some(b),
+            _ => None,
+        }
     }
 
     /// The renderer's technique.
@@ -43,6 +64,7 @@ impl ShadingName {
             Self::Gouraud => Shading::Gouraud,
             Self::Phong => Shading::Phong,
             Self::PhongSlerp => Shading::PhongSlerp,
+            Self::Adaptive(b) => Shading::Adaptive(b),
         }
     }
 }

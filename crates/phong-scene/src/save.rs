@@ -87,6 +87,10 @@ pub fn save(file: &SceneFile) -> String {
         "specular": file.specular.as_str(),
         "objects": objects,
     });
+    let mut doc = doc;
+    if let (Some(b), Value::Object(top)) = (file.shading.budget(), &mut doc) {
+        top.insert("adaptive_budget".into(), json!(b.lsb()));
+    }
     let mut s = serde_json::to_string_pretty(&doc).unwrap_or_default();
     s.push('\n');
     s

@@ -4,9 +4,9 @@ use super::*;
 
 /// `phong compare`.
 pub(super) fn compare(a: &CompareArgs) -> Result<()> {
-    if a.frame.shading.is_some() {
+    if a.frame.shading.is_some() || a.frame.budget.is_some() {
         bail!(
-            "--shading does not apply to `phong compare`: it shows flat, Gouraud and Phong shading side by side"
+            "--shading and --budget do not apply to `phong compare`: it shows flat, Gouraud and Phong shading side by side"
         );
     }
     a.output.check_writable()?;

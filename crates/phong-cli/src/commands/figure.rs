@@ -116,7 +116,7 @@ pub(super) fn figure_options(f: &FrameArgs, side: u32) -> Result<(FrameSize, Ren
     });
     let opts = options(
         size,
-        f.shading.unwrap_or(ShadingName::Phong),
+        frame_shading(f, ShadingName::Phong)?,
         f.specular.unwrap_or(SpecularName::Reflection),
         f,
     )?;

@@ -12,6 +12,7 @@ pub(super) fn info(a: &InfoArgs) -> Result<()> {
     let frame = FrameArgs {
         shading: None,
         specular: None,
+        budget: None,
         size: None,
         material: None,
         supersample: 1,

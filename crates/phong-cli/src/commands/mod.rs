@@ -22,7 +22,7 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, anyhow, bail};
-use glam::DVec3;
+use glam::{DVec3, Vec3};
 use phong_lighting::{Material, SpecularModel, builtin_materials};
 use phong_output::{Destination, check_one_stdout};
 use phong_raster::{Frame, RenderOptions, Renderer, Shading};
@@ -38,7 +38,7 @@ use crate::cli::{
 use crate::label::{Canvas, Panel, compose};
 use crate::progress::{Progress, interactive};
 use crate::size::{FrameSize, memory_budget};
-use crate::stats::{StageTimes, StatsReport};
+use crate::stats::{StageTimes, StatsReport, Techniques};
 
 /// The built-in scene of `phong render` with no input.
 pub const DEFAULT_SCENE: &str = include_str!("../../scenes/default.json");
@@ -235,6 +235,25 @@ fn load(input: &Input, frame: &FrameArgs, model_size: FrameSize) -> Result<Loade
 
 fn shading(s: ShadingName) -> Shading {
     s.to_shading()
+}
+
+/// The shading of a frame: `--shading`, else the scene's; `--budget` sets the budget of
+/// `adaptive` (and is refused for the others); `--shading adaptive` keeps an adaptive
+/// scene's `adaptive_budget`.
+fn frame_shading(f: &FrameArgs, scene: ShadingName) -> Result<ShadingName> {
+    let s = match (f.shading, scene) {
+        (Some(ShadingName::Adaptive(_)), ShadingName::Adaptive(b)) => ShadingName::Adaptive(b),
+        (Some(s), _) => s,
+        (None, s) => s,
+    };
+    match (s, f.budget) {
+        (s, None) => Ok(s),
+        (ShadingName::Adaptive(_), Some(b)) => Ok(ShadingName::Adaptive(b)),
+        (s, Some(_)) => bail!(
+            "--budget: only with --shading adaptive (the shading is {})",
+            s.as_str()
+        ),
+    }
 }
 
 fn specular(s: SpecularName) -> SpecularModel {

@@ -45,20 +45,44 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
         let loaded = load(&input, &a.frame, model_size)?;
         let load_time = t0.elapsed();
         let size = a.frame.size.unwrap_or(frame_size(loaded.file.resolution));
+        let shading_name = frame_shading(&a.frame, loaded.file.shading)?;
+        if a.show_choice && !matches!(shading_name, ShadingName::Adaptive(_)) {
+            bail!(
+                "--show-choice: only with --shading adaptive (the shading is {})",
+                shading_name.as_str()
+            );
+        }
         let opts = options(
             size,
-            a.frame.shading.unwrap_or(loaded.file.shading),
+            shading_name,
             a.frame.specular.unwrap_or(loaded.file.specular),
             &a.frame,
         )?;
-        let stats = render_rgba(
+        let choice_view;
+        let (world, render_opts) = if a.show_choice {
+            let (w, o) = choice_scene(&loaded, &opts)?;
+            choice_view = (w, o);
+            (&choice_view.0, &choice_view.1)
+        } else {
+            (&loaded, &opts)
+        };
+        let mut stats = render_rgba(
             &mut renderer,
-            &loaded,
-            &opts,
+            world,
+            render_opts,
             a.frame.srgb,
             &mut rgba,
             &loaded.file.file,
         )?;
+        if a.show_choice {
+            // The counts of the adaptive frame, not of its debug view.
+            let mut frame = Renderer::new(&opts)
+                .and_then(|mut r| r.render(&loaded.scene, &opts))
+                .map_err(|e| anyhow!("{}: {e}", loaded.file.file))?;
+            std::mem::swap(&mut frame.stats, &mut stats);
+            stats.setup = frame.stats.setup;
+            stats.raster = frame.stats.raster;
+        }
         let t1 = Instant::now();
         let png = encode_png(opts.width, opts.height, &rgba, a.frame.png)?;
         let encode = t1.elapsed();
@@ -77,7 +101,8 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
     let (loaded, stats, png, opts) = last.ok_or_else(|| anyhow!("nothing rendered"))?;
     warn_all(&loaded.warnings);
     a.output.write(&png)?;
-    let report = StatsReport::from_runs(stats.triangles as u64, stats.pixels_shaded as u64, &times);
+    let report = StatsReport::from_runs(stats.triangles as u64, stats.pixels_shaded as u64, &times)
+        .with_techniques(Techniques::of(&stats));
     if let Some(p) = &a.save_scene {
         save_scene(&loaded.file, &input, p)?;
     }
@@ -96,12 +121,69 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
             a.output,
             opts.width,
             opts.height,
-            a.frame.shading.unwrap_or(loaded.file.shading).as_str(),
+            frame_shading(&a.frame, loaded.file.shading)?.as_str(),
             stats.triangles,
             report.times_ms.setup + report.times_ms.raster
         ),
     );
     Ok(())
+}
+
+/// The colours of `--show-choice`: flat, Gouraud, Phong (linear RGB).
+pub(super) const CHOICE_COLORS: [Vec3; 3] = [
+    Vec3::new(0.15, 0.35, 1.0),
+    Vec3::new(0.15, 0.85, 0.2),
+    Vec3::new(1.0, 0.15, 0.1),
+];
+
+/// The debug view of `--show-choice`: the scene with every triangle's material replaced
+/// by the colour of the technique adaptive shading gives it (lit by the scene's lights,
+/// ambient 1 so that unlit faces show their colour dimmed), rendered flat.
+fn choice_scene(
+    loaded: &LoadedScene,
+    opts: &RenderOptions,
+) -> Result<(LoadedScene, RenderOptions)> {
+    let choices = phong_raster::adaptive_choices(&loaded.scene, opts)
+        .map_err(|e| anyhow!("{}: {e}", loaded.file.file))?;
+    let mut world = loaded.clone();
+    world.scene.ambient = Vec3::ONE;
+    world.scene.materials = CHOICE_COLORS
+        .iter()
+        .map(|&c| Material {
+            ka: c * 0.35,
+            kd: c * 0.65,
+            ks: Vec3::ZERO,
+            ke: Vec3::ZERO,
+            shininess: 1.0,
+            illum: phong_lighting::Illum::Diffuse,
+        })
+        .collect();
+    for (mesh, choices) in world.scene.meshes.iter_mut().zip(choices) {
+        mesh.runs.clear();
+        let mut first = 0;
+        while first < choices.len() {
+            let t = choices[first];
+            let mut end = first + 1;
+            while end < choices.len() && choices[end] == t {
+                end += 1;
+            }
+            let index = phong_raster::Technique::ALL
+                .iter()
+                .position(|x| *x == t)
+                .unwrap_or(2);
+            mesh.runs.push(phong_raster::MaterialRun {
+                first: u32::try_from(first)?,
+                count: u32::try_from(end - first)?,
+                material: u32::try_from(index)?,
+            });
+            first = end;
+        }
+    }
+    let opts = RenderOptions {
+        shading: Shading::Flat,
+        ..*opts
+    };
+    Ok((world, opts))
 }
 
 /// Writes the scene that was rendered, as a scene file.

@@ -236,13 +236,22 @@ impl StudyConfig {
 }
 
 /// The four shading techniques, in the order of the lecture.
+/// The budgets (8-bit steps) at which adaptive shading is measured.
+pub const ADAPTIVE_BUDGETS: [f64; 4] = [0.25, 0.5, 1.0, 2.0];
+
 fn all_shadings() -> Vec<Shading> {
-    vec![
+    let mut s = vec![
         Shading::Flat,
         Shading::Gouraud,
         Shading::Phong,
         Shading::PhongSlerp,
-    ]
+    ];
+    s.extend(
+        ADAPTIVE_BUDGETS
+            .iter()
+            .filter_map(|&b| phong_raster::Budget::new(b).map(Shading::Adaptive)),
+    );
+    s
 }
 
 /// The four specular power options, the reference first.
@@ -262,6 +271,13 @@ pub fn shading_name(shading: Shading) -> &'static str {
         Shading::Gouraud => "gouraud",
         Shading::Phong => "phong",
         Shading::PhongSlerp => "phong-slerp",
+        Shading::Adaptive(b) => match b.lsb() {
+            0.25 => "adaptive-0.25",
+            0.5 => "adaptive-0.5",
+            1.0 => "adaptive-1",
+            2.0 => "adaptive-2",
+            _ => "adaptive",
+        },
     }
 }
 

@@ -79,12 +79,12 @@ mod report;
 mod run;
 mod timing;
 
-pub use config::{Candidate, MeshSpec, StudyConfig, power_name, shading_name};
+pub use config::{ADAPTIVE_BUDGETS, Candidate, MeshSpec, StudyConfig, power_name, shading_name};
 pub use fit::{log_log_fit, pareto_front};
 pub use metrics::{ErrorMetrics, compare};
 pub use output::{output_names, write_outputs};
 pub use plot::{error_vs_time_svg, error_vs_triangles_svg};
-pub use report::{ConvergenceFit, Measurement, StudyReport};
+pub use report::{ConvergenceFit, Measurement, StudyReport, VsPhong};
 pub use run::{run, study_scene};
 pub use timing::TimingStats;
 

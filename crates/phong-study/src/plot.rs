@@ -21,6 +21,17 @@ fn colour(shading: Shading) -> RGBColor {
         Shading::Gouraud => RGBColor(0, 114, 178),
         Shading::Phong => RGBColor(0, 158, 115),
         Shading::PhongSlerp => RGBColor(204, 121, 167),
+        // Vermilion, lighter for larger budgets.
+        Shading::Adaptive(b) => {
+            let t = (b.lsb().log2() + 2.0).clamp(0.0, 3.0) / 3.0;
+            #[expect(
+                clippy::cast_possible_truncation,
+                clippy::cast_sign_loss,
+                reason = "in [0, 255]"
+            )]
+            let mix = |a: f64, z: f64| (a + (z - a) * t * 0.6) as u8;
+            RGBColor(mix(213.0, 255.0), mix(94.0, 255.0), mix(0.0, 255.0))
+        }
     }
 }
 

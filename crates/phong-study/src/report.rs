@@ -22,6 +22,23 @@ pub struct Measurement {
     pub time: TimingStats,
     /// Error against the exact reference.
     pub error: ErrorMetrics,
+    /// Adaptive shading only: how it compares with per-pixel Phong on the
+    /// same mesh, exponent and power option.
+    pub vs_phong: Option<VsPhong>,
+}
+
+/// An adaptive frame against the per-pixel Phong frame of the same candidate.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct VsPhong {
+    /// Largest difference of a channel of the linear images, in 8-bit steps
+    /// (what the budget bounds).
+    pub max_linear_lsb: f64,
+    /// Largest difference of a channel after `round(255·I)`, in steps.
+    pub max_byte: u8,
+    /// Share of the shaded pixels lit per pixel.
+    pub phong_pixels: f64,
+    /// Share of the shaded pixels shaded flat.
+    pub flat_pixels: f64,
 }
 
 /// A fitted order of convergence: `rmse ≈ C·T^slope` over the meshes of one family
@@ -234,6 +251,49 @@ impl StudyReport {
             }
         }
 
+        let adaptive: Vec<&Measurement> = self
+            .measurements
+            .iter()
+            .filter(|m| m.vs_phong.is_some())
+            .collect();
+        if !adaptive.is_empty() {
+            let _ = writeln!(s, "\n## Adaptive against per-pixel Phong\n");
+            let _ = writeln!(
+                s,
+                "Each adaptive frame against the Phong frame of the same mesh and exponent: \
+                 the largest channel difference of the linear images (the budget bounds it) and \
+                 of the 8-bit images (at most ⌊budget⌋ + 1, the rounding step), the share of \
+                 pixels lit per pixel and shaded flat, and the time relative to Phong.\n"
+            );
+            let _ = writeln!(
+                s,
+                "| n | mesh | triangles | budget (LSB) | max vs Phong (LSB, linear) | max vs Phong (8-bit) | Phong pixels | flat pixels | × Phong | max vs truth (LSB) |"
+            );
+            let _ = writeln!(s, "|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+            for m in adaptive {
+                let c = &m.candidate;
+                let (Shading::Adaptive(b), Some(v)) = (c.shading, m.vs_phong) else {
+                    continue;
+                };
+                let base = self.find(c.mesh, Shading::Phong, c.shininess, c.power);
+                let r = base.map_or(f64::NAN, |p| ratio(m.time.median, p.time.median));
+                let _ = writeln!(
+                    s,
+                    "| {} | {} | {} | {} | {:.3} | {} | {:.1} % | {:.1} % | {:.2} | {:.1} |",
+                    c.shininess,
+                    c.mesh.label(),
+                    m.triangles,
+                    b.lsb(),
+                    v.max_linear_lsb,
+                    v.max_byte,
+                    100.0 * v.phong_pixels,
+                    100.0 * v.flat_pixels,
+                    r,
+                    m.error.max_lsb,
+                );
+            }
+        }
+
         let _ = writeln!(s, "\n## Specular power options\n");
         let _ = writeln!(
             s,
@@ -435,6 +495,7 @@ pub(crate) mod tests {
                 pixels_compared: 100,
                 ..ErrorMetrics::default()
             },
+            vs_phong: None,
         }
     }
 

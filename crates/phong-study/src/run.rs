@@ -7,14 +7,14 @@ use phong_lighting::{
     Illum, Light, Material, ShadeOptions, SpecularModel, SurfacePoint, shade_clamped,
 };
 use phong_raster::{
-    AnalyticSphere, Camera, Mesh, ReferenceImage, ReferenceOptions, RenderOptions, Scene,
+    AnalyticSphere, Camera, Mesh, ReferenceImage, ReferenceOptions, RenderOptions, Scene, Shading,
     icosphere, raycast_sphere, render, uv_sphere,
 };
 
 use crate::StudyError;
 use crate::config::{Candidate, MeshSpec, StudyConfig, power_name, shading_name};
 use crate::metrics::{ErrorMetrics, compare};
-use crate::report::{Measurement, StudyReport, fit_orders};
+use crate::report::{Measurement, StudyReport, VsPhong, fit_orders};
 use crate::timing::RoundRobin;
 
 /// Width in pixels of the band along the true silhouette that
@@ -167,6 +167,7 @@ pub fn run(
     let total = candidates.len();
     let mut errors = vec![ErrorMetrics::default(); total];
     let mut triangles = vec![0usize; total];
+    let mut vs_phong: Vec<Option<VsPhong>> = vec![None; total];
     let options_for = |c: &Candidate| RenderOptions {
         width: config.width,
         height: config.height,
@@ -210,6 +211,19 @@ pub fn run(
                     &covered,
                 )?;
                 triangles[i] = frame.stats.triangles;
+                if matches!(c.shading, Shading::Adaptive(_)) {
+                    let phong = Candidate {
+                        shading: Shading::Phong,
+                        ..*c
+                    };
+                    let p = render(scene, &options_for(&phong)).map_err(|source| {
+                        StudyError::Render {
+                            candidate: describe(&phong),
+                            source,
+                        }
+                    })?;
+                    vs_phong[i] = Some(versus_phong(&frame, &p));
+                }
             }
             Ok(())
         })?;
@@ -244,6 +258,7 @@ pub fn run(
             triangles: triangles[i],
             time: timings[i],
             error: errors[i],
+            vs_phong: vs_phong[i],
         })
         .collect();
     let fits = fit_orders(config, &measurements, config.fit_min_triangles);
@@ -257,6 +272,32 @@ pub fn run(
         f32_floor,
         elapsed: start.elapsed(),
     })
+}
+
+/// An adaptive frame against the Phong frame of the same candidate.
+fn versus_phong(adaptive: &phong_raster::Frame, phong: &phong_raster::Frame) -> VsPhong {
+    let max_linear_lsb = adaptive
+        .color
+        .iter()
+        .zip(&phong.color)
+        .map(|(a, p)| f64::from((*a - *p).abs().max_element()) * 255.0)
+        .fold(0.0, f64::max);
+    let max_byte = adaptive
+        .to_rgba8()
+        .iter()
+        .zip(phong.to_rgba8())
+        .map(|(a, p)| a.abs_diff(p))
+        .max()
+        .unwrap_or(0);
+    let st = &adaptive.stats;
+    #[expect(clippy::cast_precision_loss, reason = "pixel counts < 2⁵³")]
+    let share = |n: usize| n as f64 / st.pixels_shaded.max(1) as f64;
+    VsPhong {
+        max_linear_lsb,
+        max_byte,
+        phong_pixels: share(st.phong.pixels),
+        flat_pixels: share(st.flat.pixels),
+    }
 }
 
 /// The scene of a candidate's mesh, with the candidate's exponent.

@@ -513,3 +513,29 @@ fn fine_meshes_show_the_asymptotic_orders() {
         .expect("fine fit exists");
     assert!(p.order > 1.6 && p.order < 2.4, "{p:?}");
 }
+
+/// Adaptive shading is measured at the four budgets, each within its budget
+/// of the Phong frame (linear) and within the rounding step after 8 bits.
+#[test]
+fn adaptive_is_within_budget_of_phong_in_the_study() {
+    let r = report();
+    let mut seen = 0;
+    for m in &r.measurements {
+        let Shading::Adaptive(b) = m.candidate.shading else {
+            assert!(m.vs_phong.is_none(), "only adaptive is compared with Phong");
+            continue;
+        };
+        let v = m.vs_phong.expect("adaptive is compared with Phong");
+        assert!(v.max_linear_lsb <= b.lsb(), "{m:?}");
+        assert!(f64::from(v.max_byte) <= b.lsb().floor() + 1.0, "{m:?}");
+        assert!((0.0..=1.0).contains(&v.phong_pixels), "{m:?}");
+        seen += 1;
+    }
+    assert!(seen >= 4, "every budget measured: {seen}");
+    let md = r.to_markdown();
+    assert!(
+        md.contains("## Adaptive against per-pixel Phong"),
+        "the table is written"
+    );
+    assert!(md.contains("adaptive-0.25"), "named by budget");
+}

@@ -66,7 +66,7 @@ pub use size::{
     BYTES_PER_PIXEL, BYTES_PER_SAMPLE, FALLBACK_BUDGET, FrameSize, MAX_SIDE, SizeError,
     memory_budget,
 };
-pub use stats::{StageTimes, StatsReport, TimesMs, median};
+pub use stats::{StageTimes, StatsReport, TechniqueCount, Techniques, TimesMs, median};
 
 /// The examples of the crate's `README.md`, compiled and run as doctests.
 #[cfg(doctest)]

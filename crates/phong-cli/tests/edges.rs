@@ -348,7 +348,7 @@ fn saved_renders_the_same(name: &str, input: Option<&str>, overrides: &[&str]) -
 fn every_render_override_goes_into_the_saved_scene() {
     let p = part();
     let small = ["--size", "80x60"];
-    let cases: [(&str, &[&str], &str); 7] = [
+    let cases: [(&str, &[&str], &str); 8] = [
         (
             "shading",
             &["--shading", "gouraud"],
@@ -376,6 +376,11 @@ fn every_render_override_goes_into_the_saved_scene() {
             "\"weighting\": \"max\"",
         ),
         ("crease", &["--crease", "30"], "\"crease_deg\": 30.0"),
+        (
+            "budget",
+            &["--shading", "adaptive", "--budget", "1.5"],
+            "\"adaptive_budget\": 1.5",
+        ),
     ];
     for (name, options, expected) in cases {
         let mut all: Vec<&str> = Vec::new();

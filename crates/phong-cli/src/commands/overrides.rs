@@ -35,7 +35,7 @@ impl EdgeArgs {
 }
 
 /// The scene `render` drew: `file` (with `--weighting` and `--crease` already in it) with
-/// the frame's size, `--shading`, `--specular` and `--material` written in, so that the
+/// the frame's size, `--shading` (with `--budget`), `--specular` and `--material` written in, so that the
 /// saved scene renders the same image here and on the llvmpipe harness.
 pub(super) fn rendered_scene(
     file: &SceneFile,
@@ -47,7 +47,9 @@ pub(super) fn rendered_scene(
         width: opts.width,
         height: opts.height,
     };
-    if let Some(s) = frame.shading {
+    // `--shading` and `--budget` as the frame used them (render has already refused a
+    // combination that does not go together).
+    if let Ok(s) = super::frame_shading(frame, file.shading) {
         out.shading = s;
     }
     if let Some(s) = frame.specular {

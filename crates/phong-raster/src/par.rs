@@ -89,6 +89,16 @@ pub(crate) mod prelude {
         }
     }
 
+    /// `into_par_iter` on index ranges: the range itself.
+    pub(crate) trait IntoParallelIterator: Iterator + Sized {
+        /// The indices in order.
+        fn into_par_iter(self) -> Self {
+            self
+        }
+    }
+
+    impl IntoParallelIterator for core::ops::Range<usize> {}
+
     /// `par_chunks_mut` on slices: [`slice::chunks_mut`].
     pub(crate) trait ParallelSliceMut<T> {
         /// Mutable chunks of `size` elements (the last may be shorter).

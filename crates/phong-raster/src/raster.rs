@@ -227,10 +227,15 @@ impl Tiles<'_, '_> {
         &self,
         bands: impl IndexedParallelIterator<Item = T>,
     ) -> Shaded {
-        bands
+        // Collected, then summed in band order: the same code with rayon and with
+        // the sequential stand-ins (whose `reduce` would be `Iterator::reduce`).
+        let per_band: Vec<Shaded> = bands
             .enumerate()
             .map(|(ty, band)| self.band(ty, band))
-            .reduce(|| [0; 3], |a, b| [a[0] + b[0], a[1] + b[1], a[2] + b[2]])
+            .collect();
+        per_band
+            .iter()
+            .fold([0; 3], |a, b| [a[0] + b[0], a[1] + b[1], a[2] + b[2]])
     }
 
     /// Renders tile row `ty` into `band` (rows `ty·TILE ..`, full width),

@@ -64,9 +64,7 @@ fn with_app(f: impl FnOnce(&mut App) -> Result<(), String>) -> i32 {
 
 /// The shading technique of a menu code: 0 flat, 1 Gouraud, 2 Phong,
 /// 3 Phong with SLERP.
-// ADAPTIVE: adaptive shading gets code 4 here once `phong_raster::Shading`
-// and `phong_scene::ShadingName` have it (and its <option> in web/index.html
-// is enabled).
+// Code 4 is adaptive shading at the default budget (0.5 of an 8-bit step).
 fn shading(code: u32) -> Result<ShadingName, String> {
     usize::try_from(code)
         .ok()
@@ -295,7 +293,12 @@ mod tests {
     fn codes_map_to_the_menu_and_bad_ones_are_refused_with_a_message() {
         assert_eq!(shading(0), Ok(ShadingName::Flat), "0 is flat");
         assert_eq!(shading(3), Ok(ShadingName::PhongSlerp), "3 is Phong-SLERP");
-        assert!(shading(4).is_err(), "4 is reserved for adaptive shading");
+        assert_eq!(
+            shading(4),
+            Ok(ShadingName::Adaptive(phong_raster::Budget::DEFAULT)),
+            "4 is adaptive at the default budget"
+        );
+        assert!(shading(5).is_err(), "5 is no technique");
         assert_eq!(phong_init(), 0, "the starting scene builds");
         assert_eq!(
             phong_set_mesh(7, 0, 0),

@@ -9,6 +9,11 @@ use proptest::prelude::*;
 
 /// The bound of `Difference`'s means and RMSEs: 4ε relative (see its docs).
 const MEAN_RELATIVE: f64 = 4.0 * f64::EPSILON;
+/// `add_rgb8` compares `v/255` in f64: each quotient is rounded (half an ulp, at most
+/// ε/2 for values ≤ 1) and so is their difference, so one channel's |d| is within ε
+/// of `|a − b|/255` in absolute terms (not relative to a small d). A mean of such
+/// terms is within ε too, and so is an RMS (Minkowski).
+const INPUT_ROUNDING: f64 = f64::EPSILON;
 /// Lab values are quoted to two decimals in the references used below.
 const QUOTED_LAB: f64 = 0.01;
 /// The sRGB matrix rows sum to the D65 white to 7 digits: 1e-4 in L*, a*, b*.
@@ -182,9 +187,9 @@ proptest! {
         let n = pixels.len() as f64;
         for c in 0..3 {
             let mean = abs[c] as f64 / 255.0 / n;
-            prop_assert!((d.mean_abs[c] - mean).abs() <= MEAN_RELATIVE * mean + 1e-300, "mean {c}");
+            prop_assert!((d.mean_abs[c] - mean).abs() <= MEAN_RELATIVE * mean + INPUT_ROUNDING, "mean {c}");
             let rmse = (sq[c] as f64 / n).sqrt() / 255.0;
-            prop_assert!((d.rmse[c] - rmse).abs() <= MEAN_RELATIVE * rmse + 1e-300, "rmse {c}");
+            prop_assert!((d.rmse[c] - rmse).abs() <= MEAN_RELATIVE * rmse + INPUT_ROUNDING, "rmse {c}");
         }
         prop_assert!((d.max_abs_all() * 255.0 - max as f64).abs() < 1e-12, "max");
         prop_assert_eq!(d.pixels_over(k), over, "over k");
@@ -251,4 +256,25 @@ proptest! {
         let m = acc.finish();
         prop_assert_eq!(m.pixels_over(k), 1, "exactly k steps is not over k");
     }
+}
+
+/// The case that showed the input rounding: 118 against 124 in one channel, where
+/// `124/255 − 118/255` in f64 is 6/255 only to within an ulp of 0.5, far more than
+/// 4ε relative to 6/255.
+#[test]
+fn a_small_step_between_large_values_is_within_input_rounding() {
+    let mut acc = DiffAccumulator::new();
+    acc.add_rgb8([0, 118, 0], [0, 124, 0]);
+    let d = acc.finish();
+    let exact = 6.0 / 255.0;
+    assert!(
+        (d.mean_abs[1] - exact).abs() <= MEAN_RELATIVE * exact + INPUT_ROUNDING,
+        "mean"
+    );
+    assert!(
+        (d.rmse[1] - exact).abs() <= MEAN_RELATIVE * exact + INPUT_ROUNDING,
+        "rmse"
+    );
+    assert_eq!(d.pixels_over(5), 1, "6 steps are over 5");
+    assert_eq!(d.pixels_over(6), 0, "and not over 6");
 }

@@ -2,29 +2,10 @@
 //! thresholds and exit codes (0 within, 1 exceeded, 2 trouble), heat maps, profiles.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
-fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("phong-diff-{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("scratch folder");
-    d
-}
-
-fn phong(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_phong"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().expect("UTF-8 path")
-}
+mod common;
+use common::{phong, s, scratch, text};
 
 /// A 10×10 grey picture, and the same with pixel (3, 4) 3/255 brighter in red.
 fn pair(dir: &Path) -> (PathBuf, PathBuf) {

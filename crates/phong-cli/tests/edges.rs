@@ -8,28 +8,13 @@
 //! vertex lies on two surfaces and is doubled (+240); above 50° only the three 90° rings
 //! are (+144); at 90° or more nothing is.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Output;
 
 use phong_cli::{GAP, TextSize};
 
-fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("phong-edges-{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("scratch folder");
-    d
-}
-
-fn phong(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_phong"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
+mod common;
+use common::{phong, scratch, text};
 
 fn part() -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))

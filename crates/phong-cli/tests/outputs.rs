@@ -5,10 +5,13 @@
 use std::fs;
 use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 use std::sync::mpsc;
 use std::thread;
 use std::time::Duration;
+
+mod common;
+use common::{phong, s, text};
 
 /// The 8-byte PNG signature.
 const PNG_SIGNATURE: &[u8] = b"\x89PNG\r\n\x1a\n";
@@ -36,21 +39,6 @@ fn scratch(name: &str) -> PathBuf {
     }
     fs::create_dir_all(&d).expect("scratch folder");
     d
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().expect("utf-8 path")
-}
-
-fn phong(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_phong"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
 }
 
 fn names(d: &Path) -> Vec<String> {

@@ -67,22 +67,7 @@ pub(crate) fn error(file: &str, encoding: &str) -> Diagnostic {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn utf16(text: &str, big_endian: bool) -> Vec<u8> {
-        let mut out = if big_endian {
-            vec![0xFE, 0xFF]
-        } else {
-            vec![0xFF, 0xFE]
-        };
-        for u in text.encode_utf16() {
-            out.extend(if big_endian {
-                u.to_be_bytes()
-            } else {
-                u.to_le_bytes()
-            });
-        }
-        out
-    }
+    use phong_testkit::utf16_with_bom as utf16;
 
     #[test]
     fn utf16_both_byte_orders_decode() {

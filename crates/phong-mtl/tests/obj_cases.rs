@@ -6,6 +6,7 @@ use phong_math::NormalWeighting;
 use phong_mtl::{
     MaterialRun, Normals, ObjError, ObjModel, ObjOptions, Strictness, load_obj, parse_obj,
 };
+use phong_testkit::utf16_with_bom as utf16;
 
 fn path(name: &str) -> std::path::PathBuf {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -382,23 +383,6 @@ fn smoothing_groups_make_hard_edges() {
     assert_eq!(normal(&flat, 1, 2), n1, "group 0 is flat");
     assert_eq!(flat.normals.len(), 6, "three normals per flat triangle");
     assert_eq!(hard.positions.len(), 4, "positions stay one per v");
-}
-
-/// `text` as UTF-16 with a byte-order mark (`big_endian` or little-endian).
-fn utf16(text: &str, big_endian: bool) -> Vec<u8> {
-    let mut out = if big_endian {
-        vec![0xFE, 0xFF]
-    } else {
-        vec![0xFF, 0xFE]
-    };
-    for u in text.encode_utf16() {
-        out.extend(if big_endian {
-            u.to_be_bytes()
-        } else {
-            u.to_le_bytes()
-        });
-    }
-    out
 }
 
 #[test]

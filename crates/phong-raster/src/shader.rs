@@ -408,16 +408,7 @@ mod tests {
             Vec4::new(-1.0, 3.6, 0.2, 2.0),
         ];
         let materials = [Material::default()];
-        let lights = [
-            Light::Point {
-                position: Vec3::new(3.0, 3.0, 4.0),
-                intensity: Vec3::splat(0.8),
-            },
-            Light::Directional {
-                to_light: Vec3::new(-1.0, 0.3, 0.5),
-                intensity: Vec3::new(0.2, 0.25, 0.4),
-            },
-        ];
+        let lights = phong_testkit::harness_lights();
         let lighting = Lighting {
             materials: &materials,
             ambient: Vec3::splat(0.2),

@@ -1,13 +1,15 @@
 //! What the tests, benchmarks and examples of several `phong` crates share, in one
 //! place: the proptest strategies for directions and materials, a seeded generator
-//! for benchmark inputs, and (feature `rig`)
+//! for benchmark inputs, UTF-16 test text, and (feature `rig`)
 //! the llvmpipe harness' lights and camera that the rasterizer's tests, benchmarks and
 //! examples render with.
 //!
 //! A dev-dependency only (`publish = false`). The crates below `phong-raster` use it
 //! without the `rig` feature, so their tests build no renderer.
 
+mod encoding;
 mod rng;
+pub use encoding::utf16_with_bom;
 mod strategies;
 pub use rng::SplitMix64;
 pub use strategies::{hemisphere_dvec3, rgb, shininess, unit_dvec3, unit_vec3};

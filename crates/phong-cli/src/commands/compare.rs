@@ -11,17 +11,7 @@ pub(super) fn compare(a: &CompareArgs) -> Result<()> {
     }
     a.output.check_writable()?;
     let input = Input::from_arg(a.input.as_deref(), COMPARE_SCENE);
-    let default_panel = FrameSize {
-        width: 320,
-        height: 320,
-    };
-    let loaded = load_with(
-        &input,
-        &a.frame,
-        &a.edges,
-        a.frame.size.unwrap_or(default_panel),
-    )?;
-    warn_all(&loaded.warnings);
+    let loaded = figure_scene(&input, &a.frame, &a.edges)?;
     let size = a.frame.size.unwrap_or_else(|| {
         // Keep the scene's aspect at a panel height of 320 pixels.
         let r = loaded.file.resolution;

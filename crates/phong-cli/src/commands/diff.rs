@@ -161,18 +161,7 @@ pub(super) fn compare_images(
         print_out(&report)?;
     }
     if let Some(h) = &o.heatmap {
-        let canvas = heatmap(a, b, o);
-        let png = encode_png(
-            canvas.width,
-            canvas.height,
-            &canvas.to_rgba8(),
-            PngSize::Fast,
-        )?;
-        h.write(&png)?;
-        say(
-            quiet || to_stdout,
-            &format!("wrote {h} ({}x{})", canvas.width, canvas.height),
-        );
+        write_figure(&heatmap(a, b, o), h, quiet || to_stdout)?;
     }
     if let Some(j) = &o.json {
         let json = json_report(name_a, name_b, a, &d, &ks, &verdicts);

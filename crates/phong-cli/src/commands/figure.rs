@@ -47,6 +47,22 @@ pub(super) fn check_figure(panels: usize, columns: usize, size: FrameSize) -> Re
     Ok(())
 }
 
+/// The scene of the three-technique figures (`compare`, `profile`): a model is framed
+/// for a 320×320 panel unless `--size` says otherwise. Its warnings are printed.
+pub(super) fn figure_scene(
+    input: &Input,
+    frame: &FrameArgs,
+    edges: &EdgeArgs,
+) -> Result<LoadedScene> {
+    let default_panel = FrameSize {
+        width: 320,
+        height: 320,
+    };
+    let loaded = load_with(input, frame, edges, frame.size.unwrap_or(default_panel))?;
+    warn_all(&loaded.warnings);
+    Ok(loaded)
+}
+
 pub(super) fn write_figure(canvas: &Canvas, output: &Destination, quiet: bool) -> Result<()> {
     let png = encode_png(
         canvas.width,

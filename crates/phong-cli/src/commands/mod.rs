@@ -20,7 +20,10 @@ pub use diff::ThresholdsExceeded;
 use diff::diff;
 pub use edges::PART_OBJ;
 use edges::edges;
-use figure::{check_figure, figure_options, opts_shading_name, panel, sphere_world, write_figure};
+use figure::{
+    check_figure, figure_options, figure_scene, opts_shading_name, panel, sphere_world,
+    write_figure,
+};
 use info::info;
 use materials::materials;
 use profile::profile;

@@ -111,17 +111,7 @@ pub(super) fn profile(a: &ProfileArgs) -> Result<()> {
         c.check_writable()?;
     }
     let input = Input::from_arg(a.input.as_deref(), COMPARE_SCENE);
-    let default_panel = FrameSize {
-        width: 320,
-        height: 320,
-    };
-    let loaded = load_with(
-        &input,
-        &a.frame,
-        &EdgeArgs::default(),
-        a.frame.size.unwrap_or(default_panel),
-    )?;
-    warn_all(&loaded.warnings);
+    let loaded = figure_scene(&input, &a.frame, &EdgeArgs::default())?;
     let size = a.frame.size.unwrap_or(frame_size(loaded.file.resolution));
     check_figure(3, 3, size)?;
     let spec = a.frame.specular.unwrap_or(loaded.file.specular);

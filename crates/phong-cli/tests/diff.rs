@@ -150,6 +150,28 @@ fn trouble_exits_2_with_one_clear_line() {
     }
 }
 
+/// `-q` silences the "wrote" line of the heat map; without it the line names the file.
+#[test]
+fn quiet_silences_the_heat_map_message() {
+    let dir = scratch("quiet");
+    let (a, b) = pair(&dir);
+    let h = dir.join("h.png");
+    let loud = phong(&["diff", s(&a), s(&b), "--heatmap", s(&h)]);
+    assert_eq!(loud.status.code(), Some(0), "{}", text(&loud.stderr));
+    assert!(
+        text(&loud.stderr).contains(&format!("wrote {}", s(&h))),
+        "the heat map is announced: {}",
+        text(&loud.stderr)
+    );
+    let quiet = phong(&["diff", s(&a), s(&b), "--heatmap", s(&h), "-q"]);
+    assert_eq!(quiet.status.code(), Some(0), "{}", text(&quiet.stderr));
+    assert!(
+        quiet.stderr.is_empty(),
+        "-q: nothing on standard error: {}",
+        text(&quiet.stderr)
+    );
+}
+
 #[test]
 fn heat_map_colours_the_differing_pixel() {
     let dir = scratch("heatmap");

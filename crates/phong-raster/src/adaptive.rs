@@ -115,6 +115,18 @@
 //! slack: how much the budget can be raised before a pixel of the random
 //! cases exceeds it.
 //!
+//! **Cost.** The bound is evaluated in f64 for every triangle that reaches
+//! the rasterizer, so it avoids trigonometric calls: an angle is kept as
+//! its cosine and sine, sums and differences of angles are the addition
+//! formulas, and the arcsines above are sines (`sin δ_L = ρ/D`, the chord
+//! `2 sin(δ/2) = sin δ / cos(δ/2)`). The flat bound is skipped where the
+//! clamped corner colours (Phong's values at the corners, which the range
+//! contains) already differ by more than the budget. Choosing costs about
+//! 2,300 instructions per triangle with two point lights, against 7,500
+//! with `atan2`, `asin` and `cos` (callgrind, `scenes/uvsphere_shiny.json`
+//! at budget 1); the choices are the same on every scene of the repository
+//! at every budget of the tables below.
+//!
 //! **8-bit output.** The bound is on linear values; after
 //! `round(255·clamp(I))` two values within `B/255` differ by at most
 //! `⌊B⌋ + 1` steps (the rounding step).
@@ -227,8 +239,6 @@ pub(crate) struct TriangleInput {
     pub(crate) positions: [Vec3; 3],
     /// Corner normals as the mesh has them.
     pub(crate) normals: [Vec3; 3],
-    /// The face normal flat shading uses (zero for a degenerate face).
-    pub(crate) face_normal: Vec3,
     /// The corners' unclamped intensities (Gouraud's before the clamp).
     pub(crate) corner_colors: [Vec3; 3],
 }
@@ -257,28 +267,108 @@ impl Bounds {
     }
 }
 
-/// A cone of directions: axis and half-angle (radians, < π/2).
+/// An angle in `[0, π]`, kept as its cosine and sine, so that the bound
+/// needs no trigonometric call: sums and differences of angles are the
+/// addition formulas, and only the cosines and sines of the results are
+/// used. In f64 every value is within a few ULP of the exact one, far
+/// below [`MARGIN`].
+#[derive(Clone, Copy, Debug)]
+struct Angle {
+    cos: f64,
+    sin: f64,
+}
+
+impl Angle {
+    const ZERO: Angle = Angle { cos: 1.0, sin: 0.0 };
+    const STRAIGHT: Angle = Angle {
+        cos: -1.0,
+        sin: 0.0,
+    };
+
+    /// The angle between two non-zero vectors (accurate near 0 and π: the
+    /// sine comes from the cross product).
+    fn between(a: DVec3, b: DVec3) -> Angle {
+        let (cos, sin) = (a.dot(b), a.cross(b).length());
+        let r = (cos * cos + sin * sin).sqrt();
+        Angle {
+            cos: cos / r,
+            sin: sin / r,
+        }
+    }
+
+    /// The acute angle of sine `sin` (in `[0, 1]`).
+    fn with_sin(sin: f64) -> Angle {
+        Angle {
+            cos: ((1.0 - sin) * (1.0 + sin)).sqrt(),
+            sin,
+        }
+    }
+
+    /// `self + other`, at most `π`.
+    fn plus(self, other: Angle) -> Angle {
+        // For angles in [0, π]: a + b ≥ π ⇔ b ≥ π − a ⇔ cos b ≤ −cos a.
+        if other.cos <= -self.cos {
+            return Self::STRAIGHT;
+        }
+        Angle {
+            cos: self.cos * other.cos - self.sin * other.sin,
+            sin: (self.sin * other.cos + self.cos * other.sin).max(0.0),
+        }
+    }
+
+    /// `self − other`, at least `0`.
+    fn minus(self, other: Angle) -> Angle {
+        if self.cos >= other.cos {
+            return Self::ZERO; // self ≤ other
+        }
+        Angle {
+            cos: self.cos * other.cos + self.sin * other.sin,
+            sin: (self.sin * other.cos - self.cos * other.sin).max(0.0),
+        }
+    }
+
+    /// The chord `2·sin(θ/2) = sin θ / cos(θ/2)` of an acute angle.
+    fn chord(self) -> f64 {
+        if self.sin == 0.0 {
+            return 0.0;
+        }
+        self.sin / ((1.0 + self.cos) / 2.0).sqrt()
+    }
+}
+
+/// `cos(0.49·π)`: cones of this half-angle or more give no bound.
+const WIDEST_CONE_COS: f64 = 0.031_410_759_078_128_396;
+
+/// A cone of directions: axis and half-angle (below `0.49·π`).
 #[derive(Clone, Copy, Debug)]
 struct Cone {
     axis: DVec3,
-    radius: f64,
+    radius: Angle,
 }
 
 /// The cone about the normalised sum of `dirs` holding every direction of
-/// `dirs`, or `None` (a zero direction, a sum without direction, 90° or more).
+/// `dirs`, or `None` (a zero direction, a sum without direction, `0.49·π`
+/// or more).
 fn cone(dirs: &[DVec3]) -> Option<Cone> {
+    let mut units = [DVec3::ZERO; 4];
     let mut sum = DVec3::ZERO;
-    for d in dirs {
-        sum += d.try_normalize()?;
+    for (u, d) in units.iter_mut().zip(dirs) {
+        *u = d.try_normalize()?;
+        sum += *u;
     }
     let axis = sum.try_normalize()?;
-    let radius = dirs.iter().map(|d| angle(*d, axis)).fold(0.0f64, f64::max);
-    (radius < 0.49 * std::f64::consts::PI).then_some(Cone { axis, radius })
-}
-
-/// The angle between two non-zero vectors, accurate near 0 and π.
-fn angle(a: DVec3, b: DVec3) -> f64 {
-    a.cross(b).length().atan2(a.dot(b))
+    // Every angle is checked to be acute, so the widest has the largest sine.
+    let mut radius = Angle::ZERO;
+    for u in &units[..dirs.len()] {
+        let a = Angle::between(*u, axis);
+        if a.cos.is_nan() || a.cos <= WIDEST_CONE_COS {
+            return None;
+        }
+        if a.sin > radius.sin {
+            radius = a;
+        }
+    }
+    Some(Cone { axis, radius })
 }
 
 /// A light as seen from the triangle.
@@ -287,7 +377,7 @@ struct Seen {
     /// Direction to the light from the centroid.
     axis: DVec3,
     /// Angular radius of the directions to it over the triangle.
-    spread: f64,
+    spread: Angle,
     /// Least distance from the light to the triangle (∞ for directional).
     distance: f64,
     /// The light's position (point lights).
@@ -297,19 +387,37 @@ struct Seen {
 }
 
 /// How the point at `position` is seen from a triangle of centroid `c` and
-/// radius `rho`: its direction, angular spread and least distance, or `None`
-/// when it may be inside the triangle's sphere.
-fn seen_point(position: DVec3, c: DVec3, rho: f64) -> Option<(DVec3, f64, f64)> {
+/// radius `rho`: its direction, angular spread `asin(ρ/D)` and least
+/// distance `D − ρ`, or `None` when it may be inside the triangle's sphere.
+fn seen_point(position: DVec3, c: DVec3, rho: f64) -> Option<(DVec3, Angle, f64)> {
     let to = position - c;
     let d = to.length();
     if d.is_nan() || d <= rho * (1.0 + 1e-9) + 1e-30 {
         return None;
     }
-    Some((to / d, (rho / d).asin(), d - rho))
+    Some((to / d, Angle::with_sin(rho / d), d - rho))
 }
 
-/// The per-channel bounds of one triangle (see the module docs).
-pub(crate) fn bounds(lighting: &Lighting<'_>, material: &Material, t: &TriangleInput) -> Bounds {
+/// What one light contributes to the bounds over one cone of normals.
+#[derive(Clone, Copy, Debug)]
+struct Reach {
+    /// The largest and smallest `L·N` over the cone and the triangle.
+    d_max: f64,
+    d_min: f64,
+    /// `Sₗ`, the bound on the specular factor.
+    specular: f64,
+}
+
+/// The per-channel bounds of one triangle (see the module docs). The flat
+/// bound is not computed (∞) where it cannot be within `budget`: where the
+/// clamped corner colours, which are Phong's at the corners, already differ
+/// by more.
+pub(crate) fn bounds(
+    lighting: &Lighting<'_>,
+    material: &Material,
+    t: &TriangleInput,
+    budget: Budget,
+) -> Bounds {
     const NONE: Bounds = Bounds {
         flat: f64::INFINITY,
         gouraud: f64::INFINITY,
@@ -333,17 +441,106 @@ pub(crate) fn bounds(lighting: &Lighting<'_>, material: &Material, t: &TriangleI
     if kd.min_element() < 0.0 || (specular && ks.min_element() < 0.0) {
         return NONE;
     }
-    let p = t.positions.map(v);
-    let n = t.normals.map(v);
+    // (Arrays written out: `[T; 3]::map` is not inlined here.)
+    let p = [v(t.positions[0]), v(t.positions[1]), v(t.positions[2])];
+    let n = [v(t.normals[0]), v(t.normals[1]), v(t.normals[2])];
     let c = (p[0] + p[1] + p[2]) / 3.0;
     let rho = p.iter().map(|q| (*q - c).length()).fold(0.0f64, f64::max);
     let base = v(material.ke) + v(material.ka) * v(lighting.ambient);
     let shininess = f64::from(material.shininess);
     let eye = seen_point(v(lighting.eye), c, rho);
+    let power = lighting.options.power;
+    let clamp = |x: DVec3| x.clamp(DVec3::ZERO, DVec3::ONE);
+    let corners = [
+        v(t.corner_colors[0]),
+        v(t.corner_colors[1]),
+        v(t.corner_colors[2]),
+    ];
 
-    let mut lights = Vec::with_capacity(lighting.lights.len());
+    // The specular bound Sₗ of a light over the normals of `cone`.
+    let spec_bound = |cone: &Cone, l: &Seen, d_max: f64| -> f64 {
+        if !specular || d_max <= 0.0 {
+            return 0.0;
+        }
+        let Some((v_axis, v_spread, _)) = eye else {
+            return 1.0;
+        };
+        let w = l.axis + v_axis;
+        let s = w.length();
+        let e = l.spread.chord() + v_spread.chord();
+        if s.is_nan() || s <= e {
+            return 1.0;
+        }
+        let spread = cone.radius.plus(Angle::with_sin(e / s));
+        let gamma = Angle::between(cone.axis, w);
+        let (gamma_min, gamma_max) = (gamma.minus(spread), gamma.plus(spread));
+        let x = match lighting.options.specular {
+            SpecularModel::Reflection => {
+                let sin2 = gamma_min.sin.powi(2).min(gamma_max.sin.powi(2));
+                1.0 - (s - e).powi(2) / 2.0 * sin2
+            }
+            SpecularModel::HalfVector => gamma_min.cos,
+        };
+        if x <= 0.0 {
+            return 0.0;
+        }
+        let x = (x + COS_TOLERANCE).min(1.0);
+        let powf =
+            phong_lighting::f64::specular_power(x, shininess, phong_lighting::SpecularPower::Powf);
+        let p = if power == phong_lighting::SpecularPower::Powf {
+            powf
+        } else {
+            phong_lighting::f64::specular_power(x, shininess, power).max(powf)
+        };
+        (p * (1.0 + POWER_TOLERANCE)).min(1.0)
+    };
+    let reach = |cone: &Cone, l: &Seen| -> Reach {
+        let theta = Angle::between(cone.axis, l.axis);
+        let spread = cone.radius.plus(l.spread);
+        let d_max = theta.minus(spread).cos;
+        Reach {
+            d_max,
+            d_min: theta.plus(spread).cos,
+            specular: spec_bound(cone, l, d_max),
+        }
+    };
+
+    // Flat shading is only bounded where the corners' colours agree
+    // within the budget (the range bound contains them all).
+    let corner_spread = {
+        let clamped = [clamp(corners[0]), clamp(corners[1]), clamp(corners[2])];
+        (clamped[0].max(clamped[1]).max(clamped[2]) - clamped[0].min(clamped[1]).min(clamped[2]))
+            .max_element()
+    };
+    let flat_cone = if corner_spread > budget.lsb() / 255.0 {
+        None
+    } else {
+        // The face normal flat shading uses (none for a degenerate face).
+        let [p0, p1, p2] = t.positions;
+        phong_math::triangle_normal(p0, p1, p2).and_then(|face| cone(&[n[0], n[1], n[2], v(face)]))
+    };
+    let gouraud_cone = cone(&n);
+    if flat_cone.is_none() && gouraud_cone.is_none() {
+        return NONE;
+    }
+    let unit = n.iter().all(|x| (x.length() - 1.0).abs() <= UNIT_TOLERANCE);
+    let longest = |x: &[DVec3; 3]| {
+        (x[0] - x[1])
+            .length_squared()
+            .max((x[1] - x[2]).length_squared())
+            .max((x[2] - x[0]).length_squared())
+    };
+    let (dn2, dp2) = (longest(&n), longest(&p));
+
+    // Range bounds [lo, hi] over each cone, and the interpolation bound.
+    let (mut flat_lo, mut flat_hi) = (base, base);
+    let (mut lo, mut hi) = (base, base);
+    let mut interpolated = corners
+        .iter()
+        .map(|f| (*f - clamp(*f)).abs())
+        .fold(DVec3::ZERO, DVec3::max);
     for light in lighting.lights {
-        let seen = match *light {
+        let l = match *light {
             Light::Point {
                 position,
                 intensity,
@@ -368,139 +565,69 @@ pub(crate) fn bounds(lighting: &Lighting<'_>, material: &Material, t: &TriangleI
                 };
                 Seen {
                     axis,
-                    spread: 0.0,
+                    spread: Angle::ZERO,
                     distance: f64::INFINITY,
                     position: None,
                     intensity: v(intensity),
                 }
             }
         };
-        if seen.intensity.min_element() < 0.0 {
+        if l.intensity.min_element() < 0.0 {
             return NONE;
         }
-        lights.push(seen);
-    }
-
-    // The specular bound Sₗ of a light over the normals of `cone`.
-    let spec_bound = |cone: &Cone, l: &Seen, d_max: f64| -> f64 {
-        if !specular || d_max <= 0.0 {
-            return 0.0;
+        if let Some(k) = &flat_cone {
+            let r = reach(k, &l);
+            flat_lo += l.intensity * kd * r.d_min.max(0.0);
+            flat_hi += l.intensity * (kd * r.d_max.max(0.0) + ks * r.specular);
         }
-        let Some((v_axis, v_spread, _)) = eye else {
-            return 1.0;
+        let Some(k) = &gouraud_cone else {
+            continue;
         };
-        let w = l.axis + v_axis;
-        let s = w.length();
-        let e = 2.0 * (l.spread / 2.0).sin() + 2.0 * (v_spread / 2.0).sin();
-        if s.is_nan() || s <= e {
-            return 1.0;
+        let r = reach(k, &l);
+        lo += l.intensity * kd * r.d_min.max(0.0);
+        hi += l.intensity * (kd * r.d_max.max(0.0) + ks * r.specular);
+        if !unit || r.d_max <= 0.0 {
+            continue; // no interpolation bound, or no light on the triangle's front
         }
-        let h_spread = (e / s).asin();
-        let gamma = angle(cone.axis, w);
-        let gamma_min = (gamma - cone.radius - h_spread).max(0.0);
-        let gamma_max = (gamma + cone.radius + h_spread).min(std::f64::consts::PI);
-        let x = match lighting.options.specular {
-            SpecularModel::Reflection => {
-                let sin2 = gamma_min.sin().powi(2).min(gamma_max.sin().powi(2));
-                1.0 - (s - e).powi(2) / 2.0 * sin2
-            }
-            SpecularModel::HalfVector => gamma_min.cos(),
-        };
-        if x <= 0.0 {
-            return 0.0;
-        }
-        let x = (x + COS_TOLERANCE).min(1.0);
-        let power = lighting.options.power;
-        let p = phong_lighting::f64::specular_power(x, shininess, power).max(
-            phong_lighting::f64::specular_power(x, shininess, phong_lighting::SpecularPower::Powf),
-        );
-        (p * (1.0 + POWER_TOLERANCE)).min(1.0)
-    };
-
-    // The range bound over the normals of `cone`: clamp(F_hi) − clamp(F_lo).
-    let range = |cone: &Cone| -> DVec3 {
-        let mut lo = base;
-        let mut hi = base;
-        for l in &lights {
-            let theta = angle(cone.axis, l.axis);
-            let spread = cone.radius + l.spread;
-            let d_max = (theta - spread).max(0.0).cos();
-            let d_min = (theta + spread).min(std::f64::consts::PI).cos();
-            lo += l.intensity * kd * d_min.max(0.0);
-            hi += l.intensity * (kd * d_max.max(0.0) + ks * spec_bound(cone, l, d_max));
-        }
-        let clamp = |x: DVec3| x.clamp(DVec3::ZERO, DVec3::ONE);
-        clamp(hi) - clamp(lo)
-    };
-
-    let flat = {
-        let face = v(t.face_normal);
-        match cone(&[n[0], n[1], n[2], face]) {
-            Some(k) if face != DVec3::ZERO => range(&k).max_element() + MARGIN,
-            _ => f64::INFINITY,
-        }
-    };
-    let Some(k) = cone(&n) else {
-        return Bounds {
-            flat,
-            gouraud: f64::INFINITY,
-        };
-    };
-    let ranged = range(&k);
-    let unit = n.iter().all(|x| (x.length() - 1.0).abs() <= UNIT_TOLERANCE);
-    let interpolated = if unit {
-        let pairs = [(0, 1), (1, 2), (2, 0)];
-        let dn2 = pairs
-            .map(|(i, j)| (n[i] - n[j]).length_squared())
-            .into_iter()
-            .fold(0.0f64, f64::max);
-        let dp2 = pairs
-            .map(|(i, j)| (p[i] - p[j]).length_squared())
-            .into_iter()
-            .fold(0.0f64, f64::max);
-        let corners = t.corner_colors.map(v);
-        let over = corners
+        let d = std::array::from_fn::<f64, 3, _>(|i| {
+            let dir = l
+                .position
+                .map_or(l.axis, |q| (q - p[i]).normalize_or_zero());
+            dir.dot(n[i])
+        });
+        let (neg, pos) = d
             .iter()
-            .map(|f| (*f - f.clamp(DVec3::ZERO, DVec3::ONE)).abs())
-            .fold(DVec3::ZERO, DVec3::max);
-        let mut err = over;
-        for l in &lights {
-            let theta = angle(k.axis, l.axis);
-            let d_max = (theta - k.radius - l.spread).max(0.0).cos();
-            if d_max <= 0.0 {
-                continue; // no light reaches the triangle's front
-            }
-            let d = std::array::from_fn::<f64, 3, _>(|i| {
-                let dir = l
-                    .position
-                    .map_or(l.axis, |q| (q - p[i]).normalize_or_zero());
-                dir.dot(n[i])
-            });
-            let (neg, pos) = d
-                .iter()
-                .fold((0.0f64, 0.0f64), |(a, b), &x| (a.max(-x), b.max(x)));
-            let sign = neg.min(pos);
-            let q = (dn2 / 3.0).min(1.0);
-            let d_min = (theta + k.radius + l.spread)
-                .min(std::f64::consts::PI)
-                .cos();
-            let a = d_max.abs().max(d_min.abs()).min(1.0);
-            let spread = a * q / (1.0 + (1.0 - q).sqrt());
-            let moving = if l.distance.is_finite() {
-                let r = l.distance;
-                0.5 * dp2 / (r * r) + (dp2 * dn2).sqrt() / (3.0 * r)
-            } else {
-                0.0
-            };
-            err += l.intensity * (kd * (sign + spread + moving) + ks * spec_bound(&k, l, d_max));
-        }
-        err
-    } else {
-        DVec3::INFINITY
+            .fold((0.0f64, 0.0f64), |(a, b), &x| (a.max(-x), b.max(x)));
+        let sign = neg.min(pos);
+        let q = (dn2 / 3.0).min(1.0);
+        let a = r.d_max.abs().max(r.d_min.abs()).min(1.0);
+        let spread = a * q / (1.0 + (1.0 - q).sqrt());
+        let moving = if l.distance.is_finite() {
+            let dist = l.distance;
+            0.5 * dp2 / (dist * dist) + (dp2 * dn2).sqrt() / (3.0 * dist)
+        } else {
+            0.0
+        };
+        interpolated += l.intensity * (kd * (sign + spread + moving) + ks * r.specular);
+    }
+    let flat = match flat_cone {
+        Some(_) => (clamp(flat_hi) - clamp(flat_lo)).max_element() + MARGIN,
+        None => f64::INFINITY,
     };
-    let gouraud = ranged.min(interpolated).max_element() + MARGIN;
+    let gouraud = match gouraud_cone {
+        Some(_) => {
+            let ranged = clamp(hi) - clamp(lo);
+            let e = if unit {
+                ranged.min(interpolated)
+            } else {
+                ranged
+            };
+            e.max_element() + MARGIN
+        }
+        None => f64::INFINITY,
+    };
     Bounds {
-        flat,
+        flat: if flat.is_nan() { f64::INFINITY } else { flat },
         gouraud: if gouraud.is_nan() {
             f64::INFINITY
         } else {
@@ -512,7 +639,93 @@ pub(crate) fn bounds(lighting: &Lighting<'_>, material: &Material, t: &TriangleI
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+    use std::f64::consts::PI;
     use std::hash::{BuildHasher, RandomState};
+
+    /// The angle helpers against `f64` trigonometry: a few ULP of values
+    /// ≤ 1 each, so `1e-12` absolute (cosines near ±1 of angles near 0 or π
+    /// are the worst case; still far below `MARGIN` = 2·10⁻⁴).
+    const TRIG: f64 = 1e-12;
+
+    fn angle_of(t: f64) -> Angle {
+        Angle {
+            cos: t.cos(),
+            sin: t.sin(),
+        }
+    }
+
+    fn direction() -> impl Strategy<Value = DVec3> {
+        (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0)
+            .prop_map(|(x, y, z)| DVec3::new(x, y, z))
+            .prop_filter("a direction", |v| v.length() > 1e-3)
+    }
+
+    proptest! {
+        #[test]
+        fn sums_and_differences_of_angles_are_the_clamped_ones(a in 0.0..PI, b in 0.0..PI) {
+            let (x, y) = (angle_of(a), angle_of(b));
+            let sum = x.plus(y);
+            let t = (a + b).min(PI);
+            prop_assert!((sum.cos - t.cos()).abs() <= TRIG, "cos({a} + {b})");
+            prop_assert!((sum.sin - t.sin()).abs() <= TRIG, "sin({a} + {b})");
+            let diff = x.minus(y);
+            let t = (a - b).max(0.0);
+            prop_assert!((diff.cos - t.cos()).abs() <= TRIG, "cos({a} − {b})");
+            prop_assert!((diff.sin - t.sin()).abs() <= TRIG, "sin({a} − {b})");
+            prop_assert!(sum.sin >= 0.0 && diff.sin >= 0.0);
+        }
+
+        #[test]
+        fn the_angle_between_two_vectors_is_atan2s(a in direction(), b in direction()) {
+            let t = a.cross(b).length().atan2(a.dot(b));
+            let g = Angle::between(a, b);
+            prop_assert!((g.cos - t.cos()).abs() <= TRIG && (g.sin - t.sin()).abs() <= TRIG);
+        }
+
+        #[test]
+        fn acute_angles_from_their_sine_and_their_chords(s in 0.0f64..=1.0) {
+            let g = Angle::with_sin(s);
+            let t = s.asin();
+            prop_assert!((g.cos - t.cos()).abs() <= TRIG);
+            prop_assert!((g.chord() - 2.0 * (t / 2.0).sin()).abs() <= TRIG, "chord of {t}");
+        }
+
+        #[test]
+        fn a_cone_holds_its_directions(a in direction(), b in direction(), c in direction()) {
+            let Some(k) = cone(&[a, b, c]) else {
+                // No cone: a direction at 0.49·π or more from the axis.
+                let axis = (a.normalize() + b.normalize() + c.normalize()).normalize_or_zero();
+                prop_assert!(
+                    axis == DVec3::ZERO
+                        || [a, b, c].iter().any(|d| d.normalize().dot(axis) <= WIDEST_CONE_COS + 1e-12)
+                );
+                return Ok(());
+            };
+            prop_assert!(k.radius.cos > WIDEST_CONE_COS);
+            let widest = [a, b, c]
+                .iter()
+                .map(|d| d.cross(k.axis).length().atan2(d.dot(k.axis)))
+                .fold(0.0f64, f64::max);
+            prop_assert!((k.radius.sin.atan2(k.radius.cos) - widest).abs() <= 1e-12);
+        }
+    }
+
+    #[test]
+    fn angles_at_the_ends_of_their_range() {
+        let right = angle_of(PI / 2.0);
+        assert_eq!(right.plus(right).cos, -1.0, "π/2 + π/2 = π exactly");
+        assert_eq!(Angle::ZERO.minus(right).cos, 1.0, "0 − π/2 is 0");
+        assert_eq!(Angle::STRAIGHT.plus(Angle::ZERO).cos, -1.0);
+        assert_eq!(Angle::ZERO.chord(), 0.0);
+        assert!((Angle::with_sin(1.0).chord() - 2f64.sqrt()).abs() <= TRIG);
+        assert!(cone(&[DVec3::X, -DVec3::X]).is_none(), "no axis");
+        assert!(cone(&[DVec3::X, DVec3::ZERO]).is_none(), "a zero direction");
+        assert!(cone(&[DVec3::X, DVec3::Y]).is_some(), "45° from the axis");
+        let wide = DVec3::new(1.0, 0.0, 0.0);
+        let far = DVec3::new((0.99 * PI).cos(), (0.99 * PI).sin(), 0.0);
+        assert!(cone(&[wide, far]).is_none(), "0.495·π from the axis");
+    }
 
     #[test]
     fn budgets_are_finite_and_in_range() {

@@ -558,10 +558,15 @@ fn choose(
     let input = TriangleInput {
         positions,
         normals: idx.map(|i| prep.normals[i]),
-        face_normal: face_normal(positions),
         corner_colors: idx.map(|i| raw.get(i).copied().unwrap_or(Vec3::INFINITY)),
     };
-    bounds(lighting, &lighting.materials[material as usize], &input).choose(budget)
+    bounds(
+        lighting,
+        &lighting.materials[material as usize],
+        &input,
+        budget,
+    )
+    .choose(budget)
 }
 
 /// The shading payload of triangle `t` of mesh `mi` (called once per

@@ -39,6 +39,11 @@ pub struct VsPhong {
     pub phong_pixels: f64,
     /// Share of the shaded pixels shaded flat.
     pub flat_pixels: f64,
+    /// Share of the shaded pixels where the Gouraud frame differs from the
+    /// Phong frame by more than the budget: a lower bound on the share any
+    /// correct per-triangle choice must light per pixel (per pixel; a
+    /// triangle with one such pixel must be Phong as a whole).
+    pub gouraud_over_budget: f64,
 }
 
 /// A fitted order of convergence: `rmse ≈ C·T^slope` over the meshes of one family
@@ -263,13 +268,18 @@ impl StudyReport {
                 "Each adaptive frame against the Phong frame of the same mesh and exponent: \
                  the largest channel difference of the linear images (the budget bounds it) and \
                  of the 8-bit images (at most ⌊budget⌋ + 1, the rounding step), the share of \
-                 pixels lit per pixel and shaded flat, and the time relative to Phong.\n"
+                 pixels lit per pixel, the share of pixels where the Gouraud frame is off Phong by more \
+                 than the budget (no correct choice can light fewer per pixel), the share shaded \
+                 flat, and the time relative to Phong and to Gouraud.\n"
             );
             let _ = writeln!(
                 s,
-                "| n | mesh | triangles | budget (LSB) | max vs Phong (LSB, linear) | max vs Phong (8-bit) | Phong pixels | flat pixels | × Phong | max vs truth (LSB) |"
+                "| n | mesh | triangles | budget (LSB) | max vs Phong (LSB, linear) | max vs Phong (8-bit) | Phong pixels | Gouraud over budget | flat pixels | × Phong | × Gouraud | max vs truth (LSB) |"
             );
-            let _ = writeln!(s, "|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+            let _ = writeln!(
+                s,
+                "|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+            );
             for m in adaptive {
                 let c = &m.candidate;
                 let (Shading::Adaptive(b), Some(v)) = (c.shading, m.vs_phong) else {
@@ -277,9 +287,12 @@ impl StudyReport {
                 };
                 let base = self.find(c.mesh, Shading::Phong, c.shininess, c.power);
                 let r = base.map_or(f64::NAN, |p| ratio(m.time.median, p.time.median));
+                let g = self
+                    .find(c.mesh, Shading::Gouraud, c.shininess, c.power)
+                    .map_or(f64::NAN, |p| ratio(m.time.median, p.time.median));
                 let _ = writeln!(
                     s,
-                    "| {} | {} | {} | {} | {:.3} | {} | {:.1} % | {:.1} % | {:.2} | {:.1} |",
+                    "| {} | {} | {} | {} | {:.3} | {} | {:.1} % | {:.1} % | {:.1} % | {:.2} | {:.2} | {:.1} |",
                     c.shininess,
                     c.mesh.label(),
                     m.triangles,
@@ -287,8 +300,10 @@ impl StudyReport {
                     v.max_linear_lsb,
                     v.max_byte,
                     100.0 * v.phong_pixels,
+                    100.0 * v.gouraud_over_budget,
                     100.0 * v.flat_pixels,
                     r,
+                    g,
                     m.error.max_lsb,
                 );
             }

@@ -211,7 +211,7 @@ pub fn run(
                     &covered,
                 )?;
                 triangles[i] = frame.stats.triangles;
-                if matches!(c.shading, Shading::Adaptive(_)) {
+                if let Shading::Adaptive(budget) = c.shading {
                     let phong = Candidate {
                         shading: Shading::Phong,
                         ..*c
@@ -222,7 +222,17 @@ pub fn run(
                             source,
                         }
                     })?;
-                    vs_phong[i] = Some(versus_phong(&frame, &p));
+                    let gouraud = Candidate {
+                        shading: Shading::Gouraud,
+                        ..*c
+                    };
+                    let g = render(scene, &options_for(&gouraud)).map_err(|source| {
+                        StudyError::Render {
+                            candidate: describe(&gouraud),
+                            source,
+                        }
+                    })?;
+                    vs_phong[i] = Some(versus_phong(&frame, &p, &g, budget.lsb()));
                 }
             }
             Ok(())
@@ -274,8 +284,15 @@ pub fn run(
     })
 }
 
-/// An adaptive frame against the Phong frame of the same candidate.
-fn versus_phong(adaptive: &phong_raster::Frame, phong: &phong_raster::Frame) -> VsPhong {
+/// An adaptive frame against the Phong frame of the same candidate (and
+/// the Gouraud frame against the Phong frame, for the least share of pixels
+/// any correct choice must light per pixel).
+fn versus_phong(
+    adaptive: &phong_raster::Frame,
+    phong: &phong_raster::Frame,
+    gouraud: &phong_raster::Frame,
+    budget: f64,
+) -> VsPhong {
     let max_linear_lsb = adaptive
         .color
         .iter()
@@ -292,11 +309,18 @@ fn versus_phong(adaptive: &phong_raster::Frame, phong: &phong_raster::Frame) -> 
     let st = &adaptive.stats;
     #[expect(clippy::cast_precision_loss, reason = "pixel counts < 2⁵³")]
     let share = |n: usize| n as f64 / st.pixels_shaded.max(1) as f64;
+    let gouraud_over = gouraud
+        .color
+        .iter()
+        .zip(&phong.color)
+        .filter(|(g, p)| f64::from((**g - **p).abs().max_element()) * 255.0 > budget)
+        .count();
     VsPhong {
         max_linear_lsb,
         max_byte,
         phong_pixels: share(st.phong.pixels),
         flat_pixels: share(st.flat.pixels),
+        gouraud_over_budget: share(gouraud_over),
     }
 }
 

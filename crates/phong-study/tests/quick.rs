@@ -529,6 +529,12 @@ fn adaptive_is_within_budget_of_phong_in_the_study() {
         assert!(v.max_linear_lsb <= b.lsb(), "{m:?}");
         assert!(f64::from(v.max_byte) <= b.lsb().floor() + 1.0, "{m:?}");
         assert!((0.0..=1.0).contains(&v.phong_pixels), "{m:?}");
+        assert!((0.0..=1.0).contains(&v.gouraud_over_budget), "{m:?}");
+        if m.candidate.shininess == 500.0 && m.triangles == 1280 {
+            // Gouraud misses the highlight of the 1,280-triangle sphere by
+            // far more than any budget measured.
+            assert!(v.gouraud_over_budget > 0.001, "{m:?}");
+        }
         seen += 1;
     }
     assert!(seen >= 4, "every budget measured: {seen}");

@@ -329,9 +329,9 @@ fn every_scene_is_within_budget() {
         "the repository's scenes at least: {files:?}"
     );
     println!(
-        "| scene | triangles | budget | max vs Phong (LSB, linear) | max (8-bit) | flat px | Gouraud px | Phong px |"
+        "| scene | triangles | budget | max vs Phong (LSB, linear) | max (8-bit) | flat px | Gouraud px | Phong px | Gouraud over budget |"
     );
-    println!("|---|---:|---:|---:|---:|---:|---:|---:|");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     for path in files {
         let loaded = match phong_scene::load(&path) {
             Ok(l) => l,
@@ -353,6 +353,14 @@ fn every_scene_is_within_budget() {
             },
         )
         .expect("renders");
+        let gouraud = render(
+            &loaded.scene,
+            &RenderOptions {
+                shading: Shading::Gouraud,
+                ..base
+            },
+        )
+        .expect("renders");
         for b in [0.25, 0.5, 1.0, 2.0] {
             let budget = Budget::new(b).expect("in range");
             let a = render(
@@ -370,10 +378,21 @@ fn every_scene_is_within_budget() {
                 .unwrap_or(&path)
                 .display()
                 .to_string();
+            // Pixels where plain Gouraud is off Phong by more than the
+            // budget (printed, not asserted: the claim checked is `linear`
+            // above): no correct choice can shade one of them Gouraud, so
+            // they show how far the bound is from the least per-pixel work.
+            let over = gouraud
+                .color
+                .iter()
+                .zip(&phong.color)
+                .filter(|(g, p)| f64::from((**g - **p).abs().max_element()) * 255.0 > b)
+                .count();
             println!(
-                "| {name} | {} | {b} | {linear:.3} | {bytes} | {} | {} | {} |",
+                "| {name} | {} | {b} | {linear:.3} | {bytes} | {} | {} | {} | {over} |",
                 s.triangles, s.flat.pixels, s.gouraud.pixels, s.phong.pixels
             );
+
             assert!(linear <= b, "{name} at {b}: {linear}");
             #[expect(
                 clippy::cast_possible_truncation,

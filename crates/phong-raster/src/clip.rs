@@ -186,6 +186,26 @@ mod tests {
         GuardBand::new(640, 480, crate::fixed::GUARD_PIXELS)
     }
 
+    /// The guard planes scale with `w` (`|x| ≤ gₓ·w`): a point 1 % inside
+    /// or outside each of them at several depths gets the right bit.
+    #[test]
+    fn guard_planes_scale_with_w() {
+        let g = guard();
+        for w in [0.25f32, 1.0, 4.0, 100.0] {
+            for (axis, extent, bits) in [(0usize, g.gx, [4u8, 8]), (1, g.gy, [16, 32])] {
+                for (sign, bit) in [(1.0f32, bits[0]), (-1.0, bits[1])] {
+                    let at = |f: f32| {
+                        let mut p = Vec4::new(0.0, 0.0, 0.0, w);
+                        p[axis] = sign * f * extent * w;
+                        g.outcode(p)
+                    };
+                    assert_eq!(at(0.99), 0, "w = {w}, axis {axis}, sign {sign}: inside");
+                    assert_eq!(at(1.01), bit, "w = {w}, axis {axis}, sign {sign}: outside");
+                }
+            }
+        }
+    }
+
     #[test]
     fn inside_triangle_has_no_outcode() {
         let g = guard();

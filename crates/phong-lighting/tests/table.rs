@@ -221,3 +221,34 @@ fn extra_letters_in_the_query_each_cost_an_edit() {
         "2 deletions from jade: {near:?}"
     );
 }
+
+/// The cut-off `max(2, |candidate|/2)` at work on long names, where it is
+/// more than 2: "polished bronze" (15 bytes, cut-off 7) is suggested for a
+/// query 3 edits away, and "yellow plastic" (14 bytes, cut-off 7) for a
+/// query exactly 7 edits away ("yellow-": delete "plastic") but not for one
+/// 8 edits away ("yellow"); "yellow rubber" (13 bytes, cut-off 6) likewise
+/// at 6 and 7 edits. A cut-off of 2 for every name would suggest none of
+/// these.
+#[test]
+fn long_names_are_suggested_up_to_half_their_length_in_edits() {
+    let all = builtin_materials().len();
+    assert_eq!(
+        closest_material_names("polshd bronz", 1),
+        ["polished bronze"],
+        "3 edits from polished bronze, within its cut-off 7"
+    );
+    let at_cut_off = closest_material_names("yellow-", all);
+    assert!(
+        at_cut_off.contains(&"yellow plastic"),
+        "7 edits from yellow plastic, its cut-off: {at_cut_off:?}"
+    );
+    assert!(
+        at_cut_off.contains(&"yellow rubber"),
+        "6 edits from yellow rubber, its cut-off: {at_cut_off:?}"
+    );
+    let beyond = closest_material_names("yellow", all);
+    assert!(
+        !beyond.contains(&"yellow plastic") && !beyond.contains(&"yellow rubber"),
+        "8 and 7 edits, one beyond each cut-off: {beyond:?}"
+    );
+}

@@ -91,20 +91,29 @@ fn lights() -> [Light; 3] {
 /// Every lane against `shade`: equal bit for bit, or (for `Powf` with a
 /// specular term) within the documented bound of `shade_lanes`.
 fn check_lanes(m: &Material, points: &[SurfacePoint; LANES], mask: LaneMask) {
-    let lights = lights();
+    check_lanes_with(&lights(), m, points, mask);
+}
+
+/// [`check_lanes`] with the given lights.
+fn check_lanes_with(
+    lights: &[Light],
+    m: &Material,
+    points: &[SurfacePoint; LANES],
+    mask: LaneMask,
+) {
     let ambient = Vec3::splat(0.2);
     let packed = pack(points);
     for power in POWERS {
         for specular in MODELS {
             let options = ShadeOptions { specular, power };
-            let out = shade_lanes(m, ambient, &lights, &packed, mask, &options);
+            let out = shade_lanes(m, ambient, lights, &packed, mask, &options);
             for (i, p) in points.iter().enumerate() {
                 let lane = out.lane(i);
                 if !mask.get(i) {
                     assert_eq!(bits(lane), [0; 3], "masked lane {i} is +0");
                     continue;
                 }
-                let one = shade(m, ambient, &lights, p, &options);
+                let one = shade(m, ambient, lights, p, &options);
                 let exact_match = !uses_powf(power, m.shininess)
                     || m.illum != Illum::Specular
                     || m.ks == Vec3::ZERO;
@@ -485,4 +494,129 @@ fn masks() {
         (-0.0f32).to_bits(),
         "inactive lane takes the second, bit for bit"
     );
+}
+
+/// Sixteen directions spread over the sphere (a Fibonacci lattice), in f64.
+fn sphere_directions() -> [glam::DVec3; LANES] {
+    std::array::from_fn(|i| {
+        let z = 1.0 - (2.0 * i as f64 + 1.0) / LANES as f64;
+        let r = (1.0 - z * z).sqrt();
+        let phi = 2.399_963_229_728_653 * i as f64; // the golden angle
+        glam::DVec3::new(r * phi.cos(), r * phi.sin(), z)
+    })
+}
+
+/// A point light at every distance that changes `normalize`'s path, in
+/// sixteen directions that are not along an axis (so the rounding of each
+/// path shows): at and 2·10⁻⁷ beyond unit length, where most squared
+/// lengths are within 6ε of 1 (returned unchanged, not scaled),
+/// 10⁻³…10⁻⁴ (‖L‖² far below 6ε, scaled), and 2⁻⁵⁰…2⁻⁶³ (‖L‖² from
+/// 2⁻¹⁰⁰ to 2⁻¹²⁶, on both sides of the fast path's floor
+/// `MIN_POSITIVE/ε = 2⁻¹⁰³`, below which `normalize` rescales by a power
+/// of two first). Each lane equal to `shade` bit for bit (the exact
+/// options), as `check_lanes` requires.
+#[test]
+fn point_lights_at_every_distance_match_shade() {
+    let light = [Light::Point {
+        position: Vec3::ZERO,
+        intensity: Vec3::new(0.7, 0.6, 0.5),
+    }];
+    let m = material(
+        Vec3::splat(0.1),
+        Vec3::new(0.6, 0.5, 0.4),
+        Vec3::splat(0.5),
+        10.0,
+        Illum::Specular,
+    );
+    let dirs = sphere_directions();
+    let mut unit_but_not_one = 0;
+    for scale in [
+        1.0,
+        1.0 + 2e-7,
+        1e-3,
+        1e-4,
+        2f64.powi(-50),
+        2f64.powi(-52),
+        2f64.powi(-55),
+        2f64.powi(-58),
+        2f64.powi(-61),
+        2f64.powi(-63),
+    ] {
+        let points: [SurfacePoint; LANES] = std::array::from_fn(|i| {
+            let d = dirs[i];
+            // Facing the light, tilted towards the next direction.
+            let normal = (dirs[(i + 5) % LANES] * 0.4 - d).normalize();
+            SurfacePoint {
+                position: to_f32(d * scale),
+                normal: to_f32(normal),
+                to_viewer: to_f32((normal * 2.0 + dirs[(i + 3) % LANES]).normalize()),
+            }
+        });
+        if scale > 0.5 {
+            unit_but_not_one += points
+                .iter()
+                .filter(|p| {
+                    let l2 = p.position.dot(p.position);
+                    l2 != 1.0 && (l2 - 1.0).abs() <= 6.0 * f32::EPSILON
+                })
+                .count();
+        }
+        check_lanes_with(&light, &m, &points, LaneMask::ALL);
+    }
+    assert!(
+        unit_but_not_one >= 4,
+        "the unit-distance batches have lanes within 6ε of 1 but not 1: {unit_but_not_one}"
+    );
+}
+
+/// A result of exactly `FLUSH_THRESHOLD` = 2⁻³² is kept (only results
+/// below it are flushed), as by the scalar function: 0.5³² with `Powf`
+/// and `Fast` (n·log₂ x = −32 exactly, so 2ʸ is exact), and Schlick's
+/// x/(n(1 − x) + x) at x = 2⁻³², n = 1 (the denominator rounds to 1).
+#[test]
+fn a_power_of_exactly_the_flush_threshold_is_kept() {
+    let t = FLUSH_THRESHOLD;
+    assert_eq!(t, 2f32.powi(-32), "the threshold");
+    for (power, x, n) in [
+        (SpecularPower::Powf, 0.5f32, 32.0f32),
+        (SpecularPower::Fast, 0.5, 32.0),
+        (SpecularPower::Integer, 0.5, 32.0),
+        (SpecularPower::Schlick, t, 1.0),
+    ] {
+        let lanes = specular_power_lanes(Lanes::splat(x), n, power);
+        assert_eq!(lanes.0[0], t, "{power:?} x {x:e} n {n}: lanes");
+        assert_eq!(
+            specular_power(x, n, power),
+            t,
+            "{power:?} x {x:e} n {n}: scalar"
+        );
+    }
+}
+
+/// The power of two's range reduction `2ʸ = 2ᵏ·2ᶠ` where the reduced
+/// `u = ½ − y` is an integer, the one place where the choice of k is a tie
+/// (f = ½, or f = −½ with k one higher): the lanes' `Fast` must make the
+/// scalar path's choice (f = ½, k = ⌈y − ½⌉), bit for bit. That happens at
+/// every half-integer y from −0.5 to −31.5 and at the floats next to them
+/// whose `½ − y` rounds to the integer (ties to even). x = 2⁻ʲ (j = 1, 2, 4)
+/// has t = 0, so y = −j·n exactly.
+#[test]
+fn fast_power_at_half_integer_exponents_equals_the_scalar_function() {
+    let mut ties = 0;
+    for j in [1, 2, 4] {
+        let x = 0.5f32.powi(j);
+        for h in 0..32 {
+            let centre = (0.5 + h as f32) / j as f32;
+            for step in -2i32..=2 {
+                let n = f32::from_bits(centre.to_bits().wrapping_add_signed(step));
+                let y = -(j as f32) * n;
+                let u = -(y - 0.5);
+                ties += usize::from(u.fract() == 0.0);
+                let p = specular_power_lanes(Lanes::splat(x), n, SpecularPower::Fast);
+                let s = specular_power(x, n, SpecularPower::Fast);
+                assert_eq!(p.0[0].to_bits(), s.to_bits(), "x {x} n {n} (y = {y})");
+            }
+        }
+    }
+    assert!(ties >= 3 * 32, "integer u reached: {ties}");
 }

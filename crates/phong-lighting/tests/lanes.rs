@@ -620,3 +620,33 @@ fn fast_power_at_half_integer_exponents_equals_the_scalar_function() {
     }
     assert!(ties >= 3 * 32, "integer u reached: {ties}");
 }
+
+/// The half vector's guard at its boundary: L = (2⁻⁶³, 0.6, 0.8) and
+/// V = (0, −0.6, −0.8) give H = L + V = (2⁻⁶³, 0, 0) exactly, so
+/// ‖H‖² = 2⁻¹²⁶ = `f32::MIN_POSITIVE`, which `shade` does not count as a
+/// half vector (`‖H‖² > MIN_POSITIVE` is required). With N = x̂ the lanes'
+/// (N·L + N·V)/‖H‖ would be exactly 1 there, a full highlight; they must
+/// agree with `shade` bit for bit instead (no highlight, for every option).
+#[test]
+fn half_vector_at_exactly_min_positive_matches_shade() {
+    let tiny = 2f32.powi(-63);
+    let light = [Light::Directional {
+        to_light: Vec3::new(tiny, 0.6, 0.8),
+        intensity: Vec3::ONE,
+    }];
+    let p = SurfacePoint {
+        position: Vec3::ZERO,
+        normal: Vec3::X,
+        to_viewer: Vec3::new(0.0, -0.6, -0.8),
+    };
+    let h = Vec3::new(tiny, 0.6, 0.8) + p.to_viewer;
+    assert_eq!(h.dot(h), f32::MIN_POSITIVE, "‖H‖² at the boundary");
+    let m = material(
+        Vec3::ZERO,
+        Vec3::splat(0.5),
+        Vec3::splat(0.8),
+        10.0,
+        Illum::Specular,
+    );
+    check_lanes_with(&light, &m, &[p; LANES], LaneMask::ALL);
+}

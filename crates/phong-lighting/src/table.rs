@@ -197,3 +197,85 @@ const fn parse_row(line: &'static [u8]) -> RawRow {
         alpha: values[12],
     }
 }
+
+#[cfg(test)]
+mod tests {
+    //! The parser on inputs the embedded file does not contain (CR LF line
+    //! ends, blank lines, no final newline, negative numbers): the file
+    //! could be saved that way, and must then give the same table.
+
+    use alloc::string::String;
+
+    use super::*;
+
+    /// Field by field, exactly (each number is one correctly rounded value).
+    fn assert_same_rows(got: &[RawRow; ROWS], what: &str) {
+        for (g, w) in got.iter().zip(&RAW) {
+            assert_eq!(g.name, w.name, "{what}: name");
+            assert_eq!(g.ambient, w.ambient, "{what}: ambient of {}", w.name);
+            assert_eq!(g.diffuse, w.diffuse, "{what}: diffuse of {}", w.name);
+            assert_eq!(g.specular, w.specular, "{what}: specular of {}", w.name);
+            assert_eq!(
+                g.shininess_gl, w.shininess_gl,
+                "{what}: shininess of {}",
+                w.name
+            );
+            assert_eq!(g.alpha, w.alpha, "{what}: alpha of {}", w.name);
+        }
+    }
+
+    fn leak(text: String) -> &'static [u8] {
+        text.leak().as_bytes()
+    }
+
+    #[test]
+    fn crlf_blank_lines_and_no_final_newline_give_the_same_table() {
+        assert!(
+            TSV.ends_with('\n') && !TSV.contains('\r'),
+            "the file as stored"
+        );
+        assert_eq!(RAW.len(), 29, "the rows parsed at compile time");
+        let crlf = TSV.replace('\n', "\r\n");
+        assert_same_rows(&parse_table(leak(crlf.clone())), "CR LF");
+        let blank = String::from("\n\r\n") + &TSV.replace('\n', "\n\n\r\n");
+        assert_same_rows(&parse_table(leak(blank)), "blank lines");
+        let unterminated = String::from(TSV.trim_end_matches('\n'));
+        assert_same_rows(&parse_table(leak(unterminated)), "no final newline");
+        let crlf_unterminated = String::from(crlf.trim_end_matches("\r\n"));
+        assert_same_rows(
+            &parse_table(leak(crlf_unterminated)),
+            "CR LF, no final newline",
+        );
+    }
+
+    #[test]
+    fn count_rows_counts_lines_with_text_after_the_header() {
+        assert_eq!(count_rows(b"h\na\n"), 1, "one data line");
+        assert_eq!(count_rows(b"h\na"), 1, "no final newline");
+        assert_eq!(count_rows(b"h\r\na\r\n"), 1, "CR LF");
+        assert_eq!(
+            count_rows(b"\nh\n\na\r\n\r\nb"),
+            2,
+            "blank and CR-only lines"
+        );
+        assert_eq!(count_rows(TSV.as_bytes()), 29, "the embedded file");
+    }
+
+    #[test]
+    fn eq_compares_every_byte() {
+        assert!(eq(b"name\tambient", b"name\tambient"), "equal");
+        assert!(!eq(b"abc", b"abd"), "last byte differs");
+        assert!(!eq(b"xbc", b"abc"), "first byte differs");
+        assert!(!eq(b"ab", b"abc"), "lengths differ");
+        assert!(eq(b"", b""), "empty");
+    }
+
+    #[test]
+    fn parse_decimal_reads_signs_and_decimals() {
+        assert_eq!(parse_decimal(b"-0.5"), -0.5, "negative");
+        assert_eq!(parse_decimal(b"-3"), -3.0, "negative integer");
+        assert_eq!(parse_decimal(b"12.8"), 12.8, "correctly rounded 12.8");
+        assert_eq!(parse_decimal(b"0.727811"), 0.727_811, "six decimals");
+        assert_eq!(parse_decimal(b"7"), 7.0, "no point");
+    }
+}

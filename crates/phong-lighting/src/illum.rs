@@ -16,7 +16,11 @@
 ///
 /// `Default` is [`Illum::Specular`], the most complete local model and the
 /// model of the scene format's default material.
+///
+/// `#[non_exhaustive]`: a local part of another MTL model may be added, so a
+/// `match` outside this crate needs a wildcard arm.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[non_exhaustive]
 pub enum Illum {
     /// `illum 0`: "colour on, ambient off": the colour `kd`, no lighting and no emission.
     Color,

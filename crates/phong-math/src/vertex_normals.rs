@@ -21,8 +21,10 @@ use crate::wide::{self, Edges};
 /// Max       wᵢ = sin αᵢ / (|e₁||e₂|),  e₁, e₂ the face's edges at the vertex
 /// ```
 ///
-/// Shared by the `f32` and `f64` functions.
+/// Shared by the `f32` and `f64` functions. `#[non_exhaustive]`: weightings
+/// will be added, so a `match` outside this crate needs a wildcard arm.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum NormalWeighting {
     /// The lecture's `N = N̂1 + N̂2 + … + N̂n`: every face counts the same.
     /// Depends on the triangulation (a quad split in two counts twice).

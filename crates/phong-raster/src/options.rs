@@ -21,7 +21,11 @@ use crate::simd::SimdPath;
 /// Sources: H. Gouraud, "Continuous shading of curved surfaces", IEEE Trans.
 /// Computers C-20(6), 1971; B. T. Phong, "Illumination for computer generated
 /// pictures", CACM 18(6), 1975.
+///
+/// `#[non_exhaustive]`: techniques will be added, so a `match` outside this
+/// crate needs a wildcard arm.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum Shading {
     /// One lighting evaluation per face, at the centroid, with the face
     /// normal; no vertex normals are computed.

@@ -278,6 +278,8 @@ pub fn shading_name(shading: Shading) -> &'static str {
             2.0 => "adaptive-2",
             _ => "adaptive",
         },
+        // A technique added to phong-raster after this table was written.
+        _ => "other",
     }
 }
 

@@ -32,6 +32,8 @@ fn colour(shading: Shading) -> RGBColor {
             let mix = |a: f64, z: f64| (a + (z - a) * t * 0.6) as u8;
             RGBColor(mix(213.0, 255.0), mix(94.0, 255.0), mix(0.0, 255.0))
         }
+        // A technique added to phong-raster after this palette: grey.
+        _ => RGBColor(120, 120, 120),
     }
 }
 

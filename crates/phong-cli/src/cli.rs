@@ -5,8 +5,10 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand};
 use phong_output::Destination;
 
-use clap::builder::{EnumValueParser, TypedValueParser};
-use phong_scene::{ShadingName, SpecularName, WeightingName};
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+use phong_lighting::SpecularModel;
+use phong_math::NormalWeighting;
+use phong_raster::Shading;
 
 use crate::size::FrameSize;
 
@@ -103,52 +105,56 @@ pub enum Command {
     Profile(ProfileArgs),
 }
 
-/// The words of `--shading`: those of the scene format's `shading` key
-/// ([`ShadingName`], which has no clap dependency), with their help.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-enum ShadingArg {
-    /// Lighting once per face, at its centroid, with the face normal.
-    Flat,
-    /// Lighting per vertex, colours interpolated (Gouraud 1971).
-    Gouraud,
-    /// Normals interpolated linearly and renormalised, lighting per pixel (Phong 1973).
-    Phong,
-    /// As phong, with spherical (SLERP) interpolation of the normals.
-    PhongSlerp,
-    /// Per triangle the cheapest of flat, Gouraud and Phong whose error against per-pixel
-    /// Phong is provably within --budget.
-    Adaptive,
+/// A value parser for the words of one of the library's named enums
+/// (`Shading`, `SpecularModel`, `NormalWeighting`): the possible values, each
+/// with its help, come from the enum's own `ALL`, `name` and `summary`, so a
+/// value added to the enum is a value of the option, with no list here.
+fn named<T>(
+    all: &'static [T],
+    name: fn(T) -> &'static str,
+    summary: fn(T) -> &'static str,
+    from_name: fn(&str) -> Option<T>,
+) -> impl TypedValueParser<Value = T>
+where
+    T: Copy + Send + Sync + 'static,
+{
+    let values = all
+        .iter()
+        .map(|&v| PossibleValue::new(name(v)).help(summary(v)));
+    PossibleValuesParser::new(values).try_map(move |word: String| {
+        // PossibleValuesParser has refused every other word already.
+        from_name(&word).ok_or_else(|| format!("unknown value {word:?}"))
+    })
 }
 
-impl From<ShadingArg> for ShadingName {
-    fn from(a: ShadingArg) -> ShadingName {
-        match a {
-            ShadingArg::Flat => ShadingName::Flat,
-            ShadingArg::Gouraud => ShadingName::Gouraud,
-            ShadingArg::Phong => ShadingName::Phong,
-            ShadingArg::PhongSlerp => ShadingName::PhongSlerp,
-            ShadingArg::Adaptive => ShadingName::Adaptive(phong_raster::Budget::DEFAULT),
-        }
-    }
+/// `--shading`: [`Shading`]'s names.
+fn shading_parser() -> impl TypedValueParser<Value = Shading> {
+    named(
+        &Shading::ALL,
+        Shading::name,
+        Shading::summary,
+        Shading::from_name,
+    )
 }
 
-/// The words of `--specular`: those of the scene format's `specular` key
-/// ([`SpecularName`]), with their help.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-enum SpecularArg {
-    /// The textbook (R·V)^n, R = 2(L·N)N − L.
-    Reflection,
-    /// Blinn's (N·H)^n, H = normalize(L + V).
-    HalfVector,
+/// `--specular`: [`SpecularModel`]'s names.
+fn specular_parser() -> impl TypedValueParser<Value = SpecularModel> {
+    named(
+        &SpecularModel::ALL,
+        SpecularModel::name,
+        SpecularModel::summary,
+        SpecularModel::from_name,
+    )
 }
 
-impl From<SpecularArg> for SpecularName {
-    fn from(a: SpecularArg) -> SpecularName {
-        match a {
-            SpecularArg::Reflection => SpecularName::Reflection,
-            SpecularArg::HalfVector => SpecularName::HalfVector,
-        }
-    }
+/// `--weighting`: [`NormalWeighting`]'s names.
+fn weighting_parser() -> impl TypedValueParser<Value = NormalWeighting> {
+    named(
+        &NormalWeighting::ALL,
+        NormalWeighting::name,
+        NormalWeighting::summary,
+        NormalWeighting::from_name,
+    )
 }
 
 /// The help of every `-o`: how outputs are written.
@@ -160,12 +166,12 @@ const OUTPUT_HELP: &str = "Output PNG, or - for standard output (when it is not 
 #[derive(Debug, Clone, Args)]
 pub struct FrameArgs {
     /// Where lighting is evaluated [default: the scene's `shading`, else phong].
-    #[arg(long, value_parser = EnumValueParser::<ShadingArg>::new().map(ShadingName::from))]
-    pub shading: Option<ShadingName>,
+    #[arg(long, value_parser = shading_parser())]
+    pub shading: Option<Shading>,
     /// Specular term: reflection = (R·V)^n, half-vector = (N·H)^n [default: the scene's, else
     /// reflection].
-    #[arg(long, value_parser = EnumValueParser::<SpecularArg>::new().map(SpecularName::from))]
-    pub specular: Option<SpecularName>,
+    #[arg(long, value_parser = specular_parser())]
+    pub specular: Option<SpecularModel>,
     /// With --shading adaptive: the largest error, in 8-bit steps (1/255), that it may add
     /// against per-pixel Phong at any pixel, in [0, 255] [default: the scene's
     /// `adaptive_budget`, else 0.5].
@@ -329,31 +335,6 @@ pub struct InfoArgs {
     pub edges: EdgeArgs,
 }
 
-/// The words of `--weighting`: those of the scene format's `weighting` key
-/// ([`WeightingName`]), with their help.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-enum WeightingArg {
-    /// Every face counts the same (the lecture's sum of unit face normals).
-    Uniform,
-    /// Faces weighted by their area.
-    Area,
-    /// Faces weighted by their interior angle at the vertex (Thürmer & Wüthrich 1998).
-    Angle,
-    /// e1×e2 / (|e1|²·|e2|²), exact for vertices on a sphere (Max 1999).
-    Max,
-}
-
-impl From<WeightingArg> for WeightingName {
-    fn from(a: WeightingArg) -> WeightingName {
-        match a {
-            WeightingArg::Uniform => WeightingName::Uniform,
-            WeightingArg::Area => WeightingName::Area,
-            WeightingArg::Angle => WeightingName::Angle,
-            WeightingArg::Max => WeightingName::Max,
-        }
-    }
-}
-
 /// `--crease DEG` or `--crease none`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Crease(pub Option<f64>);
@@ -364,8 +345,8 @@ pub struct Crease(pub Option<f64>);
 pub struct EdgeArgs {
     /// How computed normals weight the faces around a vertex [default: each object's
     /// `weighting`, else uniform].
-    #[arg(long, value_name = "W", value_parser = EnumValueParser::<WeightingArg>::new().map(WeightingName::from))]
-    pub weighting: Option<WeightingName>,
+    #[arg(long, value_name = "W", value_parser = weighting_parser())]
+    pub weighting: Option<NormalWeighting>,
     /// Hard edges: duplicate the vertices along edges whose faces meet at more than DEG
     /// degrees (0 < DEG ≤ 180; 30–60 keeps a machined part's edges), for every object, which
     /// then gets computed normals; `none` splits nothing [default: each object's
@@ -391,8 +372,8 @@ pub struct EdgesArgs {
     #[arg(long, value_name = "DEG", default_value_t = 30.0, value_parser = parse_crease_deg)]
     pub crease: f64,
     /// How computed normals weight the faces around a vertex, in both rows.
-    #[arg(long, value_name = "W", default_value = "uniform", value_parser = EnumValueParser::<WeightingArg>::new().map(WeightingName::from))]
-    pub weighting: WeightingName,
+    #[arg(long, value_name = "W", default_value = "uniform", value_parser = weighting_parser())]
+    pub weighting: NormalWeighting,
 }
 
 fn parse_size(s: &str) -> Result<FrameSize, String> {
@@ -438,41 +419,91 @@ mod tests {
         Cli::command().debug_assert();
     }
 
+    /// The possible values of an option, as `--help` lists them, with their help.
+    fn possible(sub: &str, long: &str) -> Vec<(String, String)> {
+        let mut cmd = Cli::command();
+        cmd.build();
+        let sub = cmd.find_subcommand(sub).expect("the subcommand");
+        let arg = sub
+            .get_arguments()
+            .find(|a| a.get_long() == Some(long))
+            .expect("the option");
+        arg.get_possible_values()
+            .iter()
+            .map(|v| {
+                (
+                    v.get_name().to_owned(),
+                    v.get_help().map(|h| h.to_string()).unwrap_or_default(),
+                )
+            })
+            .collect()
+    }
+
     #[test]
     fn option_words_are_the_scene_formats() {
-        use clap::ValueEnum;
-        let words = |v: &[_]| -> Vec<String> {
-            v.iter()
-                .map(|a: &ShadingArg| {
-                    a.to_possible_value()
-                        .expect("visible")
-                        .get_name()
-                        .to_owned()
-                })
-                .collect()
+        // The words scene files take, written out: the options must list these, in this
+        // order, each with a line of help.
+        let expected: [(&str, &[&str]); 3] = [
+            (
+                "shading",
+                &["flat", "gouraud", "phong", "phong-slerp", "adaptive"],
+            ),
+            ("specular", &["reflection", "half-vector"]),
+            ("weighting", &["uniform", "area", "angle", "max"]),
+        ];
+        let uses = [
+            ("render", &["shading", "specular", "weighting"][..]),
+            ("check", &["shading", "specular"]),
+            ("compare", &["shading", "weighting"]),
+            ("info", &["weighting"]),
+            ("edges", &["weighting"]),
+        ];
+        for (sub, longs) in uses {
+            for (long, words) in expected {
+                if !longs.contains(&long) {
+                    continue;
+                }
+                let got = possible(sub, long);
+                let names: Vec<&str> = got.iter().map(|(n, _)| n.as_str()).collect();
+                assert_eq!(names, words, "{sub} --{long}");
+                assert!(
+                    got.iter().all(|(_, h)| h.len() > 10),
+                    "{sub} --{long}: every value has its help: {got:?}"
+                );
+            }
+        }
+        for (word, shading) in [
+            ("flat", Shading::Flat),
+            ("phong-slerp", Shading::PhongSlerp),
+            ("adaptive", Shading::Adaptive(phong_raster::Budget::DEFAULT)),
+        ] {
+            let cli =
+                Cli::try_parse_from(["phong", "render", "--shading", word]).expect("a scene word");
+            let Command::Render(r) = cli.command else {
+                panic!("render expected")
+            };
+            assert_eq!(r.frame.shading, Some(shading), "--shading {word}");
+        }
+        let cli = Cli::try_parse_from(["phong", "info", "--weighting", "max"]).expect("max");
+        let Command::Info(i) = cli.command else {
+            panic!("info expected")
         };
-        let shading: Vec<&str> = ShadingName::ALL.iter().map(|s| s.as_str()).collect();
-        assert_eq!(words(ShadingArg::value_variants()), shading, "--shading");
-        for a in ShadingArg::value_variants() {
-            let name = a.to_possible_value().expect("visible");
-            assert_eq!(
-                ShadingName::from(*a).as_str(),
-                name.get_name(),
-                "maps to its own word"
-            );
-        }
-        for a in SpecularArg::value_variants() {
-            let name = a.to_possible_value().expect("visible");
-            assert_eq!(
-                SpecularName::from(*a).as_str(),
-                name.get_name(),
-                "--specular"
-            );
-        }
         assert_eq!(
-            SpecularArg::value_variants().len(),
-            SpecularName::ALL.len(),
-            "every specular word"
+            i.edges.weighting,
+            Some(NormalWeighting::Max),
+            "--weighting max"
+        );
+    }
+
+    #[test]
+    fn an_unknown_word_lists_the_possible_values() {
+        let err = Cli::try_parse_from(["phong", "render", "--specular", "blinn"])
+            .expect_err("not a word of the format");
+        let text = err.to_string();
+        assert!(
+            text.contains("invalid value 'blinn' for '--specular <SPECULAR>'")
+                && text.contains("[possible values: reflection, half-vector]"),
+            "{text}"
         );
     }
 
@@ -514,8 +545,12 @@ mod tests {
         let Command::Render(r) = cli.command else {
             panic!("render expected")
         };
-        assert_eq!(r.frame.shading, Some(ShadingName::PhongSlerp), "shading");
-        assert_eq!(r.frame.specular, Some(SpecularName::HalfVector), "specular");
+        assert_eq!(r.frame.shading, Some(Shading::PhongSlerp), "shading");
+        assert_eq!(
+            r.frame.specular,
+            Some(SpecularModel::HalfVector),
+            "specular"
+        );
         assert_eq!(r.frame.size, FrameSize::new(320, 200).ok(), "size");
         assert_eq!(r.repeat, 7, "repeat");
         assert!(r.stats, "stats");

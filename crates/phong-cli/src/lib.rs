@@ -12,7 +12,7 @@
 //!
 //! ```
 //! use std::path::Path;
-//! use phong_cli::{SceneFile, ShadingName};
+//! use phong_cli::{SceneFile, Shading};
 //!
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
 //! let text = r#"{"resolution": [64, 48],
@@ -20,7 +20,7 @@
 //!              "fovy_deg": 45, "near": 0.1, "far": 100},
 //!   "objects": [{"mesh": {"generator": "icosphere", "level": 2}, "material": "jade"}]}"#;
 //! let scene = SceneFile::parse(text, "s.json", Path::new("."))?;
-//! assert_eq!(scene.shading, ShadingName::Phong); // the default
+//! assert_eq!(scene.shading, Shading::Phong); // the default
 //!
 //! // Strict: a wrong type names the file and the key.
 //! let bad = text.replace("\"level\": 2", "\"level\": \"2\"");
@@ -55,12 +55,14 @@ pub use label::{
     Canvas, DETAIL_COLOR, FIGURE_BACKGROUND, GAP, Panel, TITLE_COLOR, TextSize, compose, fit_text,
     text_width,
 };
+pub use phong_lighting::SpecularModel;
+pub use phong_math::NormalWeighting;
 pub use phong_output::{Destination, OutputError};
-pub use phong_scene::WeightingName;
+pub use phong_raster::Shading;
 pub use phong_scene::{
-    CameraSpec, HARNESS_MAX_LIGHTS, LightSpec, LoadedScene, MAX_GENERATED_TRIANGLES, MAX_UV_RINGS,
+    CameraSpec, HARNESS_MAX_LIGHTS, LoadedScene, MAX_GENERATED_TRIANGLES, MAX_UV_RINGS,
     MAX_UV_SEGMENTS, MaterialSpec, MeshSpec, NormalsName, ObjectReport, ObjectSpec, SceneError,
-    SceneFile, ShadingName, SpecularName, TransformSpec, save as scene_to_json,
+    SceneFile, TransformSpec, save as scene_to_json,
 };
 pub use size::{
     BYTES_PER_PIXEL, BYTES_PER_SAMPLE, FALLBACK_BUDGET, FrameSize, MAX_SIDE, SizeError,

@@ -25,6 +25,51 @@ pub enum SpecularModel {
     HalfVector,
 }
 
+impl SpecularModel {
+    /// Both models, the default first. The scene format's `specular` key and
+    /// the command line's `--specular` take exactly these names.
+    pub const ALL: [SpecularModel; 2] = [SpecularModel::Reflection, SpecularModel::HalfVector];
+
+    /// The model's name in scene files and on the command line: `reflection`
+    /// or `half-vector`.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            SpecularModel::Reflection => "reflection",
+            SpecularModel::HalfVector => "half-vector",
+        }
+    }
+
+    /// The model named `name` (as [`SpecularModel::name`] gives it), exactly:
+    /// no case folding.
+    ///
+    /// ```
+    /// use phong_lighting::SpecularModel;
+    /// assert_eq!(SpecularModel::from_name("half-vector"), Some(SpecularModel::HalfVector));
+    /// assert_eq!(SpecularModel::from_name("Reflection"), None);
+    /// ```
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<SpecularModel> {
+        SpecularModel::ALL.into_iter().find(|m| m.name() == name)
+    }
+
+    /// One line on the model, for help texts (`phong --help`).
+    #[must_use]
+    pub const fn summary(self) -> &'static str {
+        match self {
+            SpecularModel::Reflection => "The textbook (R·V)^n, R = 2(L·N)N − L",
+            SpecularModel::HalfVector => "Blinn's (N·H)^n, H = normalize(L + V)",
+        }
+    }
+}
+
+/// The name, as [`SpecularModel::name`] gives it.
+impl core::fmt::Display for SpecularModel {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// How `xⁿ` (x the specular cosine in [0, 1]) is evaluated; see
 /// `specular_power` for the exact definition and the measured error of each.
 ///

@@ -46,6 +46,67 @@ pub enum NormalWeighting {
     Max,
 }
 
+impl NormalWeighting {
+    /// Every weighting once, the default first. The scene format's
+    /// `weighting` key and the command line's `--weighting` take exactly
+    /// these names.
+    pub const ALL: [NormalWeighting; 4] = [
+        NormalWeighting::Uniform,
+        NormalWeighting::Area,
+        NormalWeighting::Angle,
+        NormalWeighting::Max,
+    ];
+
+    /// The weighting's name in scene files and on the command line:
+    /// `uniform`, `area`, `angle` or `max`.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            NormalWeighting::Uniform => "uniform",
+            NormalWeighting::Area => "area",
+            NormalWeighting::Angle => "angle",
+            NormalWeighting::Max => "max",
+        }
+    }
+
+    /// The weighting named `name` (as [`NormalWeighting::name`] gives it),
+    /// exactly: no case folding.
+    ///
+    /// ```
+    /// use phong_math::NormalWeighting;
+    /// assert_eq!(NormalWeighting::from_name("angle"), Some(NormalWeighting::Angle));
+    /// assert_eq!(NormalWeighting::from_name("Area"), None);
+    /// ```
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<NormalWeighting> {
+        NormalWeighting::ALL.into_iter().find(|w| w.name() == name)
+    }
+
+    /// One line on the weighting, for help texts (`phong --help`).
+    #[must_use]
+    pub const fn summary(self) -> &'static str {
+        match self {
+            NormalWeighting::Uniform => {
+                "Every face counts the same (the lecture's sum of unit face normals)"
+            }
+            NormalWeighting::Area => "Faces weighted by their area",
+            NormalWeighting::Angle => {
+                "Faces weighted by their interior angle at the vertex (Thürmer & Wüthrich 1998)"
+            }
+            NormalWeighting::Max => {
+                "e1×e2 / (|e1|²·|e2|²), exact for vertices on a sphere (Max 1999)"
+            }
+        }
+    }
+}
+
+/// The name, as [`NormalWeighting::name`] gives it.
+impl core::fmt::Display for NormalWeighting {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// Below this fraction of `Σ|wᵢ|` a sum of face normals is rounding noise.
 /// Face normals carry ~2ε of error each, so a sum under 16ε·Σ|wᵢ| has no
 /// reliable direction; it is reported as cancelled (zero).

@@ -49,6 +49,71 @@ pub enum Shading {
 }
 
 impl Shading {
+    /// Every technique once, in the order the scene format lists them;
+    /// `Adaptive` with [`Budget::DEFAULT`]. The scene format's `shading` key
+    /// and the command line's `--shading` take exactly these names, so a new
+    /// technique added here is known to both.
+    pub const ALL: [Shading; 5] = [
+        Shading::Flat,
+        Shading::Gouraud,
+        Shading::Phong,
+        Shading::PhongSlerp,
+        Shading::Adaptive(Budget::DEFAULT),
+    ];
+
+    /// The technique's name in scene files and on the command line:
+    /// `flat`, `gouraud`, `phong`, `phong-slerp`, `adaptive` (whatever the budget).
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Shading::Flat => "flat",
+            Shading::Gouraud => "gouraud",
+            Shading::Phong => "phong",
+            Shading::PhongSlerp => "phong-slerp",
+            Shading::Adaptive(_) => "adaptive",
+        }
+    }
+
+    /// The technique named `name` (as [`Shading::name`] gives it), exactly:
+    /// no case folding; `adaptive` with [`Budget::DEFAULT`].
+    ///
+    /// ```
+    /// use phong_raster::{Budget, Shading};
+    /// assert_eq!(Shading::from_name("phong-slerp"), Some(Shading::PhongSlerp));
+    /// assert_eq!(Shading::from_name("adaptive"), Some(Shading::Adaptive(Budget::DEFAULT)));
+    /// assert_eq!(Shading::from_name("Phong"), None);
+    /// ```
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Shading> {
+        Shading::ALL.into_iter().find(|s| s.name() == name)
+    }
+
+    /// One line on what the technique does, for help texts (`phong --help`).
+    #[must_use]
+    pub const fn summary(self) -> &'static str {
+        match self {
+            Shading::Flat => "Lighting once per face, at its centroid, with the face normal",
+            Shading::Gouraud => "Lighting per vertex, colours interpolated (Gouraud 1971)",
+            Shading::Phong => {
+                "Normals interpolated linearly and renormalised, lighting per pixel (Phong 1973)"
+            }
+            Shading::PhongSlerp => "As phong, with spherical (SLERP) interpolation of the normals",
+            Shading::Adaptive(_) => {
+                "Per triangle the cheapest of flat, Gouraud and Phong whose error against \
+                 per-pixel Phong is provably within the budget"
+            }
+        }
+    }
+
+    /// The budget of [`Shading::Adaptive`], `None` for the other techniques.
+    #[must_use]
+    pub const fn budget(self) -> Option<Budget> {
+        match self {
+            Shading::Adaptive(b) => Some(b),
+            _ => None,
+        }
+    }
+
     /// Whether the lighting runs per pixel for some triangles (vertex
     /// normals needed, the per-pixel queue used).
     pub(crate) fn per_pixel(self) -> bool {
@@ -56,6 +121,13 @@ impl Shading {
             self,
             Shading::Phong | Shading::PhongSlerp | Shading::Adaptive(_)
         )
+    }
+}
+
+/// The name, as [`Shading::name`] gives it.
+impl core::fmt::Display for Shading {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
     }
 }
 

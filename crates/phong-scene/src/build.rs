@@ -184,7 +184,7 @@ where
         camera: file.camera.to_camera(),
         background: file.background.as_vec3(),
         ambient: file.ambient.as_vec3(),
-        lights: file.lights.iter().map(|l| l.to_light()).collect(),
+        lights: file.lights.iter().map(|l| l.to_f32()).collect(),
         materials: Vec::new(),
         meshes: Vec::new(),
     };
@@ -367,7 +367,7 @@ fn object_mesh<R: FnMut(&Path) -> io::Result<Vec<u8>>>(
         if let Some(deg) = object.crease_deg {
             split_vertices = split_hard_edges(&mut mesh, deg);
         }
-        let _unchanged_on_error = mesh.compute_normals(object.weighting.to_weighting());
+        let _unchanged_on_error = mesh.compute_normals(object.weighting);
     }
     Ok((mesh, materials, notes, split_vertices))
 }
@@ -432,7 +432,7 @@ fn obj_mesh(
             triangles: model.triangles.clone(),
             runs,
         },
-        NormalsName::File => split_file_normals(model, runs, object.weighting.to_weighting()),
+        NormalsName::File => split_file_normals(model, runs, object.weighting),
     };
     (mesh, materials)
 }

@@ -21,9 +21,13 @@ use crate::error::{ErrorKind, Location, SceneError};
 use crate::json::Json;
 use crate::limits::{MAX_GENERATED_TRIANGLES, MAX_UV_RINGS, MAX_UV_SEGMENTS};
 use crate::{
-    CameraSpec, LightSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, Resolution, SceneFile,
-    ShadingName, SpecularName, TransformSpec, WeightingName,
+    CameraSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, Resolution, SceneFile,
+    TransformSpec,
 };
+use phong_lighting::SpecularModel;
+use phong_lighting::f64 as p64;
+use phong_math::NormalWeighting;
+use phong_raster::Shading;
 
 /// The keys of each object, in the order the format lists them.
 const TOP_KEYS: &[&str] = &[
@@ -259,20 +263,20 @@ impl Check<'_> {
                 return self.fail("lights", format!("expected an array, got {}", v.describe()));
             }
         };
-        let shading_words: Vec<&str> = ShadingName::ALL.iter().map(|s| s.as_str()).collect();
+        let shading_words: Vec<&str> = Shading::ALL.iter().map(|s| s.name()).collect();
         let shading = match top.get("shading") {
-            None => ShadingName::default(),
+            None => Shading::default(),
             Some(v) => {
                 let w = self.word(v, "shading", &shading_words)?;
-                ShadingName::from_word(w).unwrap_or_default()
+                Shading::from_name(w).unwrap_or_default()
             }
         };
         let shading = match (top.get("adaptive_budget"), shading) {
             (None, s) => s,
-            (Some(v), ShadingName::Adaptive(_)) => {
+            (Some(v), Shading::Adaptive(_)) => {
                 let b = self.num(v, "adaptive_budget")?;
                 match Budget::new(b) {
-                    Some(b) => ShadingName::Adaptive(b),
+                    Some(b) => Shading::Adaptive(b),
                     None => {
                         return self.fail(
                             "adaptive_budget",
@@ -286,17 +290,17 @@ impl Check<'_> {
                     "adaptive_budget",
                     format!(
                         "only with \"shading\": \"adaptive\" (the file has \"{}\")",
-                        s.as_str()
+                        s.name()
                     ),
                 );
             }
         };
-        let specular_words: Vec<&str> = SpecularName::ALL.iter().map(|s| s.as_str()).collect();
+        let specular_words: Vec<&str> = SpecularModel::ALL.iter().map(|s| s.name()).collect();
         let specular = match top.get("specular") {
-            None => SpecularName::default(),
+            None => SpecularModel::default(),
             Some(v) => {
                 let w = self.word(v, "specular", &specular_words)?;
-                SpecularName::from_word(w).unwrap_or_default()
+                SpecularModel::from_name(w).unwrap_or_default()
             }
         };
         let objects = match top.get("objects") {
@@ -378,7 +382,7 @@ impl Check<'_> {
         })
     }
 
-    fn light(&self, v: &Json, key: &str) -> Result<LightSpec, SceneError> {
+    fn light(&self, v: &Json, key: &str) -> Result<p64::Light, SceneError> {
         let Json::Object(entries) = v else {
             return self.fail(key, format!("expected an object, got {}", v.describe()));
         };
@@ -393,7 +397,7 @@ impl Check<'_> {
             "point" => {
                 let all = ["type", "position", "intensity"];
                 let l = self.object(v, key, &all, &all)?;
-                Ok(LightSpec::Point {
+                Ok(p64::Light::Point {
                     position: self.vec3(
                         l.get("position").unwrap_or(&Json::Null),
                         &sub(key, "position"),
@@ -413,7 +417,7 @@ impl Check<'_> {
                 if to_light == DVec3::ZERO {
                     return self.fail(&dkey, "must not be the zero vector");
                 }
-                Ok(LightSpec::Directional {
+                Ok(p64::Light::Directional {
                     to_light,
                     intensity: self.vec3(
                         l.get("intensity").unwrap_or(&Json::Null),
@@ -479,13 +483,13 @@ impl Check<'_> {
         o: &Fields<'_>,
         key: &str,
         normals: NormalsName,
-    ) -> Result<(WeightingName, Option<f64>), SceneError> {
-        let words: Vec<&str> = WeightingName::ALL.iter().map(|w| w.as_str()).collect();
+    ) -> Result<(NormalWeighting, Option<f64>), SceneError> {
+        let words: Vec<&str> = NormalWeighting::ALL.iter().map(|w| w.name()).collect();
         let weighting = match o.get("weighting") {
-            None => WeightingName::default(),
+            None => NormalWeighting::default(),
             Some(v) => {
                 let w = self.word(v, &sub(key, "weighting"), &words)?;
-                WeightingName::from_word(w).unwrap_or_default()
+                NormalWeighting::from_name(w).unwrap_or_default()
             }
         };
         let Some(v) = o.get("crease_deg") else {
@@ -643,8 +647,8 @@ mod tests {
         assert_eq!(s.background, DVec3::ZERO, "background default");
         assert_eq!(s.ambient, DVec3::ZERO, "ambient default");
         assert!(s.lights.is_empty(), "lights default");
-        assert_eq!(s.shading, ShadingName::Phong, "shading default");
-        assert_eq!(s.specular, SpecularName::Reflection, "specular default");
+        assert_eq!(s.shading, Shading::Phong, "shading default");
+        assert_eq!(s.specular, SpecularModel::Reflection, "specular default");
         let o = &s.objects[0];
         assert_eq!(o.material, None, "material default: the OBJ's own");
         assert_eq!(o.normals, NormalsName::Computed, "normals default");
@@ -775,7 +779,7 @@ mod tests {
         let s = parse(&ok).expect("two lights parse");
         assert_eq!(
             s.lights[1],
-            LightSpec::Directional {
+            p64::Light::Directional {
                 to_light: DVec3::Y,
                 intensity: DVec3::splat(0.5)
             },
@@ -912,7 +916,7 @@ mod tests {
         let s = parse(&t).expect("enums parse");
         assert_eq!(
             (s.shading, s.specular),
-            (ShadingName::PhongSlerp, SpecularName::HalfVector),
+            (Shading::PhongSlerp, SpecularModel::HalfVector),
             "enums"
         );
         let t = MINIMAL.replacen("\"objects\"", "\"shading\": \"Phong\", \"objects\"", 1);

@@ -9,7 +9,8 @@
 //!
 //! ```
 //! use std::path::Path;
-//! use phong_scene::{ErrorKind, ShadingName};
+//! use phong_raster::Shading;
+//! use phong_scene::ErrorKind;
 //!
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
 //! let text = r#"{"resolution": [64, 48],
@@ -20,7 +21,7 @@
 //! // This scene names no file: the resolver is never called.
 //! let no_files = |p: &Path| Err(std::io::Error::new(std::io::ErrorKind::NotFound, p.display().to_string()));
 //! let loaded = phong_scene::parse(text, "s.json", Path::new(""), no_files)?;
-//! assert_eq!(loaded.file.shading, ShadingName::Phong); // the default
+//! assert_eq!(loaded.file.shading, Shading::Phong); // the default
 //! assert_eq!((loaded.options.width, loaded.options.height), (64, 48));
 //! let frame = phong_raster::render(&loaded.scene, &loaded.options)?;
 //! assert!(frame.color[24 * 64 + 32].y > 0.5, "the jade sphere covers the centre");
@@ -88,11 +89,9 @@ mod camera_spec;
 mod check;
 mod error;
 mod json;
-mod light_spec;
 mod limits;
 mod loaded_scene;
 mod locate;
-mod names;
 mod object_spec;
 mod resolution;
 mod save;
@@ -104,12 +103,10 @@ use std::path::Path;
 pub use build::builtin_material;
 pub use camera_spec::CameraSpec;
 pub use error::{ErrorKind, Location, SceneError};
-pub use light_spec::LightSpec;
 pub use limits::{HARNESS_MAX_LIGHTS, MAX_GENERATED_TRIANGLES, MAX_UV_RINGS, MAX_UV_SEGMENTS};
 pub use loaded_scene::{LoadedScene, ObjectReport};
-pub use names::{ShadingName, SpecularName};
 pub use object_spec::{
-    MaterialSpec, MeshSpec, NormalsName, ObjectSpec, TransformSpec, WeightingName, check_crease_deg,
+    MaterialSpec, MeshSpec, NormalsName, ObjectSpec, TransformSpec, check_crease_deg,
 };
 pub use resolution::{MAX_SIDE, Resolution};
 pub use save::save;

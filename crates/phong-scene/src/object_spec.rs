@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use glam::DVec3;
+use phong_math::NormalWeighting;
 
 /// One entry of `objects`.
 #[derive(Clone, Debug, PartialEq)]
@@ -19,8 +20,8 @@ pub struct ObjectSpec {
     /// `normals`; default [`NormalsName::Computed`].
     pub normals: NormalsName,
     /// `weighting`: how computed normals (and the fallback of `file`) weight each face at
-    /// a vertex; default [`WeightingName::Uniform`].
-    pub weighting: WeightingName,
+    /// a vertex, by [`NormalWeighting::name`]; default [`NormalWeighting::Uniform`].
+    pub weighting: NormalWeighting,
     /// `crease_deg`: edges whose faces meet at more than this angle (degrees, in (0, 180])
     /// are hard, with `computed` normals only; `None` (the default): no splitting.
     pub crease_deg: Option<f64>,
@@ -132,62 +133,6 @@ impl NormalsName {
     }
 }
 
-/// The `weighting` key of an object: how the unit face normals around a vertex are
-/// weighted in its computed normal (`phong_math::NormalWeighting`).
-///
-/// ```text
-/// n_v = normalize(Σ_f w_f · n̂_f)
-/// uniform  w_f = 1                     (the lecture's sum)
-/// area     w_f = |e₁ × e₂|             (twice the face's area)
-/// angle    w_f = the corner's interior angle            (Thürmer & Wüthrich 1998)
-/// max      w_f = |e₁ × e₂| / (|e₁|²·|e₂|²)              (Max 1999)
-/// ```
-///
-/// with `e₁`, `e₂` the corner's two edges; degenerate faces contribute nothing.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Hash)]
-pub enum WeightingName {
-    /// `uniform`: every face counts the same.
-    #[default]
-    Uniform,
-    /// `area`: the face's cross product, area-weighted.
-    Area,
-    /// `angle`: the unit normal times the corner's interior angle.
-    Angle,
-    /// `max`: `e₁×e₂ / (|e₁|²·|e₂|²)`.
-    Max,
-}
-
-impl WeightingName {
-    /// Every value, in the order the format lists them.
-    pub const ALL: [WeightingName; 4] = [Self::Uniform, Self::Area, Self::Angle, Self::Max];
-
-    /// The spelling in scene files.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::Uniform => "uniform",
-            Self::Area => "area",
-            Self::Angle => "angle",
-            Self::Max => "max",
-        }
-    }
-
-    /// The value spelled `word` in scene files, exactly (no case folding).
-    pub fn from_word(word: &str) -> Option<WeightingName> {
-        Self::ALL.into_iter().find(|s| s.as_str() == word)
-    }
-
-    /// The weighting of `phong_math::vertex_normals`.
-    pub fn to_weighting(self) -> phong_math::NormalWeighting {
-        use phong_math::NormalWeighting as W;
-        match self {
-            Self::Uniform => W::Uniform,
-            Self::Area => W::Area,
-            Self::Angle => W::Angle,
-            Self::Max => W::Max,
-        }
-    }
-}
-
 /// The range of `crease_deg`: (0, 180].
 ///
 /// # Errors
@@ -205,20 +150,6 @@ pub fn check_crease_deg(deg: f64) -> Result<f64, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn weighting_words_round_trip_and_map_to_phong_math() {
-        use phong_math::NormalWeighting as W;
-        let expected = [W::Uniform, W::Area, W::Angle, W::Max];
-        let words = ["uniform", "area", "angle", "max"];
-        for ((w, word), n) in WeightingName::ALL.iter().zip(words).zip(expected) {
-            assert_eq!(w.as_str(), word, "spelling");
-            assert_eq!(WeightingName::from_word(word), Some(*w), "parse");
-            assert_eq!(w.to_weighting(), n, "phong_math's weighting");
-        }
-        assert_eq!(WeightingName::from_word("Area"), None, "exact words");
-        assert_eq!(WeightingName::default(), WeightingName::Uniform, "default");
-    }
 
     #[test]
     fn crease_range_is_open_at_zero_closed_at_180() {

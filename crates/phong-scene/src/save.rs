@@ -3,7 +3,9 @@
 use glam::DVec3;
 use serde_json::{Value, json};
 
-use crate::{LightSpec, MaterialSpec, MeshSpec, SceneFile};
+use phong_lighting::f64 as p64;
+
+use crate::{MaterialSpec, MeshSpec, SceneFile};
 
 fn v3(v: DVec3) -> Value {
     json!([v.x, v.y, v.z])
@@ -36,10 +38,10 @@ pub fn save(file: &SceneFile) -> String {
         .lights
         .iter()
         .map(|l| match *l {
-            LightSpec::Point { position, intensity } => {
+            p64::Light::Point { position, intensity } => {
                 json!({"type": "point", "position": v3(position), "intensity": v3(intensity)})
             }
-            LightSpec::Directional { to_light, intensity } => {
+            p64::Light::Directional { to_light, intensity } => {
                 json!({"type": "directional", "direction_to_light": v3(to_light), "intensity": v3(intensity)})
             }
         })
@@ -73,7 +75,7 @@ pub fn save(file: &SceneFile) -> String {
                 json!({"scale": t.scale, "rotate_deg": v3(t.rotate_deg), "translate": v3(t.translate)}),
             );
             obj.insert("normals".into(), json!(o.normals.as_str()));
-            obj.insert("weighting".into(), json!(o.weighting.as_str()));
+            obj.insert("weighting".into(), json!(o.weighting.name()));
             if let Some(deg) = o.crease_deg {
                 obj.insert("crease_deg".into(), json!(deg));
             }
@@ -87,8 +89,8 @@ pub fn save(file: &SceneFile) -> String {
                    "fovy_deg": c.fovy_deg, "near": c.near, "far": c.far},
         "ambient": v3(file.ambient),
         "lights": lights,
-        "shading": file.shading.as_str(),
-        "specular": file.specular.as_str(),
+        "shading": file.shading.name(),
+        "specular": file.specular.name(),
         "objects": objects,
     });
     let mut doc = doc;

@@ -12,9 +12,10 @@ use crate::check::Check;
 use crate::error::{ErrorKind, SceneError, describe_io};
 use crate::json::Json;
 use crate::limits::HARNESS_MAX_LIGHTS;
-use crate::{
-    CameraSpec, LightSpec, LoadedScene, ObjectSpec, Resolution, ShadingName, SpecularName,
-};
+use crate::{CameraSpec, LoadedScene, ObjectSpec, Resolution};
+use phong_lighting::SpecularModel;
+use phong_lighting::f64 as p64;
+use phong_raster::Shading;
 
 /// A scene file, checked and with defaults filled in.
 #[derive(Clone, Debug, PartialEq)]
@@ -32,11 +33,11 @@ pub struct SceneFile {
     /// `ambient`, the ambient intensity `Ia`; default black.
     pub ambient: DVec3,
     /// `lights`; default none.
-    pub lights: Vec<LightSpec>,
-    /// `shading`; default [`ShadingName::Phong`].
-    pub shading: ShadingName,
-    /// `specular`; default [`SpecularName::Reflection`].
-    pub specular: SpecularName,
+    pub lights: Vec<p64::Light>,
+    /// `shading`; default [`Shading::Phong`].
+    pub shading: Shading,
+    /// `specular`; default [`SpecularModel::Reflection`].
+    pub specular: SpecularModel,
     /// `objects`.
     pub objects: Vec<ObjectSpec>,
 }
@@ -70,8 +71,8 @@ impl SceneFile {
         RenderOptions {
             width: self.resolution.width,
             height: self.resolution.height,
-            shading: self.shading.to_shading(),
-            specular: self.specular.to_model(),
+            shading: self.shading,
+            specular: self.specular,
             ..RenderOptions::default()
         }
     }

@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use phong_raster::{Budget, Shading};
-use phong_scene::{ErrorKind, SceneFile, ShadingName, save};
+use phong_scene::{ErrorKind, SceneFile, save};
 use proptest::prelude::*;
 
 const MINIMAL: &str = r#"{"resolution": [32, 24],
@@ -22,7 +22,7 @@ fn parse(text: &str) -> Result<SceneFile, phong_scene::SceneError> {
 #[test]
 fn adaptive_without_a_budget_takes_the_default() {
     let s = parse(&scene(r#", "shading": "adaptive""#)).expect("valid");
-    assert_eq!(s.shading, ShadingName::Adaptive(Budget::DEFAULT));
+    assert_eq!(s.shading, Shading::Adaptive(Budget::DEFAULT));
     assert_eq!(
         s.render_options().shading,
         Shading::Adaptive(Budget::new(0.5).expect("in range"))
@@ -36,7 +36,7 @@ fn the_budget_is_read_and_written_back() {
     ))
     .expect("valid");
     let b = Budget::new(1.25).expect("in range");
-    assert_eq!(s.shading, ShadingName::Adaptive(b));
+    assert_eq!(s.shading, Shading::Adaptive(b));
     assert_eq!(s.render_options().shading, Shading::Adaptive(b));
     let text = save(&s);
     assert!(text.contains("\"adaptive_budget\": 1.25"), "{text}");

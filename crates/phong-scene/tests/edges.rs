@@ -6,7 +6,8 @@ use std::io;
 use std::path::Path;
 
 use glam::Vec3;
-use phong_scene::{NormalsName, SceneFile, WeightingName};
+use phong_math::NormalWeighting;
+use phong_scene::{NormalsName, SceneFile};
 use proptest::prelude::*;
 
 /// A unit cube, 8 vertices, each side split into two triangles along a diagonal, wound
@@ -53,7 +54,11 @@ fn built(text: &str) -> phong_scene::LoadedScene {
 #[test]
 fn defaults_are_uniform_and_no_splitting() {
     let f = parse(&scene(CUBE_MESH, "")).expect("parses");
-    assert_eq!(f.objects[0].weighting, WeightingName::Uniform, "weighting");
+    assert_eq!(
+        f.objects[0].weighting,
+        NormalWeighting::Uniform,
+        "weighting"
+    );
     assert_eq!(f.objects[0].crease_deg, None, "crease_deg");
     let w = built(&scene(CUBE_MESH, ""));
     assert_eq!(w.scene.meshes[0].positions.len(), 8, "one vertex per v");
@@ -62,13 +67,13 @@ fn defaults_are_uniform_and_no_splitting() {
 
 #[test]
 fn every_weighting_word_parses_and_others_are_named() {
-    for w in WeightingName::ALL {
+    for w in NormalWeighting::ALL {
         let f = parse(&scene(
             CUBE_MESH,
-            &format!(", \"weighting\": \"{}\"", w.as_str()),
+            &format!(", \"weighting\": \"{}\"", w.name()),
         ))
         .expect("parses");
-        assert_eq!(f.objects[0].weighting, w, "{}", w.as_str());
+        assert_eq!(f.objects[0].weighting, w, "{}", w.name());
     }
     let (e, at) = err(&scene(CUBE_MESH, ", \"weighting\": \"cotan\""));
     assert_eq!(
@@ -133,14 +138,14 @@ const SIDES: [Vec3; 6] = [
 
 #[test]
 fn a_cube_split_at_30_degrees_has_24_vertices_with_the_side_normals() {
-    for w in WeightingName::ALL {
+    for w in NormalWeighting::ALL {
         let text = scene(
             CUBE_MESH,
-            &format!(", \"crease_deg\": 30, \"weighting\": \"{}\"", w.as_str()),
+            &format!(", \"crease_deg\": 30, \"weighting\": \"{}\"", w.name()),
         );
         let loaded = built(&text);
         let m = &loaded.scene.meshes[0];
-        assert_eq!(m.positions.len(), 24, "{}: 4 corners a side", w.as_str());
+        assert_eq!(m.positions.len(), 24, "{}: 4 corners a side", w.name());
         assert_eq!(loaded.objects[0].split_vertices, 16, "8 + 16");
         assert_eq!(loaded.objects[0].vertices, 24, "counted in vertices");
         let normals = m.normals.as_ref().expect("computed");
@@ -154,7 +159,7 @@ fn a_cube_split_at_30_degrees_has_24_vertices_with_the_side_normals() {
                 })
                 .unwrap_or_else(|| panic!("triangle {t} lies in no side"));
             for &i in tri {
-                assert_eq!(normals[i as usize], *side, "{}: flat sides", w.as_str());
+                assert_eq!(normals[i as usize], *side, "{}: flat sides", w.name());
             }
         }
     }
@@ -278,7 +283,7 @@ proptest! {
                 let o = &f.objects[0];
                 if key == "weighting" {
                     let word = value.trim_matches('"');
-                    prop_assert_eq!(Some(o.weighting), WeightingName::from_word(word));
+                    prop_assert_eq!(Some(o.weighting), NormalWeighting::from_name(word));
                 } else {
                     let deg: f64 = value.parse().map_err(|_| {
                         TestCaseError::fail(format!("{value} accepted"))

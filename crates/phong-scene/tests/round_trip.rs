@@ -8,10 +8,14 @@ use std::io;
 use std::path::{Path, PathBuf};
 
 use glam::DVec3;
+use phong_lighting::SpecularModel;
+use phong_lighting::f64 as p64;
+use phong_math::NormalWeighting;
+use phong_raster::Shading;
 use phong_raster::render;
 use phong_scene::{
-    CameraSpec, LightSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, Resolution, SceneFile,
-    ShadingName, SpecularName, TransformSpec, WeightingName,
+    CameraSpec, MaterialSpec, MeshSpec, NormalsName, ObjectSpec, Resolution, SceneFile,
+    TransformSpec,
 };
 use proptest::prelude::*;
 
@@ -69,15 +73,15 @@ fn camera() -> impl Strategy<Value = CameraSpec> {
         })
 }
 
-fn light() -> impl Strategy<Value = LightSpec> {
+fn light() -> impl Strategy<Value = p64::Light> {
     prop_oneof![
-        (vec3(-5.0, 5.0), vec3(0.0, 1.0)).prop_map(|(position, intensity)| LightSpec::Point {
+        (vec3(-5.0, 5.0), vec3(0.0, 1.0)).prop_map(|(position, intensity)| p64::Light::Point {
             position,
             intensity
         }),
         (vec3(-1.0, 1.0), vec3(0.0, 1.0))
             .prop_filter("a direction", |(d, _)| d.length() > 1e-3)
-            .prop_map(|(to_light, intensity)| LightSpec::Directional {
+            .prop_map(|(to_light, intensity)| p64::Light::Directional {
                 to_light,
                 intensity
             }),
@@ -129,7 +133,7 @@ fn object() -> impl Strategy<Value = ObjectSpec> {
         material(),
         (0.1f64..1.5, vec3(-180.0, 180.0), vec3(-1.0, 1.0)),
         any::<bool>(),
-        proptest::sample::select(WeightingName::ALL.to_vec()),
+        proptest::sample::select(NormalWeighting::ALL.to_vec()),
         // Crease angles anywhere in (0, 180], 180 itself included; only with computed
         // normals (the format refuses them with `file`).
         proptest::option::of(prop_oneof![1e-3f64..180.0, Just(180.0)]),
@@ -164,8 +168,8 @@ prop_compose! {
         camera in camera(),
         ambient in vec3(0.0, 0.5),
         lights in proptest::collection::vec(light(), 0..4),
-        shading in proptest::sample::select(ShadingName::ALL.to_vec()),
-        specular in proptest::sample::select(SpecularName::ALL.to_vec()),
+        shading in proptest::sample::select(Shading::ALL.to_vec()),
+        specular in proptest::sample::select(SpecularModel::ALL.to_vec()),
         mut objects in proptest::collection::vec(object(), 0..4),
     ) -> SceneFile {
         for (i, o) in objects.iter_mut().enumerate() {

@@ -267,10 +267,7 @@ fn all_powers() -> Vec<SpecularPower> {
 /// Name of a shading technique, as written in tables, the CSV and plot legends.
 pub fn shading_name(shading: Shading) -> &'static str {
     match shading {
-        Shading::Flat => "flat",
-        Shading::Gouraud => "gouraud",
-        Shading::Phong => "phong",
-        Shading::PhongSlerp => "phong-slerp",
+        // The study's budgets are told apart.
         Shading::Adaptive(b) => match b.lsb() {
             0.25 => "adaptive-0.25",
             0.5 => "adaptive-0.5",
@@ -278,8 +275,8 @@ pub fn shading_name(shading: Shading) -> &'static str {
             2.0 => "adaptive-2",
             _ => "adaptive",
         },
-        // A technique added to phong-raster after this table was written.
-        _ => "other",
+        // The scene format's name, so a new technique needs no entry here.
+        other => other.name(),
     }
 }
 

@@ -15,11 +15,11 @@ use std::io;
 use std::path::{Path, PathBuf};
 
 use glam::{DVec3, Vec3};
-use phong_lighting::{Illum, Material, builtin_materials};
-use phong_raster::{Mesh, RenderOptions, Renderer, Scene};
+use phong_lighting::f64 as p64;
+use phong_lighting::{Illum, Material, SpecularModel, builtin_materials};
+use phong_raster::{Mesh, RenderOptions, Renderer, Scene, Shading};
 use phong_scene::{
-    LightSpec, MAX_UV_RINGS, MAX_UV_SEGMENTS, MaterialSpec, MeshSpec, SceneFile, ShadingName,
-    SpecularName, TransformSpec,
+    MAX_UV_RINGS, MAX_UV_SEGMENTS, MaterialSpec, MeshSpec, SceneFile, TransformSpec,
 };
 
 /// The scene the page starts with: a low-polygon sphere, one white point light.
@@ -205,17 +205,17 @@ impl App {
     }
 
     /// The current shading technique.
-    pub fn shading(&self) -> ShadingName {
+    pub fn shading(&self) -> Shading {
         self.spec.shading
     }
 
     /// Sets the shading technique of the single view.
-    pub fn set_shading(&mut self, shading: ShadingName) {
+    pub fn set_shading(&mut self, shading: Shading) {
         self.spec.shading = shading;
     }
 
     /// Sets the specular model (Phong's reflection vector or Blinn's half vector).
-    pub fn set_specular(&mut self, specular: SpecularName) {
+    pub fn set_specular(&mut self, specular: SpecularModel) {
         self.spec.specular = specular;
     }
 
@@ -451,11 +451,11 @@ impl App {
         }
         let position = 5.0 * direction(azimuth_deg, elevation_deg);
         let intensity = DVec3::ONE;
-        self.spec.lights = vec![LightSpec::Point {
+        self.spec.lights = vec![p64::Light::Point {
             position,
             intensity,
         }];
-        self.scene.lights = self.spec.lights.iter().map(LightSpec::to_light).collect();
+        self.scene.lights = self.spec.lights.iter().map(p64::Light::to_f32).collect();
         Ok(())
     }
 
@@ -466,14 +466,14 @@ impl App {
     ///
     /// # Errors
     /// A panel past [`PANELS`], or the renderer's error.
-    pub fn render(&mut self, panel: usize, shading: Option<ShadingName>) -> Result<&[u8], String> {
+    pub fn render(&mut self, panel: usize, shading: Option<Shading>) -> Result<&[u8], String> {
         let buffer = self
             .panels
             .get_mut(panel)
             .ok_or_else(|| format!("panel {panel}: there are {PANELS}"))?;
         let mut options: RenderOptions = self.spec.render_options();
         if let Some(s) = shading {
-            options.shading = s.to_shading();
+            options.shading = s;
         }
         buffer.resize(4 * options.width as usize * options.height as usize, 0);
         self.renderer

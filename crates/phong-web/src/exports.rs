@@ -20,8 +20,8 @@
 
 use std::cell::RefCell;
 
-use phong_lighting::builtin_materials;
-use phong_scene::{ShadingName, SpecularName};
+use phong_lighting::{SpecularModel, builtin_materials};
+use phong_raster::Shading;
 
 use crate::app::{App, MODELS, MeshChoice};
 
@@ -65,14 +65,14 @@ fn with_app(f: impl FnOnce(&mut App) -> Result<(), String>) -> i32 {
 /// The shading technique of a menu code: 0 flat, 1 Gouraud, 2 Phong,
 /// 3 Phong with SLERP.
 // Code 4 is adaptive shading at the default budget (0.5 of an 8-bit step).
-fn shading(code: u32) -> Result<ShadingName, String> {
+fn shading(code: u32) -> Result<Shading, String> {
     usize::try_from(code)
         .ok()
-        .and_then(|i| ShadingName::ALL.get(i).copied())
+        .and_then(|i| Shading::ALL.get(i).copied())
         .ok_or_else(|| {
             format!(
                 "shading {code}: the codes are 0 to {}",
-                ShadingName::ALL.len() - 1
+                Shading::ALL.len() - 1
             )
         })
 }
@@ -122,7 +122,7 @@ pub extern "C" fn phong_set_specular(code: u32) -> i32 {
     with_app(|app| {
         let model = usize::try_from(code)
             .ok()
-            .and_then(|i| SpecularName::ALL.get(i).copied())
+            .and_then(|i| SpecularModel::ALL.get(i).copied())
             .ok_or_else(|| format!("specular {code}: the codes are 0 and 1"))?;
         app.set_specular(model);
         Ok(())
@@ -291,11 +291,11 @@ mod tests {
 
     #[test]
     fn codes_map_to_the_menu_and_bad_ones_are_refused_with_a_message() {
-        assert_eq!(shading(0), Ok(ShadingName::Flat), "0 is flat");
-        assert_eq!(shading(3), Ok(ShadingName::PhongSlerp), "3 is Phong-SLERP");
+        assert_eq!(shading(0), Ok(Shading::Flat), "0 is flat");
+        assert_eq!(shading(3), Ok(Shading::PhongSlerp), "3 is Phong-SLERP");
         assert_eq!(
             shading(4),
-            Ok(ShadingName::Adaptive(phong_raster::Budget::DEFAULT)),
+            Ok(Shading::Adaptive(phong_raster::Budget::DEFAULT)),
             "4 is adaptive at the default budget"
         );
         assert!(shading(5).is_err(), "5 is no technique");

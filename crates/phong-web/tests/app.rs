@@ -5,8 +5,8 @@
 use std::io;
 use std::path::Path;
 
-use phong_raster::Renderer;
-use phong_scene::{ShadingName, SpecularName};
+use phong_lighting::SpecularModel;
+use phong_raster::{Renderer, Shading};
 use phong_web::{App, MODELS, MeshChoice};
 use proptest::prelude::*;
 
@@ -105,11 +105,11 @@ fn the_scene_file_renders_the_pages_pixels_for_every_control() {
         );
     };
     check(&mut app, "the starting view");
-    for s in ShadingName::ALL {
+    for s in Shading::ALL {
         app.set_shading(s);
-        check(&mut app, s.as_str());
+        check(&mut app, s.name());
     }
-    app.set_specular(SpecularName::HalfVector);
+    app.set_specular(SpecularModel::HalfVector);
     app.set_material(7).expect("a built-in material");
     app.set_coefficients(0.5, 1.7, 2.0, 12.5).expect("in range");
     app.set_camera(123.0, -40.0, 2.5).expect("in range");
@@ -140,7 +140,7 @@ fn the_sphere_is_where_the_camera_puts_it() {
     let r = (1.0 / scene.eye_distance).asin().tan() / (scene.fovy_deg.to_radians() / 2.0).tan()
         * h as f64
         / 2.0;
-    for s in [ShadingName::Flat, ShadingName::Gouraud, ShadingName::Phong] {
+    for s in [Shading::Flat, Shading::Gouraud, Shading::Phong] {
         let rgba = app.render(0, Some(s)).expect("renders").to_vec();
         for y in 0..h {
             for x in 0..w {
@@ -172,14 +172,14 @@ fn each_control_changes_the_image() {
         assert_ne!(now, before, "{what} changed nothing");
         now
     };
-    for s in [ShadingName::Flat, ShadingName::Gouraud] {
-        changed(&mut app, s.as_str(), &|a| a.set_shading(s));
-        app.set_shading(ShadingName::Phong);
+    for s in [Shading::Flat, Shading::Gouraud] {
+        changed(&mut app, s.name(), &|a| a.set_shading(s));
+        app.set_shading(Shading::Phong);
     }
     changed(&mut app, "half vector", &|a| {
-        a.set_specular(SpecularName::HalfVector)
+        a.set_specular(SpecularModel::HalfVector)
     });
-    app.set_specular(SpecularName::Reflection);
+    app.set_specular(SpecularModel::Reflection);
     changed(&mut app, "ks", &|a| {
         a.set_coefficients(1.0, 1.0, 0.0, 51.2).expect("ok")
     });
@@ -208,12 +208,12 @@ fn each_control_changes_the_image() {
 #[test]
 fn the_side_by_side_panels_are_the_three_techniques() {
     let mut app = small_app();
-    let panels: Vec<Vec<u8>> = [ShadingName::Flat, ShadingName::Gouraud, ShadingName::Phong]
+    let panels: Vec<Vec<u8>> = [Shading::Flat, Shading::Gouraud, Shading::Phong]
         .into_iter()
         .enumerate()
         .map(|(p, s)| app.render(p, Some(s)).expect("renders").to_vec())
         .collect();
-    for (p, s) in [ShadingName::Flat, ShadingName::Gouraud, ShadingName::Phong]
+    for (p, s) in [Shading::Flat, Shading::Gouraud, Shading::Phong]
         .into_iter()
         .enumerate()
     {

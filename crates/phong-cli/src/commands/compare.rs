@@ -25,12 +25,12 @@ pub(super) fn compare(a: &CompareArgs) -> Result<()> {
     });
     let spec = a.frame.specular.unwrap_or(loaded.file.specular);
     let mut modes = vec![
-        (ShadingName::Flat, "Flat", "lit once per face"),
-        (ShadingName::Gouraud, "Gouraud", "lit per vertex"),
-        (ShadingName::Phong, "Phong", "lit per pixel"),
+        (Shading::Flat, "Flat", "lit once per face"),
+        (Shading::Gouraud, "Gouraud", "lit per vertex"),
+        (Shading::Phong, "Phong", "lit per pixel"),
     ];
     if a.slerp {
-        modes.push((ShadingName::PhongSlerp, "Phong (SLERP)", "lit per pixel"));
+        modes.push((Shading::PhongSlerp, "Phong (SLERP)", "lit per pixel"));
     }
     check_figure(modes.len(), modes.len(), size)?;
     let bar = Progress::bar(modes.len() as u64, "comparing", interactive(a.frame.quiet));
@@ -57,7 +57,7 @@ pub(super) fn compare(a: &CompareArgs) -> Result<()> {
         loaded.triangles(),
         size.width,
         size.height,
-        spec.as_str()
+        spec.name()
     );
     let figure = compose(&panels, panels.len(), Some(&heading));
     write_figure(&figure, &a.output, a.frame.quiet)

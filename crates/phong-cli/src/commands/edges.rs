@@ -34,9 +34,9 @@ pub(super) fn edges(a: &EdgesArgs) -> Result<()> {
         crease: Some(Crease(crease)),
     });
     let modes = [
-        (ShadingName::Flat, "Flat"),
-        (ShadingName::Gouraud, "Gouraud"),
-        (ShadingName::Phong, "Phong"),
+        (Shading::Flat, "Flat"),
+        (Shading::Gouraud, "Gouraud"),
+        (Shading::Phong, "Phong"),
     ];
     let mut worlds = Vec::new();
     for edge_args in &rows {
@@ -67,12 +67,12 @@ pub(super) fn edges(a: &EdgesArgs) -> Result<()> {
             let spec = a.frame.specular.unwrap_or(world.file.specular);
             let opts = options(size, mode, spec, &a.frame)?;
             let (image, _) = panel(world, &opts, 0, a.frame.srgb, &world.file.file)?;
-            let detail = if mode == ShadingName::Flat {
+            let detail = if mode == Shading::Flat {
                 "face normals only".to_owned()
             } else if added > 0 {
-                format!("{vertices} vertices (+{added}), {}", a.weighting.as_str())
+                format!("{vertices} vertices (+{added}), {}", a.weighting.name())
             } else {
-                format!("{vertices} vertices, {}", a.weighting.as_str())
+                format!("{vertices} vertices, {}", a.weighting.name())
             };
             panels.push(Panel {
                 image,

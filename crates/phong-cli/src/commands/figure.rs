@@ -81,7 +81,7 @@ pub(super) fn write_figure(canvas: &Canvas, output: &Destination, quiet: bool) -
 /// The scene of one sphere panel of `materials` and `shininess`.
 pub(super) fn sphere_world(
     material: Material,
-    lights: Vec<LightSpec>,
+    lights: Vec<p64::Light>,
     ambient: f64,
 ) -> LoadedScene {
     let file = SceneFile {
@@ -102,8 +102,8 @@ pub(super) fn sphere_world(
         },
         ambient: DVec3::splat(ambient),
         lights,
-        shading: ShadingName::Phong,
-        specular: SpecularName::Reflection,
+        shading: Shading::Phong,
+        specular: SpecularModel::Reflection,
         objects: Vec::new(),
     };
     // A scene without objects names no file: building it cannot fail.
@@ -132,13 +132,13 @@ pub(super) fn figure_options(f: &FrameArgs, side: u32) -> Result<(FrameSize, Ren
     });
     let opts = options(
         size,
-        frame_shading(f, ShadingName::Phong)?,
-        f.specular.unwrap_or(SpecularName::Reflection),
+        frame_shading(f, Shading::Phong)?,
+        f.specular.unwrap_or(SpecularModel::Reflection),
         f,
     )?;
     Ok((size, opts))
 }
 
 pub(super) fn opts_shading_name(f: &FrameArgs) -> &'static str {
-    f.shading.unwrap_or(ShadingName::Phong).as_str()
+    f.shading.unwrap_or(Shading::Phong).name()
 }

@@ -51,8 +51,8 @@ pub(super) fn info(a: &InfoArgs) -> Result<()> {
         "  resolution {}x{}, shading {}, specular {}, ambient {}, background {}\n",
         f.resolution.width,
         f.resolution.height,
-        f.shading.as_str(),
-        f.specular.as_str(),
+        f.shading.name(),
+        f.specular.name(),
         fmt_v(f.ambient.as_vec3()),
         fmt_v(f.background.as_vec3())
     );
@@ -69,7 +69,7 @@ pub(super) fn info(a: &InfoArgs) -> Result<()> {
     s += &format!("  {} light(s)\n", f.lights.len());
     for (i, l) in f.lights.iter().enumerate() {
         s += &match l {
-            LightSpec::Point {
+            p64::Light::Point {
                 position,
                 intensity,
             } => {
@@ -79,7 +79,7 @@ pub(super) fn info(a: &InfoArgs) -> Result<()> {
                     fmt_v(intensity.as_vec3())
                 )
             }
-            LightSpec::Directional {
+            p64::Light::Directional {
                 to_light,
                 intensity,
             } => format!(
@@ -104,7 +104,7 @@ pub(super) fn info(a: &InfoArgs) -> Result<()> {
             o.label,
             o.vertices,
             o.triangles,
-            spec.weighting.as_str(),
+            spec.weighting.name(),
             crease_note(spec.crease_deg, o.split_vertices)
         );
         for (name, m) in &o.materials {

@@ -11,7 +11,7 @@ pub(super) fn materials(a: &MaterialsArgs) -> Result<()> {
     let (size, opts) = figure_options(&a.frame, 160)?;
     // The lighting of the table's source, teapots.c: global ambient 0.2 and one white
     // directional light from (0, 3, 3).
-    let lights = vec![LightSpec::Directional {
+    let lights = vec![p64::Light::Directional {
         to_light: DVec3::new(0.0, 3.0, 3.0),
         intensity: DVec3::ONE,
     }];

@@ -37,12 +37,13 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, anyhow, bail};
 use glam::{DVec3, Vec3};
+use phong_lighting::f64 as p64;
 use phong_lighting::{Material, SpecularModel, builtin_materials};
 use phong_output::{Destination, check_one_stdout};
 use phong_raster::{Frame, RenderOptions, Renderer, Shading};
 use phong_scene::{
-    CameraSpec, LightSpec, LoadedScene, MeshSpec, NormalsName, ObjectSpec, Resolution, SceneFile,
-    ShadingName, SpecularName, TransformSpec, builtin_material,
+    CameraSpec, LoadedScene, MeshSpec, NormalsName, ObjectSpec, Resolution, SceneFile,
+    TransformSpec, builtin_material,
 };
 
 use crate::cli::EdgeArgs;
@@ -129,8 +130,8 @@ fn model_scene(path: &Path, size: FrameSize) -> SceneFile {
         },
         ambient: DVec3::splat(0.2),
         lights: Vec::new(),
-        shading: ShadingName::Phong,
-        specular: SpecularName::Reflection,
+        shading: Shading::Phong,
+        specular: SpecularModel::Reflection,
         objects: vec![ObjectSpec {
             key: "objects[0]".into(),
             mesh: MeshSpec::Obj {
@@ -140,7 +141,7 @@ fn model_scene(path: &Path, size: FrameSize) -> SceneFile {
             material: None,
             transform: TransformSpec::default(),
             normals: NormalsName::Computed,
-            weighting: phong_scene::WeightingName::Uniform,
+            weighting: phong_math::NormalWeighting::Uniform,
             crease_deg: None,
         }],
     }
@@ -178,17 +179,17 @@ fn frame_model(loaded: &mut LoadedScene) {
         far: dist + 1.5 * radius,
     };
     file.lights = vec![
-        LightSpec::Point {
+        p64::Light::Point {
             position: centre + 4.0 * radius * DVec3::new(1.0, 1.2, 1.4).normalize(),
             intensity: DVec3::splat(0.8),
         },
-        LightSpec::Directional {
+        p64::Light::Directional {
             to_light: DVec3::new(-1.0, 0.3, 0.6),
             intensity: DVec3::splat(0.25),
         },
     ];
     loaded.scene.camera = file.camera.to_camera();
-    loaded.scene.lights = file.lights.iter().map(LightSpec::to_light).collect();
+    loaded.scene.lights = file.lights.iter().map(p64::Light::to_f32).collect();
 }
 
 /// The `--material` override, checked.
@@ -274,39 +275,31 @@ fn load_with(
     }
 }
 
-fn shading(s: ShadingName) -> Shading {
-    s.to_shading()
-}
-
 /// The shading of a frame: `--shading`, else the scene's; `--budget` sets the budget of
 /// `adaptive` (and is refused for the others); `--shading adaptive` keeps an adaptive
 /// scene's `adaptive_budget`.
-fn frame_shading(f: &FrameArgs, scene: ShadingName) -> Result<ShadingName> {
+fn frame_shading(f: &FrameArgs, scene: Shading) -> Result<Shading> {
     let s = match (f.shading, scene) {
-        (Some(ShadingName::Adaptive(_)), ShadingName::Adaptive(b)) => ShadingName::Adaptive(b),
+        (Some(Shading::Adaptive(_)), Shading::Adaptive(b)) => Shading::Adaptive(b),
         (Some(s), _) => s,
         (None, s) => s,
     };
     match (s, f.budget) {
         (s, None) => Ok(s),
-        (ShadingName::Adaptive(_), Some(b)) => Ok(ShadingName::Adaptive(b)),
+        (Shading::Adaptive(_), Some(b)) => Ok(Shading::Adaptive(b)),
         (s, Some(_)) => bail!(
             "--budget: only with --shading adaptive (the shading is {})",
-            s.as_str()
+            s.name()
         ),
     }
-}
-
-fn specular(s: SpecularName) -> SpecularModel {
-    s.to_model()
 }
 
 /// Render options for a frame of `size`, refused before anything is allocated if the
 /// frame would not fit in memory.
 fn options(
     size: FrameSize,
-    shading_name: ShadingName,
-    specular_name: SpecularName,
+    shading_name: Shading,
+    specular_name: SpecularModel,
     f: &FrameArgs,
 ) -> Result<RenderOptions> {
     let ss = f.supersample;
@@ -328,8 +321,8 @@ fn options(
     Ok(RenderOptions {
         width: size.width,
         height: size.height,
-        shading: shading(shading_name),
-        specular: specular(specular_name),
+        shading: shading_name,
+        specular: specular_name,
         supersample: ss,
         cull_backfaces: f.cull_backfaces,
         threads: f.threads.map(usize::from),

@@ -116,9 +116,9 @@ pub(super) fn profile(a: &ProfileArgs) -> Result<()> {
     check_figure(3, 3, size)?;
     let spec = a.frame.specular.unwrap_or(loaded.file.specular);
     let modes = [
-        (ShadingName::Flat, "Flat"),
-        (ShadingName::Gouraud, "Gouraud"),
-        (ShadingName::Phong, "Phong"),
+        (Shading::Flat, "Flat"),
+        (Shading::Gouraud, "Gouraud"),
+        (Shading::Phong, "Phong"),
     ];
     let mut frames = Vec::new();
     for (mode, _) in &modes {

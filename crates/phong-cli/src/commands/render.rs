@@ -46,10 +46,10 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
         let load_time = t0.elapsed();
         let size = a.frame.size.unwrap_or(frame_size(loaded.file.resolution));
         let shading_name = frame_shading(&a.frame, loaded.file.shading)?;
-        if a.show_choice && !matches!(shading_name, ShadingName::Adaptive(_)) {
+        if a.show_choice && !matches!(shading_name, Shading::Adaptive(_)) {
             bail!(
                 "--show-choice: only with --shading adaptive (the shading is {})",
-                shading_name.as_str()
+                shading_name.name()
             );
         }
         let opts = options(
@@ -129,7 +129,7 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
             a.output,
             opts.width,
             opts.height,
-            frame_shading(&a.frame, loaded.file.shading)?.as_str(),
+            frame_shading(&a.frame, loaded.file.shading)?.name(),
             stats.triangles,
             report.times_ms.setup + report.times_ms.raster
         ),

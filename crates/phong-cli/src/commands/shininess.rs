@@ -20,7 +20,7 @@ pub(super) fn shininess(a: &ShininessArgs) -> Result<()> {
         Some(name) => builtin_material(name).map_err(|m| anyhow!("--material: {m}"))?,
         None => SHININESS_MATERIAL,
     };
-    let lights = vec![LightSpec::Point {
+    let lights = vec![p64::Light::Point {
         position: DVec3::new(-2.0, 2.5, 3.0),
         intensity: DVec3::splat(0.9),
     }];

@@ -99,3 +99,43 @@ pub struct ShadeOptions {
     /// How `xⁿ` is evaluated; default [`SpecularPower::Powf`].
     pub power: SpecularPower,
 }
+
+#[cfg(test)]
+mod name_tests {
+    use super::SpecularModel;
+    use alloc::string::ToString;
+    use alloc::vec::Vec;
+    use proptest::prelude::*;
+
+    #[test]
+    fn names_are_the_scene_words_and_parse_back() {
+        let names: Vec<&str> = SpecularModel::ALL.iter().map(|v| v.name()).collect();
+        assert_eq!(
+            names,
+            ["reflection", "half-vector"],
+            "the scene format's words, in its order"
+        );
+        for v in SpecularModel::ALL {
+            assert_eq!(
+                SpecularModel::from_name(v.name()),
+                Some(v),
+                "{v:?} parses back"
+            );
+            assert_eq!(v.to_string(), v.name(), "Display is the name");
+            assert!(v.summary().len() > 10, "{v:?} has a line of help");
+        }
+        assert_eq!(
+            SpecularModel::ALL[0],
+            SpecularModel::default(),
+            "the default first"
+        );
+    }
+
+    proptest! {
+        #[test]
+        fn from_name_knows_exactly_the_names(word in "[a-zA-Z-]{0,12}") {
+            let known = SpecularModel::ALL.iter().any(|v| v.name() == word);
+            prop_assert_eq!(SpecularModel::from_name(&word).is_some(), known, "{}", word);
+        }
+    }
+}

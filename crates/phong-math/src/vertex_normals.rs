@@ -312,3 +312,43 @@ macro_rules! impl_vertex_normals {
     };
 }
 pub(crate) use impl_vertex_normals;
+
+#[cfg(test)]
+mod name_tests {
+    use super::NormalWeighting;
+    use alloc::string::ToString;
+    use alloc::vec::Vec;
+    use proptest::prelude::*;
+
+    #[test]
+    fn names_are_the_scene_words_and_parse_back() {
+        let names: Vec<&str> = NormalWeighting::ALL.iter().map(|v| v.name()).collect();
+        assert_eq!(
+            names,
+            ["uniform", "area", "angle", "max"],
+            "the scene format's words, in its order"
+        );
+        for v in NormalWeighting::ALL {
+            assert_eq!(
+                NormalWeighting::from_name(v.name()),
+                Some(v),
+                "{v:?} parses back"
+            );
+            assert_eq!(v.to_string(), v.name(), "Display is the name");
+            assert!(v.summary().len() > 10, "{v:?} has a line of help");
+        }
+        assert_eq!(
+            NormalWeighting::ALL[0],
+            NormalWeighting::default(),
+            "the default first"
+        );
+    }
+
+    proptest! {
+        #[test]
+        fn from_name_knows_exactly_the_names(word in "[a-zA-Z-]{0,12}") {
+            let known = NormalWeighting::ALL.iter().any(|v| v.name() == word);
+            prop_assert_eq!(NormalWeighting::from_name(&word).is_some(), known, "{}", word);
+        }
+    }
+}

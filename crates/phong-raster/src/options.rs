@@ -178,3 +178,33 @@ impl Default for RenderOptions {
         }
     }
 }
+
+#[cfg(test)]
+mod name_tests {
+    use super::Shading;
+    use proptest::prelude::*;
+
+    #[test]
+    fn names_are_the_scene_words_and_parse_back() {
+        let names: Vec<&str> = Shading::ALL.iter().map(|v| v.name()).collect();
+        assert_eq!(
+            names,
+            ["flat", "gouraud", "phong", "phong-slerp", "adaptive"],
+            "the scene format's words, in its order"
+        );
+        for v in Shading::ALL {
+            assert_eq!(Shading::from_name(v.name()), Some(v), "{v:?} parses back");
+            assert_eq!(v.to_string(), v.name(), "Display is the name");
+            assert!(v.summary().len() > 10, "{v:?} has a line of help");
+        }
+        assert_eq!(Shading::ALL[2], Shading::default(), "phong is the default");
+    }
+
+    proptest! {
+        #[test]
+        fn from_name_knows_exactly_the_names(word in "[a-zA-Z-]{0,12}") {
+            let known = Shading::ALL.iter().any(|v| v.name() == word);
+            prop_assert_eq!(Shading::from_name(&word).is_some(), known, "{}", word);
+        }
+    }
+}

@@ -20,6 +20,8 @@
 /// `#[non_exhaustive]`: a local part of another MTL model may be added, so a
 /// `match` outside this crate needs a wildcard arm.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 #[non_exhaustive]
 pub enum Illum {
     /// `illum 0`: "colour on, ambient off": the colour `kd`, no lighting and no emission.

@@ -48,6 +48,10 @@
 //! - `std` (default): use the standard library's `sqrt` and `powf`.
 //! - `libm`: for `no_std` builds, use the `libm` crate instead. One of the two
 //!   must be enabled.
+//! - `serde` (off): `Serialize`/`Deserialize` on [`Material`], [`Light`],
+//!   [`SpecularModel`] (as its [`SpecularModel::name`]), [`SpecularPower`],
+//!   [`Illum`] and [`ShadeOptions`], f32 and f64; `no_std`-compatible.
+//! - `mint` (off): glam's conversions from and to `mint` 0.5 types.
 //!
 //! On `wasm32-unknown-unknown` the default (`std`) builds and runs as it is
 //! (CI builds it for that target; the web page runs it).
@@ -73,6 +77,9 @@ mod shade;
 mod surface_point;
 mod table;
 mod widen;
+
+#[cfg(all(test, feature = "serde"))]
+mod serde_tests;
 
 pub use illum::Illum;
 pub use lanes::{

@@ -14,6 +14,8 @@ macro_rules! light_items {
         /// defaults have neither). A point light at the surface point itself, or a
         /// zero `to_light`, has no direction and contributes nothing.
         #[derive(Debug, Clone, Copy, PartialEq)]
+        #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+        #[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
         pub enum Light {
             /// A light at a position (OpenGL `GL_POSITION` with w = 1).
             Point {

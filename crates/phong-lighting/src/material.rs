@@ -18,6 +18,7 @@ macro_rules! material_items {
         /// `ks` 0, `ke` 0, `shininess` 1, `illum` [`Illum::Specular`](crate::Illum)
         /// (with `ks` = 0 no specular work is done).
         #[derive(Debug, Clone, Copy, PartialEq)]
+        #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
         pub struct Material {
             /// Ambient reflectance (MTL `Ka`); default 0.2 in each channel.
             pub ka: $V,

@@ -17,6 +17,8 @@
 /// Reflection for Computer Synthesized Pictures", SIGGRAPH 1977.
 /// `Default` is `Reflection`, the lecture's textbook form.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum SpecularModel {
     /// Phong's `(R·V)ⁿ`.
     #[default]
@@ -75,6 +77,8 @@ impl core::fmt::Display for SpecularModel {
 ///
 /// `Default` is `Powf`, the reference.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum SpecularPower {
     /// The platform's `powf` (f64: `powf` on f64): within 1 ULP, the reference.
     #[default]
@@ -93,6 +97,7 @@ pub enum SpecularPower {
 ///
 /// `Default`: `specular` [`SpecularModel::Reflection`], `power` [`SpecularPower::Powf`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ShadeOptions {
     /// `(R·V)ⁿ` or `(N·H)ⁿ`; default [`SpecularModel::Reflection`].
     pub specular: SpecularModel,

@@ -51,6 +51,9 @@
 //! - `libm`: without `std`, take them from the `libm` crate (and enable
 //!   glam's `libm` feature). One of the two is required; the crate is
 //!   `no_std` + `alloc` otherwise.
+//! - `serde` (off): `Serialize`/`Deserialize` on [`NormalWeighting`] (as its
+//!   [`NormalWeighting::name`]) and glam's types; `no_std`-compatible.
+//! - `mint` (off): glam's conversions from and to `mint` 0.5 types.
 //!
 //! Results can differ in the last bit between `std` and `libm` (their `sin`
 //! and `atan2` round differently); the error bounds hold for both.

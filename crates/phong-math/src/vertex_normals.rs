@@ -24,6 +24,8 @@ use crate::wide::{self, Edges};
 /// Shared by the `f32` and `f64` functions. `#[non_exhaustive]`: weightings
 /// will be added, so a `match` outside this crate needs a wildcard arm.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 #[non_exhaustive]
 pub enum NormalWeighting {
     /// The lecture's `N = N̂1 + N̂2 + … + N̂n`: every face counts the same.
@@ -349,6 +351,32 @@ mod name_tests {
         fn from_name_knows_exactly_the_names(word in "[a-zA-Z-]{0,12}") {
             let known = NormalWeighting::ALL.iter().any(|v| v.name() == word);
             prop_assert_eq!(NormalWeighting::from_name(&word).is_some(), known, "{}", word);
+        }
+    }
+}
+
+#[cfg(all(test, feature = "serde"))]
+mod serde_tests {
+    use super::NormalWeighting;
+    use alloc::format;
+    use alloc::string::ToString;
+    use proptest::prelude::*;
+
+    #[test]
+    fn written_as_the_scene_words() {
+        for w in NormalWeighting::ALL {
+            let text = serde_json::to_string(&w).expect("serializes");
+            assert_eq!(text, format!("\"{}\"", w.name()), "{w:?}");
+        }
+        let err = serde_json::from_str::<NormalWeighting>("\"Area\"").expect_err("exact");
+        assert!(err.to_string().contains("Area"), "names the value: {err}");
+    }
+
+    proptest! {
+        #[test]
+        fn round_trips(w in proptest::sample::select(NormalWeighting::ALL.to_vec())) {
+            let text = serde_json::to_string(&w).expect("serializes");
+            prop_assert_eq!(serde_json::from_str::<NormalWeighting>(&text).ok(), Some(w));
         }
     }
 }

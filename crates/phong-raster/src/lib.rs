@@ -61,6 +61,14 @@
 //!   `wasm32-unknown-unknown` (which has no clock: `Instant::now` panics
 //!   there), they are zero; time the call from outside instead (in a web
 //!   page, `performance.now()` around it).
+//! - `serde` (off): `Serialize`/`Deserialize` on [`Shading`] (the scene
+//!   words, `{"adaptive": 0.5}` with its budget), [`Budget`] (a number,
+//!   refused outside [0, 255] on the way in), [`Camera`], [`RenderOptions`],
+//!   [`SimdPath`], [`Mesh`], [`MaterialRun`] and [`Scene`]; enables
+//!   `phong-lighting`'s and `phong-math`'s `serde` and glam's. A deserialized
+//!   scene or options are checked by [`render`] as any other.
+//! - `mint` (off): glam's conversions from and to `mint` 0.5 types, so a
+//!   caller on another math library passes its vectors with `.into()`.
 //!
 //! On `wasm32-unknown-unknown` build with `default-features = false`: rayon
 //! would compile, but only fall back to the calling thread at run time. The
@@ -85,6 +93,8 @@ mod raster;
 mod reference;
 mod render;
 mod scene;
+#[cfg(feature = "serde")]
+mod serde_budget;
 mod setup;
 mod shader;
 mod simd;

@@ -25,6 +25,8 @@ use crate::simd::SimdPath;
 /// `#[non_exhaustive]`: techniques will be added, so a `match` outside this
 /// crate needs a wildcard arm.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 #[non_exhaustive]
 pub enum Shading {
     /// One lighting evaluation per face, at the centroid, with the face
@@ -133,6 +135,7 @@ impl core::fmt::Display for Shading {
 
 /// Options of one [`render`](crate::render) call.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct RenderOptions {
     /// Image width in pixels. Default 640.
     pub width: u32,

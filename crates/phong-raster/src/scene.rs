@@ -6,6 +6,7 @@ use phong_lighting::{Light, Material};
 /// A look-at camera with a symmetric perspective projection, as
 /// `gluLookAt(eye, target, up)` followed by `gluPerspective(fovy, W/H, near, far)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Camera {
     /// Position of the eye in world space.
     pub eye: Vec3,
@@ -23,6 +24,7 @@ pub struct Camera {
 
 /// A contiguous range of triangles drawn with one material.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct MaterialRun {
     /// Index of the first triangle of the run.
     pub first: u32,
@@ -34,6 +36,7 @@ pub struct MaterialRun {
 
 /// An indexed triangle mesh in world space.
 #[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Mesh {
     /// Vertex positions in world space.
     pub positions: Vec<Vec3>,
@@ -71,6 +74,7 @@ impl Mesh {
 
 /// Everything one frame needs.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Scene {
     /// The camera.
     pub camera: Camera,

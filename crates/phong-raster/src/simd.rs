@@ -31,6 +31,8 @@ use pulp::{Simd, WithSimd};
 /// path, for tests and measurements: asking for one the CPU lacks falls back
 /// to the widest it has below it ([`SimdPath::resolve`] tells which ran).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 #[non_exhaustive]
 pub enum SimdPath {
     /// The widest path this CPU supports.

@@ -15,7 +15,7 @@
 //! run time; tobj is not a dependency. tobj is the differential oracle of the
 //! tests instead: on every OBJ file of the project (and on generated ones) it
 //! reads the file, and a copy holding only our `v` and `f` lines, and must give
-//! the same triangles, positions bit for bit (`tests/tobj_oracle.rs`).
+//! the same triangles, positions bit for bit (`tests/mtl/tobj_oracle.rs`).
 //!
 //! Polygons with more than three vertices are split as a fan from their
 //! first vertex, `(v₀ vᵢ vᵢ₊₁)` for i = 1…n−2, as tobj does. That is right

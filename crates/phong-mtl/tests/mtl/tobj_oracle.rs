@@ -3,7 +3,7 @@
 //! absent), this crate's test data, the CLI's test data and built-in scenes. See
 //! `common/mod.rs` for the two checks.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

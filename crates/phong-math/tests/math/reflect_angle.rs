@@ -1,6 +1,6 @@
 //! `reflect` and `angle_between`.
 
-mod common;
+use crate::common;
 
 use common::{
     Dd, cross_i128, rotation, ulps_f32, unit_dvec3, unit_vec3, vec3_any_scale, vec3_full_range,

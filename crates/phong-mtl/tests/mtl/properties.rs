@@ -2,7 +2,7 @@
 //! back exactly, our reading of well-formed files equals tobj's, and the
 //! XYZ conversion matches an f64 reference.
 
-mod common;
+use crate::common;
 
 use glam::{DVec3, Vec3};
 use phong_mtl::{

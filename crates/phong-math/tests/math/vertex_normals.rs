@@ -1,6 +1,6 @@
 //! `vertex_normals`: the four weightings, degenerate input, errors.
 
-mod common;
+use crate::common;
 
 use common::{max_abs_diff, max_ulps_f32, rotation, unit_dvec3};
 use phong_math::glam::{DVec3, Vec3};

@@ -10,7 +10,7 @@ use std::sync::mpsc;
 use std::thread;
 use std::time::Duration;
 
-mod common;
+use crate::common;
 use common::{phong, s, text};
 
 /// The 8-byte PNG signature.

@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-mod common;
+use crate::common;
 use common::{phong, s, scratch, text};
 
 /// A 10×10 grey picture, and the same with pixel (3, 4) 3/255 brighter in red.

@@ -1,6 +1,6 @@
 //! `triangle_normal`: orientation, invariances and the hard cases.
 
-mod common;
+use crate::common;
 
 use common::{exact_normal_i128, max_dd_distance, max_ulps_f32, point, reference_normal, rotation};
 use phong_math::glam::{DVec3, Vec3};

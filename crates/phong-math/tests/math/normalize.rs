@@ -1,6 +1,6 @@
 //! `normalize`: unit length at every scale, `f32` against `f64`.
 
-mod common;
+use crate::common;
 
 use common::{
     Dd, dd_unit, max_abs_diff, max_dd_distance, unit_dvec3, vec3_any_scale, vec3_full_range,

@@ -1,6 +1,6 @@
 //! `slerp`, `nlerp`, `barycentric_nlerp`, `barycentric_slerp`.
 
-mod common;
+use crate::common;
 
 use common::{Dd, dd_unit, dpair_log_angle, max_abs_diff, max_dd_distance, unit_dvec3, unit_vec3};
 use phong_math::glam::{DVec3, Vec3};

@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-mod common;
+use crate::common;
 use common::{phong, scratch, text};
 
 fn data(rel: &str) -> PathBuf {

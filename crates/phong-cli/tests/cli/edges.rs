@@ -13,7 +13,7 @@ use std::process::Output;
 
 use phong_cli::{GAP, TextSize};
 
-mod common;
+use crate::common;
 use common::{phong, scratch, text};
 
 fn part() -> String {

@@ -23,20 +23,6 @@ fn in_ci() -> bool {
     std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
 }
 
-fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(rd) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for e in rd.flatten() {
-        let p = e.path();
-        if p.is_dir() {
-            walk(&p, out);
-        } else if p.extension().is_some_and(|e| e == "mtl" || e == "obj") {
-            out.push(p);
-        }
-    }
-}
-
 type TobjMtl = Result<Vec<tobj::Material>, String>;
 
 fn tobj_mtl(bytes: &[u8]) -> TobjMtl {
@@ -204,8 +190,8 @@ fn every_shared_file_loads_or_fails_clearly() {
         return;
     };
     let mut files = Vec::new();
-    walk(&root.join("mtl-cases"), &mut files);
-    walk(&root.join("models"), &mut files);
+    crate::common::walk(&root.join("mtl-cases"), &mut files, &["mtl", "obj"]);
+    crate::common::walk(&root.join("models"), &mut files, &["mtl", "obj"]);
     files.sort();
     assert!(files.len() > 100, "shared data has {} files", files.len());
     let mut table =

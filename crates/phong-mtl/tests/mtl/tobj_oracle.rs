@@ -5,24 +5,10 @@
 
 use crate::common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use common::Verdict;
 use phong_mtl::{ObjOptions, Strictness, load_obj};
-
-fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(rd) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for e in rd.flatten() {
-        let p = e.path();
-        if p.is_dir() {
-            walk(&p, out);
-        } else if p.extension().is_some_and(|e| e.eq_ignore_ascii_case("obj")) {
-            out.push(p);
-        }
-    }
-}
 
 #[test]
 fn tobj_agrees_with_our_geometry_on_every_obj_file() {
@@ -30,7 +16,7 @@ fn tobj_agrees_with_our_geometry_on_every_obj_file() {
     let mut files = Vec::new();
     let shared = here.join("../../../shared/data");
     if shared.is_dir() {
-        walk(&shared, &mut files);
+        common::walk(&shared, &mut files, &["obj"]);
     } else {
         println!("note: ../shared/data not found beside the workspace; only the crates' files");
     }
@@ -39,7 +25,7 @@ fn tobj_agrees_with_our_geometry_on_every_obj_file() {
         "../phong-cli/tests/data",
         "../phong-cli/scenes",
     ] {
-        walk(&here.join(d), &mut files);
+        common::walk(&here.join(d), &mut files, &["obj"]);
     }
     files.sort();
     assert!(files.len() >= 20, "{} OBJ files found", files.len());

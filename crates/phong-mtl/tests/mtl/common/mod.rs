@@ -159,3 +159,22 @@ pub(crate) fn original(bytes: &[u8], model: &ObjModel) -> Result<Verdict, String
         Ok(theirs) => compare("original file", &ours(model), &theirs).map(|()| Verdict::Agrees),
     }
 }
+
+/// Every file below `dir` (recursively) whose extension is one of `exts`,
+/// compared without regard to ASCII case; a missing folder adds nothing.
+pub(crate) fn walk(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>, exts: &[&str]) {
+    let Ok(rd) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for e in rd.flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            walk(&p, out, exts);
+        } else if p
+            .extension()
+            .is_some_and(|e| exts.iter().any(|x| e.eq_ignore_ascii_case(x)))
+        {
+            out.push(p);
+        }
+    }
+}

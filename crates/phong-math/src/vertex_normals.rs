@@ -21,8 +21,12 @@ use crate::wide::{self, Edges};
 /// Max       wᵢ = sin αᵢ / (|e₁||e₂|),  e₁, e₂ the face's edges at the vertex
 /// ```
 ///
-/// Shared by the `f32` and `f64` functions.
+/// Shared by the `f32` and `f64` functions. `#[non_exhaustive]`: weightings
+/// will be added, so a `match` outside this crate needs a wildcard arm.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+#[non_exhaustive]
 pub enum NormalWeighting {
     /// The lecture's `N = N̂1 + N̂2 + … + N̂n`: every face counts the same.
     /// Depends on the triangulation (a quad split in two counts twice).
@@ -42,6 +46,67 @@ pub enum NormalWeighting {
     /// "Weights for computing vertex normals from facet normals", Journal of
     /// Graphics Tools 4(2), 1999, 1–6.
     Max,
+}
+
+impl NormalWeighting {
+    /// Every weighting once, the default first. The scene format's
+    /// `weighting` key and the command line's `--weighting` take exactly
+    /// these names.
+    pub const ALL: [NormalWeighting; 4] = [
+        NormalWeighting::Uniform,
+        NormalWeighting::Area,
+        NormalWeighting::Angle,
+        NormalWeighting::Max,
+    ];
+
+    /// The weighting's name in scene files and on the command line:
+    /// `uniform`, `area`, `angle` or `max`.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            NormalWeighting::Uniform => "uniform",
+            NormalWeighting::Area => "area",
+            NormalWeighting::Angle => "angle",
+            NormalWeighting::Max => "max",
+        }
+    }
+
+    /// The weighting named `name` (as [`NormalWeighting::name`] gives it),
+    /// exactly: no case folding.
+    ///
+    /// ```
+    /// use phong_math::NormalWeighting;
+    /// assert_eq!(NormalWeighting::from_name("angle"), Some(NormalWeighting::Angle));
+    /// assert_eq!(NormalWeighting::from_name("Area"), None);
+    /// ```
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<NormalWeighting> {
+        NormalWeighting::ALL.into_iter().find(|w| w.name() == name)
+    }
+
+    /// One line on the weighting, for help texts (`phong --help`).
+    #[must_use]
+    pub const fn summary(self) -> &'static str {
+        match self {
+            NormalWeighting::Uniform => {
+                "Every face counts the same (the lecture's sum of unit face normals)"
+            }
+            NormalWeighting::Area => "Faces weighted by their area",
+            NormalWeighting::Angle => {
+                "Faces weighted by their interior angle at the vertex (Thürmer & Wüthrich 1998)"
+            }
+            NormalWeighting::Max => {
+                "e1×e2 / (|e1|²·|e2|²), exact for vertices on a sphere (Max 1999)"
+            }
+        }
+    }
+}
+
+/// The name, as [`NormalWeighting::name`] gives it.
+impl core::fmt::Display for NormalWeighting {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
+    }
 }
 
 /// Below this fraction of `Σ|wᵢ|` a sum of face normals is rounding noise.
@@ -249,3 +314,69 @@ macro_rules! impl_vertex_normals {
     };
 }
 pub(crate) use impl_vertex_normals;
+
+#[cfg(test)]
+mod name_tests {
+    use super::NormalWeighting;
+    use alloc::string::ToString;
+    use alloc::vec::Vec;
+    use proptest::prelude::*;
+
+    #[test]
+    fn names_are_the_scene_words_and_parse_back() {
+        let names: Vec<&str> = NormalWeighting::ALL.iter().map(|v| v.name()).collect();
+        assert_eq!(
+            names,
+            ["uniform", "area", "angle", "max"],
+            "the scene format's words, in its order"
+        );
+        for v in NormalWeighting::ALL {
+            assert_eq!(
+                NormalWeighting::from_name(v.name()),
+                Some(v),
+                "{v:?} parses back"
+            );
+            assert_eq!(v.to_string(), v.name(), "Display is the name");
+            assert!(v.summary().len() > 10, "{v:?} has a line of help");
+        }
+        assert_eq!(
+            NormalWeighting::ALL[0],
+            NormalWeighting::default(),
+            "the default first"
+        );
+    }
+
+    proptest! {
+        #[test]
+        fn from_name_knows_exactly_the_names(word in "[a-zA-Z-]{0,12}") {
+            let known = NormalWeighting::ALL.iter().any(|v| v.name() == word);
+            prop_assert_eq!(NormalWeighting::from_name(&word).is_some(), known, "{}", word);
+        }
+    }
+}
+
+#[cfg(all(test, feature = "serde"))]
+mod serde_tests {
+    use super::NormalWeighting;
+    use alloc::format;
+    use alloc::string::ToString;
+    use proptest::prelude::*;
+
+    #[test]
+    fn written_as_the_scene_words() {
+        for w in NormalWeighting::ALL {
+            let text = serde_json::to_string(&w).expect("serializes");
+            assert_eq!(text, format!("\"{}\"", w.name()), "{w:?}");
+        }
+        let err = serde_json::from_str::<NormalWeighting>("\"Area\"").expect_err("exact");
+        assert!(err.to_string().contains("Area"), "names the value: {err}");
+    }
+
+    proptest! {
+        #[test]
+        fn round_trips(w in proptest::sample::select(NormalWeighting::ALL.to_vec())) {
+            let text = serde_json::to_string(&w).expect("serializes");
+            prop_assert_eq!(serde_json::from_str::<NormalWeighting>(&text).ok(), Some(w));
+        }
+    }
+}

@@ -13,9 +13,13 @@ macro_rules! light_items {
         /// No attenuation and no spot cone (the lecture has neither, OpenGL's
         /// defaults have neither). A point light at the surface point itself, or a
         /// zero `to_light`, has no direction and contributes nothing.
+        ///
+        /// `#[non_exhaustive]`: a light type may be added (a spot light, say),
+        /// so a `match` outside this crate needs a wildcard arm.
         #[derive(Debug, Clone, Copy, PartialEq)]
         #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
         #[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+        #[non_exhaustive]
         pub enum Light {
             /// A light at a position (OpenGL `GL_POSITION` with w = 1).
             Point {

@@ -16,9 +16,13 @@
 /// Sources: B. T. Phong, *CACM* 18(6), 1975; J. F. Blinn, "Models of Light
 /// Reflection for Computer Synthesized Pictures", SIGGRAPH 1977.
 /// `Default` is `Reflection`, the lecture's textbook form.
+///
+/// `#[non_exhaustive]`: another specular model may be added, so a `match`
+/// outside this crate needs a wildcard arm.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+#[non_exhaustive]
 pub enum SpecularModel {
     /// Phong's `(R·V)ⁿ`.
     #[default]
@@ -76,9 +80,13 @@ impl core::fmt::Display for SpecularModel {
 /// `specular_power` for the exact definition and the measured error of each.
 ///
 /// `Default` is `Powf`, the reference.
+///
+/// `#[non_exhaustive]`: another evaluation may be added, so a `match`
+/// outside this crate needs a wildcard arm.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+#[non_exhaustive]
 pub enum SpecularPower {
     /// The platform's `powf` (f64: `powf` on f64): within 1 ULP, the reference.
     #[default]

@@ -225,6 +225,7 @@ macro_rules! analytic_tests {
                     SpecularPower::Integer => (4.0 + n) * eps,
                     SpecularPower::Fast => 1e-5,
                     SpecularPower::Schlick => 4.0 * eps,
+                    other => panic!("no bound stated for {other:?}"),
                 }
             }
 

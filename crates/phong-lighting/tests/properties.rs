@@ -99,6 +99,7 @@ fn both_lights(lights: &[TestLight], position: Vec3) -> (Vec<Light>, Vec<p64::Li
                 position: to_f64(position),
                 intensity: to_f64(intensity),
             },
+            other => panic!("a light type this test does not know: {other:?}"),
         })
         .collect();
     (l32, l64)
@@ -200,6 +201,7 @@ fn near_discontinuity(
         let dir = match *l {
             p64::Light::Directional { to_light, .. } => to_light,
             p64::Light::Point { position: q, .. } => q - position,
+            other => panic!("a light type this test does not know: {other:?}"),
         }
         .normalize();
         n.dot(dir).abs() < margin || (dir + v).length() < margin
@@ -435,6 +437,7 @@ fn direct(
                 position,
                 intensity,
             } => ((position - p.position).normalize(), intensity),
+            other => panic!("a light type this test does not know: {other:?}"),
         };
         let n_dot_l = p.normal.dot(l);
         if n_dot_l <= 0.0 {

@@ -480,6 +480,7 @@ pub(crate) fn bounds(
                 1.0 - (s - e).powi(2) / 2.0 * sin2
             }
             SpecularModel::HalfVector => gamma_min.cos,
+            _ => return 1.0, // a model this bound does not know: no bound
         };
         if x <= 0.0 {
             return 0.0;
@@ -571,6 +572,7 @@ pub(crate) fn bounds(
                     intensity: v(intensity),
                 }
             }
+            _ => return NONE, // a light type this bound does not know
         };
         if l.intensity.min_element() < 0.0 {
             return NONE;

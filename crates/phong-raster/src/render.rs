@@ -820,6 +820,12 @@ fn validate(scene: &Scene) -> Result<(), RenderError> {
                 to_light,
                 intensity,
             } => to_light.is_finite() && intensity.is_finite(),
+            _ => {
+                return Err(RenderError::UnsupportedLight {
+                    index: i,
+                    light: format!("{l:?}"),
+                });
+            }
         };
         if !ok {
             return nonfinite(format!("lights[{i}]"));

@@ -105,6 +105,7 @@ fn light_at_eye_case(specular: SpecularModel) {
                 let spec_base = match specular {
                     SpecularModel::Reflection => (2.0 * cos_i * cos_i - 1.0).max(0.0),
                     SpecularModel::HalfVector => cos_i,
+                    other => panic!("no closed form for {other:?}"),
                 };
                 let m = &sphere.material;
                 (m.ka.as_dvec3() * ia.as_dvec3()
@@ -161,6 +162,7 @@ fn naive_phong(
                 let h = l + v;
                 (n.x * h.x + n.y * h.y + n.z * h.z) / (h.x * h.x + h.y * h.y + h.z * h.z).sqrt()
             }
+            other => panic!("no closed form for {other:?}"),
         };
         let spec = if s > 0.0 {
             s.min(1.0).powf(f64::from(m.shininess))

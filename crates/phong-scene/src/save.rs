@@ -44,6 +44,9 @@ pub fn save(file: &SceneFile) -> String {
             p64::Light::Directional { to_light, intensity } => {
                 json!({"type": "directional", "direction_to_light": v3(to_light), "intensity": v3(intensity)})
             }
+            // A light type newer than the format: written so that loading
+            // the saved file fails with a message naming it.
+            _ => json!({"type": format!("unsupported: {l:?}")}),
         })
         .collect();
     let objects: Vec<Value> = file

@@ -287,6 +287,7 @@ pub fn power_name(power: SpecularPower) -> &'static str {
         SpecularPower::Integer => "integer",
         SpecularPower::Fast => "fast",
         SpecularPower::Schlick => "schlick",
+        _ => "other",
     }
 }
 

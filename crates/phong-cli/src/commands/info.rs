@@ -87,6 +87,7 @@ pub(super) fn info(a: &InfoArgs) -> Result<()> {
                 fmt_v(to_light.as_vec3()),
                 fmt_v(intensity.as_vec3())
             ),
+            other => format!("    lights[{i}] {other:?}\n"),
         };
     }
     let mut verts = 0;

@@ -181,6 +181,13 @@ pub fn run(
         threads: None,
         simd: phong_raster::SimdPath::Auto,
     };
+    // Renders candidate `c` of `scene`, an error naming it.
+    let render_candidate = |scene: &Scene, c: &Candidate| {
+        render(scene, &options_for(c)).map_err(|source| StudyError::Render {
+            candidate: describe(c),
+            source,
+        })
+    };
 
     // Warm-up round (not timed): the error of every candidate, in chunks so
     // that progress can be reported between them.
@@ -191,11 +198,7 @@ pub fn run(
             for i in first..last {
                 let c = &candidates[i];
                 let scene = scene_for(&mut scenes, c);
-                let frame =
-                    render(scene, &options_for(c)).map_err(|source| StudyError::Render {
-                        candidate: describe(c),
-                        source,
-                    })?;
+                let frame = render_candidate(scene, c)?;
                 let (_, reference, interior) = references
                     .iter()
                     .find(|(n, _, _)| *n == c.shininess)
@@ -212,26 +215,20 @@ pub fn run(
                 )?;
                 triangles[i] = frame.stats.triangles;
                 if let Shading::Adaptive(budget) = c.shading {
-                    let phong = Candidate {
-                        shading: Shading::Phong,
-                        ..*c
-                    };
-                    let p = render(scene, &options_for(&phong)).map_err(|source| {
-                        StudyError::Render {
-                            candidate: describe(&phong),
-                            source,
-                        }
-                    })?;
-                    let gouraud = Candidate {
-                        shading: Shading::Gouraud,
-                        ..*c
-                    };
-                    let g = render(scene, &options_for(&gouraud)).map_err(|source| {
-                        StudyError::Render {
-                            candidate: describe(&gouraud),
-                            source,
-                        }
-                    })?;
+                    let p = render_candidate(
+                        scene,
+                        &Candidate {
+                            shading: Shading::Phong,
+                            ..*c
+                        },
+                    )?;
+                    let g = render_candidate(
+                        scene,
+                        &Candidate {
+                            shading: Shading::Gouraud,
+                            ..*c
+                        },
+                    )?;
                     vs_phong[i] = Some(versus_phong(&frame, &p, &g, budget.lsb()));
                 }
             }
@@ -247,11 +244,7 @@ pub fn run(
             rr.round(|i| {
                 let c = &candidates[i];
                 let scene = scene_for(&mut scenes, c);
-                let frame =
-                    render(scene, &options_for(c)).map_err(|source| StudyError::Render {
-                        candidate: describe(c),
-                        source,
-                    })?;
+                let frame = render_candidate(scene, c)?;
                 std::hint::black_box(&frame);
                 Ok::<(), StudyError>(())
             })

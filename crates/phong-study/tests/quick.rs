@@ -538,6 +538,15 @@ fn adaptive_is_within_budget_of_phong_in_the_study() {
         seen += 1;
     }
     assert!(seen >= 4, "every budget measured: {seen}");
+    // Compared with the Phong frame, not with itself: at the larger budgets
+    // some triangles are Gouraud or flat, so some pixel differs.
+    assert!(
+        r.measurements
+            .iter()
+            .filter_map(|m| m.vs_phong)
+            .any(|v| v.max_linear_lsb > 0.0 && v.phong_pixels < 1.0),
+        "an adaptive frame that differs from Phong"
+    );
     let md = r.to_markdown();
     assert!(
         md.contains("## Adaptive against per-pixel Phong"),

@@ -470,6 +470,116 @@ mod tests {
         );
     }
 
+    /// [`light_points`] on [`SimdPath::Scalar`] is `Lighting::lit` of each
+    /// point bit for bit (the scalar path is the reference the lane paths
+    /// are judged against), and on the baseline lane path it is
+    /// `shade_lanes` of each block of sixteen bit for bit: the two paths
+    /// may not be swapped. The points are the vertices of a shiny sphere
+    /// under the harness lights (highlights, grazing and unlit points),
+    /// 200 of them so the last block is partial; with a high non-integer
+    /// exponent the lanes' `x^n` differs from `powf` in the last bits at
+    /// some of them, so a swap changes some colour.
+    #[test]
+    fn light_points_scalar_is_lit_and_lanes_are_shade_lanes() {
+        let materials = [Material {
+            ks: Vec3::splat(0.9),
+            shininess: 523.7,
+            ..Material::default()
+        }];
+        let lights = phong_testkit::harness_lights();
+        let lighting = Lighting {
+            materials: &materials,
+            ambient: Vec3::splat(0.1),
+            lights: &lights,
+            options: ShadeOptions::default(),
+            eye: Vec3::new(0.0, 0.0, 3.0),
+        };
+        let count = 200;
+        let (positions, normals): (Vec<Vec3>, Vec<Vec3>) = (0..count)
+            .map(|i| {
+                let t = i as f32 / count as f32;
+                let (theta, phi) = (t * 3.1, t * 61.0);
+                let n = Vec3::new(
+                    theta.sin() * phi.cos(),
+                    theta.sin() * phi.sin(),
+                    theta.cos(),
+                );
+                // Unnormalised normals: `light_points` normalises them.
+                (0.5 * n, 1.5 * n)
+            })
+            .unzip();
+        let unit_n: Vec<Vec3> = normals
+            .iter()
+            .map(|&n| phong_math::normalize(n).unwrap_or(Vec3::ZERO))
+            .collect();
+
+        let mut scalar = vec![Vec3::ZERO; count];
+        light_points(
+            &lighting,
+            0,
+            &positions,
+            &normals,
+            true,
+            &mut scalar,
+            SimdPath::Scalar,
+        );
+        for i in 0..count {
+            let lit = lighting.lit(0, positions[i], unit_n[i]);
+            assert_eq!(
+                scalar[i].to_array().map(f32::to_bits),
+                lit.to_array().map(f32::to_bits),
+                "point {i}: scalar path {} vs lit {lit}",
+                scalar[i]
+            );
+        }
+
+        let mut lanes = vec![Vec3::ZERO; count];
+        light_points(
+            &lighting,
+            0,
+            &positions,
+            &normals,
+            true,
+            &mut lanes,
+            SimdPath::Baseline,
+        );
+        for start in (0..count).step_by(LANES) {
+            let n = (count - start).min(LANES);
+            let mut points = SurfaceLanes {
+                position: Vec3Lanes::ZERO,
+                normal: Vec3Lanes::ZERO,
+                to_viewer: Vec3Lanes::ZERO,
+            };
+            for i in 0..n {
+                let p = positions[start + i];
+                points.position.set_lane(i, p);
+                points.normal.set_lane(i, unit_n[start + i]);
+                points.to_viewer.set_lane(i, unit(lighting.eye - p));
+            }
+            let active = LaneMask::first(n);
+            let expected = clamp01_lanes(shade_lanes(
+                &materials[0],
+                lighting.ambient,
+                &lights,
+                &points,
+                active,
+                &lighting.options,
+            ));
+            for i in 0..n {
+                assert_eq!(
+                    lanes[start + i].to_array().map(f32::to_bits),
+                    expected.lane(i).to_array().map(f32::to_bits),
+                    "point {}: baseline path vs shade_lanes",
+                    start + i
+                );
+            }
+        }
+        assert_ne!(
+            scalar, lanes,
+            "the test needs points where the lanes and `lit` differ in some bit"
+        );
+    }
+
     #[test]
     fn clamp_maps_nan_to_zero() {
         let c = clamp01(Vec3::new(f32::NAN, 2.0, -1.0));

@@ -333,6 +333,51 @@ mod tests {
         }
     }
 
+    /// Each of the six planes on its own: a triangle with one corner outside
+    /// plane `k` only (near, far, right, left, top, bottom) and `planes` =
+    /// that plane's bit alone is cut into a quadrilateral whose every vertex
+    /// is inside all six planes, and whose two new vertices lie on plane `k`.
+    /// (Clipping against a wrong plane, or skipping the one asked for, leaves
+    /// the outside corner in the polygon.)
+    #[test]
+    fn each_plane_alone_cuts_off_its_corner() {
+        let g = guard();
+        let inside = [cv(0.5, 0.3, 0.2, 1.0, 1), cv(-0.4, -0.5, -0.1, 1.0, 2)];
+        let outside = [
+            cv(0.0, 0.0, -2.0, 1.0, 0),
+            cv(0.0, 0.0, 2.0, 1.0, 0),
+            cv(2.0 * g.gx, 0.0, 0.0, 1.0, 0),
+            cv(-2.0 * g.gx, 0.0, 0.0, 1.0, 0),
+            cv(0.0, 2.0 * g.gy, 0.0, 1.0, 0),
+            cv(0.0, -2.0 * g.gy, 0.0, 1.0, 0),
+        ];
+        for (k, out_corner) in outside.into_iter().enumerate() {
+            assert_eq!(
+                g.outcode(out_corner.pos),
+                1 << k,
+                "plane {k}: one plane out"
+            );
+            let v = [out_corner, inside[0], inside[1]];
+            let mut out = [v[0]; MAX_POLY];
+            let n = g.clip(v, 1 << k, &mut out);
+            assert_eq!(n, 4, "plane {k}: one corner cut off: {:?}", &out[..n]);
+            // Each plane's distances are O(1) (near, far) or O(gₓ), O(g_y).
+            let scale = [1.0, 1.0, g.gx, g.gx, g.gy, g.gy].map(|s| s * PLANE_TOL);
+            let mut on_plane = 0;
+            for c in &out[..n] {
+                let d = g.distances(c.pos);
+                assert!(
+                    d.iter().zip(scale).all(|(&dk, tol)| dk >= -tol),
+                    "plane {k}: {c:?} inside every plane ({d:?})"
+                );
+                if d[k].abs() <= scale[k] {
+                    on_plane += 1;
+                }
+            }
+            assert_eq!(on_plane, 2, "plane {k}: two new vertices on the plane");
+        }
+    }
+
     #[test]
     fn shared_edge_clips_to_identical_vertices() {
         let g = guard();

@@ -580,6 +580,39 @@ mod tests {
         );
     }
 
+    /// `Soa3::unit` is [`unit`] of each lane bit for bit, with in-range and
+    /// out-of-range lanes mixed in one call: zero (the zero normal between
+    /// opposite vertex normals), a length² below 1e-30 and one above 1e30
+    /// (both taken by the scalar fallback, which rescales), and ordinary
+    /// vectors. Lane by lane, in every position.
+    #[test]
+    fn soa3_unit_is_unit_per_lane() {
+        let vectors = [
+            Vec3::ZERO,
+            Vec3::new(3e-16, -4e-16, 0.0),
+            Vec3::new(3e15, 4e15, -1e15),
+            Vec3::new(0.3, -0.4, 1.2),
+            Vec3::new(-2.0, 0.5, 0.25),
+            Vec3::new(1e-10, 0.0, 0.0),
+        ];
+        for shift in 0..vectors.len() {
+            let four: [Vec3; 4] = core::array::from_fn(|i| vectors[(i + shift) % vectors.len()]);
+            let soa = Soa3 {
+                x: Vec4::from_array(four.map(|v| v.x)),
+                y: Vec4::from_array(four.map(|v| v.y)),
+                z: Vec4::from_array(four.map(|v| v.z)),
+            };
+            for (i, (got, v)) in soa.unit().into_iter().zip(four).enumerate() {
+                assert_eq!(
+                    got.to_array().map(f32::to_bits),
+                    unit(v).to_array().map(f32::to_bits),
+                    "lane {i} of shift {shift}: unit({v}) = {got}, expected {}",
+                    unit(v)
+                );
+            }
+        }
+    }
+
     #[test]
     fn clamp_maps_nan_to_zero() {
         let c = clamp01(Vec3::new(f32::NAN, 2.0, -1.0));

@@ -206,6 +206,27 @@ mod tests {
         }
     }
 
+    /// The planes are inclusive, as OpenGL's clip volume `−w ≤ z ≤ w` is: a
+    /// point exactly on a plane (distance 0, exact in f32 here) is not
+    /// outside it, so a triangle lying in the near plane is drawn, not
+    /// rejected as outside.
+    #[test]
+    fn a_point_on_a_plane_is_inside_it() {
+        let g = guard();
+        let on = [
+            Vec4::new(0.0, 0.0, -1.0, 1.0),
+            Vec4::new(0.0, 0.0, 1.0, 1.0),
+            Vec4::new(g.gx, 0.0, 0.0, 1.0),
+            Vec4::new(-g.gx, 0.0, 0.0, 1.0),
+            Vec4::new(0.0, g.gy, 0.0, 1.0),
+            Vec4::new(0.0, -g.gy, 0.0, 1.0),
+        ];
+        for (k, p) in on.into_iter().enumerate() {
+            assert_eq!(g.distances(p)[k], 0.0, "plane {k}: {p} is on it");
+            assert_eq!(g.outcode(p), 0, "plane {k}: {p} is inside");
+        }
+    }
+
     #[test]
     fn inside_triangle_has_no_outcode() {
         let g = guard();

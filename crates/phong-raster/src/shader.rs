@@ -619,6 +619,25 @@ mod tests {
         assert_eq!(c, Vec3::new(0.0, 1.0, 0.0), "NaN → 0, 2 → 1, −1 → 0");
     }
 
+    /// −0 (a lit channel of exactly zero times a negative factor) becomes +0,
+    /// as documented, so that every path stores the same bits; `==` cannot
+    /// tell the two zeros apart, the bits can.
+    #[test]
+    fn clamp_maps_negative_zero_to_positive_zero() {
+        let c = clamp01(Vec3::new(-0.0, 0.0, f32::MIN_POSITIVE));
+        assert_eq!(
+            c.to_array().map(f32::to_bits),
+            [0.0f32, 0.0, f32::MIN_POSITIVE].map(f32::to_bits),
+            "−0 → +0, +0 and the smallest normal kept: {c}"
+        );
+        let lanes = clamp01_lanes(Vec3Lanes::splat(Vec3::new(-0.0, 1.0, -0.0)));
+        assert_eq!(
+            lanes.lane(0).to_array().map(f32::to_bits),
+            [0.0f32, 1.0, 0.0].map(f32::to_bits),
+            "the same in lanes"
+        );
+    }
+
     /// 1/√ then a multiply: at most a few ULP from the exactly rounded unit vector.
     const UNIT_TOL: f32 = 4.0 * f32::EPSILON;
 

@@ -46,6 +46,11 @@ fn shade_batch64(
     sum
 }
 
+/// Every item of `v` in f64 (points, lights: the exact widening).
+fn widened<T: Copy + Into<U>, U>(v: &[T]) -> Vec<U> {
+    v.iter().map(|&x| x.into()).collect()
+}
+
 fn jade() -> Material {
     Material::named("jade").expect("built-in")
 }
@@ -54,19 +59,12 @@ fn jade() -> Material {
 fn models_and_lights(c: &mut Criterion) {
     let mut group = c.benchmark_group("shade_model_lights");
     group.throughput(Throughput::Elements(BATCH as u64));
-    let pts = points();
-    let pts64 = pts
-        .iter()
-        .map(|&p| p.into())
-        .collect::<Vec<phong_lighting::f64::SurfacePoint>>();
+    let (pts, pts64) = (points(), widened(&points()));
     let m = jade();
     let m64 = phong_lighting::f64::Material::from(m);
     for count in [1, 2, 8] {
         let ls = lights(count);
-        let ls64 = ls
-            .iter()
-            .map(|&l| l.into())
-            .collect::<Vec<phong_lighting::f64::Light>>();
+        let ls64 = widened(&ls);
         for (name, specular) in [
             ("reflection", SpecularModel::Reflection),
             ("half_vector", SpecularModel::HalfVector),
@@ -105,16 +103,9 @@ const POWERS: [(&str, SpecularPower); 4] = [
 fn power_options(c: &mut Criterion) {
     let mut group = c.benchmark_group("shade_power");
     group.throughput(Throughput::Elements(BATCH as u64));
-    let pts = points();
-    let pts64 = pts
-        .iter()
-        .map(|&p| p.into())
-        .collect::<Vec<phong_lighting::f64::SurfacePoint>>();
+    let (pts, pts64) = (points(), widened(&points()));
     let ls = lights(2);
-    let ls64 = ls
-        .iter()
-        .map(|&l| l.into())
-        .collect::<Vec<phong_lighting::f64::Light>>();
+    let ls64 = widened(&ls);
     // n = 32 (plastic, an integer) so that `Integer` takes its squaring path.
     let m = Material::named("red plastic").expect("built-in");
     let m64 = phong_lighting::f64::Material::from(m);

@@ -39,6 +39,23 @@ macro_rules! light_items {
         }
 
         impl Light {
+            /// Whether every field of the light is finite (no NaN, no ±∞): what a
+            /// renderer checks once per scene before it lights anything with it.
+            #[inline]
+            #[must_use]
+            pub fn is_finite(&self) -> bool {
+                match *self {
+                    Self::Point {
+                        position,
+                        intensity,
+                    } => position.is_finite() && intensity.is_finite(),
+                    Self::Directional {
+                        to_light,
+                        intensity,
+                    } => to_light.is_finite() && intensity.is_finite(),
+                }
+            }
+
             /// The RGB intensity `Il` of either kind of light.
             #[inline]
             #[must_use]

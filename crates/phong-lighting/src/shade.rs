@@ -129,16 +129,10 @@ pub(crate) fn shade<V: Vector, L: AsLightParts<V>>(
     (base + m.kd * diffuse + m.ks * spec).nan_to_zero()
 }
 
-/// The body of `shade_clamped` for both precisions.
+/// The clamp of `shade_clamped` for both precisions: `min(1, max(0, c))` per channel.
 #[inline(always)]
-pub(crate) fn shade_clamped<V: Vector, L: AsLightParts<V>>(
-    m: &MaterialParts<V>,
-    ambient: V,
-    lights: &[L],
-    point: &PointParts<V>,
-    options: &crate::ShadeOptions,
-) -> V {
-    shade(m, ambient, lights, point, options).clamp(V::ZERO, V::ONE)
+pub(crate) fn clamped<V: Vector>(c: V) -> V {
+    c.clamp(V::ZERO, V::ONE)
 }
 
 /// Declares `shade` and `shade_clamped` for one float type, forwarding to
@@ -262,7 +256,7 @@ macro_rules! shade_items {
             point: &SurfacePoint,
             options: &ShadeOptions,
         ) -> $V {
-            crate::shade::shade_clamped(&material.parts(), ambient, lights, &point.parts(), options)
+            crate::shade::clamped(shade(material, ambient, lights, point, options))
         }
     };
 }

@@ -13,82 +13,47 @@ fn rows() -> Vec<Vec<&'static str>> {
         .collect()
 }
 
-#[test]
-fn every_row_round_trips_exactly_f32() {
-    let table = builtin_materials();
-    let rows = rows();
-    assert_eq!(table.len(), rows.len(), "one material per data line");
-    assert_eq!(table.len(), 29, "29 materials (SOURCES.md)");
-    for (entry, row) in table.iter().zip(&rows) {
-        let f = |i: usize| -> f32 { row[i].parse().expect("numeric column") };
-        assert_eq!(entry.name, row[0], "name");
-        let m = &entry.material;
-        assert_eq!(
-            m.ka.to_array(),
-            [f(1), f(2), f(3)],
-            "ambient of {}",
-            entry.name
-        );
-        assert_eq!(
-            m.kd.to_array(),
-            [f(4), f(5), f(6)],
-            "diffuse of {}",
-            entry.name
-        );
-        assert_eq!(
-            m.ks.to_array(),
-            [f(7), f(8), f(9)],
-            "specular of {}",
-            entry.name
-        );
-        assert_eq!(m.shininess, f(10), "shininess_gl of {}", entry.name);
-        assert_eq!(entry.alpha, [f(12); 3], "alpha of {}", entry.name);
-        assert_eq!(m.ke, glam::Vec3::ZERO, "no emission");
-        assert_eq!(m.illum, Illum::Specular, "illum 2");
-        assert_eq!(
-            Material::named(entry.name),
-            Some(*m),
-            "lookup by the table name"
-        );
-    }
+/// Every material of the table (`$table`, of `$material`s in `$t`) against its TSV
+/// row, field by field, exactly: the table is parsed from the TSV text in the type's
+/// own precision, so a value may not differ by even one unit in the last place.
+macro_rules! round_trip_test {
+    ($name:ident, $t:ty, $table:expr, $material:ty) => {
+        #[test]
+        fn $name() {
+            let table = $table;
+            let rows = rows();
+            assert_eq!(table.len(), rows.len(), "one material per data line");
+            assert_eq!(table.len(), 29, "29 materials (SOURCES.md)");
+            for (entry, row) in table.iter().zip(&rows) {
+                let f = |i: usize| -> $t { row[i].parse().expect("numeric column") };
+                let e = entry.name;
+                assert_eq!(e, row[0], "name");
+                let m = &entry.material;
+                assert_eq!(m.ka.to_array(), [f(1), f(2), f(3)], "ambient of {e}");
+                assert_eq!(m.kd.to_array(), [f(4), f(5), f(6)], "diffuse of {e}");
+                assert_eq!(m.ks.to_array(), [f(7), f(8), f(9)], "specular of {e}");
+                assert_eq!(m.shininess, f(10), "shininess_gl of {e}");
+                assert_eq!(entry.alpha, [f(12); 3], "alpha of {e}");
+                assert_eq!(m.ke.to_array(), [0.0; 3], "no emission in {e}");
+                assert_eq!(m.illum, Illum::Specular, "illum 2 in {e}");
+                assert_eq!(<$material>::named(e), Some(*m), "lookup by the table name");
+            }
+        }
+    };
 }
 
-#[test]
-fn every_row_round_trips_exactly_f64() {
-    let table = phong_lighting::f64::builtin_materials();
-    let rows = rows();
-    assert_eq!(table.len(), rows.len(), "one material per data line");
-    for (entry, row) in table.iter().zip(&rows) {
-        let f = |i: usize| -> f64 { row[i].parse().expect("numeric column") };
-        assert_eq!(entry.name, row[0], "name");
-        let m = &entry.material;
-        assert_eq!(
-            m.ka.to_array(),
-            [f(1), f(2), f(3)],
-            "ambient of {}",
-            entry.name
-        );
-        assert_eq!(
-            m.kd.to_array(),
-            [f(4), f(5), f(6)],
-            "diffuse of {}",
-            entry.name
-        );
-        assert_eq!(
-            m.ks.to_array(),
-            [f(7), f(8), f(9)],
-            "specular of {}",
-            entry.name
-        );
-        assert_eq!(m.shininess, f(10), "shininess_gl of {}", entry.name);
-        assert_eq!(entry.alpha, [f(12); 3], "alpha of {}", entry.name);
-        assert_eq!(
-            phong_lighting::f64::Material::named(entry.name),
-            Some(*m),
-            "lookup by the table name"
-        );
-    }
-}
+round_trip_test!(
+    every_row_round_trips_exactly_f32,
+    f32,
+    builtin_materials(),
+    Material
+);
+round_trip_test!(
+    every_row_round_trips_exactly_f64,
+    f64,
+    phong_lighting::f64::builtin_materials(),
+    phong_lighting::f64::Material
+);
 
 /// GL shininess = fraction × 128 (teapots.c); the fraction column is rounded in the TSV.
 #[test]

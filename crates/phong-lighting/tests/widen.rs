@@ -5,6 +5,16 @@ use glam::{DVec3, Vec3};
 use phong_lighting::{Illum, Light, Material, SurfacePoint, f64 as r};
 use proptest::prelude::*;
 
+/// Any f32 components, NaN and ±∞ included (about one in three is not finite).
+fn any_v3() -> impl Strategy<Value = Vec3> {
+    let f = proptest::num::f32::NORMAL
+        | proptest::num::f32::ZERO
+        | proptest::num::f32::INFINITE
+        | proptest::num::f32::QUIET_NAN
+        | proptest::num::f32::NEGATIVE;
+    (f, f, f).prop_map(|(x, y, z)| Vec3::new(x, y, z))
+}
+
 fn v3() -> impl Strategy<Value = Vec3> {
     // Any finite f32, subnormals and extremes included.
     let f = proptest::num::f32::NORMAL
@@ -53,5 +63,21 @@ proptest! {
         let p = r::SurfacePoint::from(SurfacePoint { position: a, normal: b, to_viewer: c });
         prop_assert!(same_bits(back(p.position), a) && same_bits(back(p.normal), b)
             && same_bits(back(p.to_viewer), c), "a surface point changed");
+    }
+
+    /// `is_finite` is "every component of every field is finite", for both kinds
+    /// and both precisions (the widening keeps NaN and ±∞, so the f64 light agrees).
+    #[test]
+    fn a_light_is_finite_when_every_field_is(
+        a in any_v3(), b in any_v3(), point in any::<bool>()
+    ) {
+        let l = if point {
+            Light::Point { position: a, intensity: b }
+        } else {
+            Light::Directional { to_light: a, intensity: b }
+        };
+        let expected = a.to_array().iter().chain(&b.to_array()).all(|x| x.is_finite());
+        prop_assert_eq!(l.is_finite(), expected, "{:?}", l);
+        prop_assert_eq!(r::Light::from(l).is_finite(), expected, "f64 {:?}", l);
     }
 }

@@ -8,7 +8,10 @@
 
 use std::hint::black_box;
 
-use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{
+    BenchmarkGroup, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main,
+};
 use phong_math::NormalWeighting;
 use phong_math::glam::{DVec3, Vec3};
 
@@ -66,6 +69,24 @@ fn inputs() -> Inputs {
     }
 }
 
+/// Benchmarks `f` over every input of `batch`, as the measurement `name` of `g` (one
+/// batch of calls per iteration, the results kept so none is optimised away).
+fn over<T: Copy, R>(
+    g: &mut BenchmarkGroup<'_, WallTime>,
+    name: &str,
+    batch: &[T],
+    f: impl Fn(T) -> R,
+) {
+    g.bench_function(name, |b| {
+        b.iter(|| batch.iter().map(|&x| f(x)).collect::<Vec<_>>())
+    });
+}
+
+/// The pairs of `v` rounded to f32.
+fn pairs32(v: &[(DVec3, DVec3)]) -> Vec<(Vec3, Vec3)> {
+    v.iter().map(|(a, b)| (a.as_vec3(), b.as_vec3())).collect()
+}
+
 fn f32s(v: &[DVec3]) -> Vec<Vec3> {
     v.iter().map(|v| v.as_vec3()).collect()
 }
@@ -74,40 +95,20 @@ fn normalize(c: &mut Criterion, i: &Inputs) {
     let mut g = c.benchmark_group("normalize");
     g.throughput(Throughput::Elements(N as u64));
     let (v64, v32) = (&i.vectors, f32s(&i.vectors));
-    g.bench_function("phong f32", |b| {
-        b.iter(|| {
-            v32.iter()
-                .map(|&v| phong_math::normalize(black_box(v)))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "phong f32", &v32, |v| {
+        phong_math::normalize(black_box(v))
     });
-    g.bench_function("glam f32 normalize", |b| {
-        b.iter(|| {
-            v32.iter()
-                .map(|&v| black_box(v).normalize())
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "glam f32 normalize", &v32, |v| {
+        black_box(v).normalize()
     });
-    g.bench_function("glam f32 try_normalize", |b| {
-        b.iter(|| {
-            v32.iter()
-                .map(|&v| black_box(v).try_normalize())
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "glam f32 try_normalize", &v32, |v| {
+        black_box(v).try_normalize()
     });
-    g.bench_function("phong f64", |b| {
-        b.iter(|| {
-            v64.iter()
-                .map(|&v| phong_math::f64::normalize(black_box(v)))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "phong f64", v64, |v| {
+        phong_math::f64::normalize(black_box(v))
     });
-    g.bench_function("glam f64 normalize", |b| {
-        b.iter(|| {
-            v64.iter()
-                .map(|&v| black_box(v).normalize())
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "glam f64 normalize", v64, |v| {
+        black_box(v).normalize()
     });
     g.finish();
 }
@@ -117,33 +118,17 @@ fn triangle_normal(c: &mut Criterion, i: &Inputs) {
     g.throughput(Throughput::Elements(N as u64));
     let t64 = &i.triangles;
     let t32: Vec<[Vec3; 3]> = t64.iter().map(|t| t.map(|v| v.as_vec3())).collect();
-    g.bench_function("phong f32", |b| {
-        b.iter(|| {
-            t32.iter()
-                .map(|t| phong_math::triangle_normal(t[0], t[1], black_box(t[2])))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "phong f32", &t32, |t| {
+        phong_math::triangle_normal(t[0], t[1], black_box(t[2]))
     });
-    g.bench_function("naive f32", |b| {
-        b.iter(|| {
-            t32.iter()
-                .map(|t| (t[1] - t[0]).cross(black_box(t[2]) - t[0]).normalize())
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "naive f32", &t32, |t| {
+        (t[1] - t[0]).cross(black_box(t[2]) - t[0]).normalize()
     });
-    g.bench_function("phong f64", |b| {
-        b.iter(|| {
-            t64.iter()
-                .map(|t| phong_math::f64::triangle_normal(t[0], t[1], black_box(t[2])))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "phong f64", t64, |t| {
+        phong_math::f64::triangle_normal(t[0], t[1], black_box(t[2]))
     });
-    g.bench_function("naive f64", |b| {
-        b.iter(|| {
-            t64.iter()
-                .map(|t| (t[1] - t[0]).cross(black_box(t[2]) - t[0]).normalize())
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "naive f64", t64, |t| {
+        (t[1] - t[0]).cross(black_box(t[2]) - t[0]).normalize()
     });
     g.finish();
 }
@@ -151,38 +136,18 @@ fn triangle_normal(c: &mut Criterion, i: &Inputs) {
 fn reflect(c: &mut Criterion, i: &Inputs) {
     let mut g = c.benchmark_group("reflect");
     g.throughput(Throughput::Elements(N as u64));
-    let u64s = &i.units;
-    let u32s: Vec<(Vec3, Vec3)> = u64s
-        .iter()
-        .map(|(a, b)| (a.as_vec3(), b.as_vec3()))
-        .collect();
-    g.bench_function("phong f32", |b| {
-        b.iter(|| {
-            u32s.iter()
-                .map(|&(l, n)| phong_math::reflect(black_box(l), n))
-                .collect::<Vec<_>>()
-        })
+    let (u64s, u32s) = (&i.units, pairs32(&i.units));
+    over(&mut g, "phong f32", &u32s, |(l, n)| {
+        phong_math::reflect(black_box(l), n)
     });
-    g.bench_function("glam f32 (-L).reflect(N)", |b| {
-        b.iter(|| {
-            u32s.iter()
-                .map(|&(l, n)| (-black_box(l)).reflect(n))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "glam f32 (-L).reflect(N)", &u32s, |(l, n)| {
+        (-black_box(l)).reflect(n)
     });
-    g.bench_function("phong f64", |b| {
-        b.iter(|| {
-            u64s.iter()
-                .map(|&(l, n)| phong_math::f64::reflect(black_box(l), n))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "phong f64", u64s, |(l, n)| {
+        phong_math::f64::reflect(black_box(l), n)
     });
-    g.bench_function("glam f64 (-L).reflect(N)", |b| {
-        b.iter(|| {
-            u64s.iter()
-                .map(|&(l, n)| (-black_box(l)).reflect(n))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "glam f64 (-L).reflect(N)", u64s, |(l, n)| {
+        (-black_box(l)).reflect(n)
     });
     g.finish();
 }
@@ -190,45 +155,21 @@ fn reflect(c: &mut Criterion, i: &Inputs) {
 fn angle_between(c: &mut Criterion, i: &Inputs) {
     let mut g = c.benchmark_group("angle_between");
     g.throughput(Throughput::Elements(N as u64));
-    let u64s = &i.units;
-    let u32s: Vec<(Vec3, Vec3)> = u64s
-        .iter()
-        .map(|(a, b)| (a.as_vec3(), b.as_vec3()))
-        .collect();
-    g.bench_function("phong f32", |b| {
-        b.iter(|| {
-            u32s.iter()
-                .map(|&(x, y)| phong_math::angle_between(black_box(x), y))
-                .collect::<Vec<_>>()
-        })
+    let (u64s, u32s) = (&i.units, pairs32(&i.units));
+    over(&mut g, "phong f32", &u32s, |(x, y)| {
+        phong_math::angle_between(black_box(x), y)
     });
-    g.bench_function("glam f32 (acos)", |b| {
-        b.iter(|| {
-            u32s.iter()
-                .map(|&(x, y)| black_box(x).angle_between(y))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "glam f32 (acos)", &u32s, |(x, y)| {
+        black_box(x).angle_between(y)
     });
-    g.bench_function("naive f32 atan2", |b| {
-        b.iter(|| {
-            u32s.iter()
-                .map(|&(x, y)| black_box(x).cross(y).length().atan2(x.dot(y)))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "naive f32 atan2", &u32s, |(x, y)| {
+        black_box(x).cross(y).length().atan2(x.dot(y))
     });
-    g.bench_function("phong f64", |b| {
-        b.iter(|| {
-            u64s.iter()
-                .map(|&(x, y)| phong_math::f64::angle_between(black_box(x), y))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "phong f64", u64s, |(x, y)| {
+        phong_math::f64::angle_between(black_box(x), y)
     });
-    g.bench_function("glam f64 (acos)", |b| {
-        b.iter(|| {
-            u64s.iter()
-                .map(|&(x, y)| black_box(x).angle_between(y))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "glam f64 (acos)", u64s, |(x, y)| {
+        black_box(x).angle_between(y)
     });
     g.finish();
 }
@@ -252,65 +193,33 @@ fn interpolate(c: &mut Criterion, i: &Inputs) {
         .iter()
         .map(|&(a, b, t)| (a.as_vec3(), b.as_vec3(), t as f32))
         .collect();
-    g.bench_function("phong f32", |b| {
-        b.iter(|| {
-            p32.iter()
-                .map(|&(x, y, t)| phong_math::slerp(black_box(x), y, t))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "phong f32", &p32, |(x, y, t)| {
+        phong_math::slerp(black_box(x), y, t)
     });
-    g.bench_function("glam f32", |b| {
-        b.iter(|| {
-            p32.iter()
-                .map(|&(x, y, t)| black_box(x).slerp(y, t))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "glam f32", &p32, |(x, y, t)| {
+        black_box(x).slerp(y, t)
     });
-    g.bench_function("lecture f32", |b| {
-        b.iter(|| {
-            p32.iter()
-                .map(|&(x, y, t)| lecture_slerp(black_box(x), y, t))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "lecture f32", &p32, |(x, y, t)| {
+        lecture_slerp(black_box(x), y, t)
     });
-    g.bench_function("phong f64", |b| {
-        b.iter(|| {
-            p64.iter()
-                .map(|&(x, y, t)| phong_math::f64::slerp(black_box(x), y, t))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "phong f64", &p64, |(x, y, t)| {
+        phong_math::f64::slerp(black_box(x), y, t)
     });
-    g.bench_function("glam f64", |b| {
-        b.iter(|| {
-            p64.iter()
-                .map(|&(x, y, t)| black_box(x).slerp(y, t))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "glam f64", &p64, |(x, y, t)| {
+        black_box(x).slerp(y, t)
     });
     g.finish();
 
     let mut g = c.benchmark_group("nlerp");
     g.throughput(Throughput::Elements(N as u64));
-    g.bench_function("phong f32", |b| {
-        b.iter(|| {
-            p32.iter()
-                .map(|&(x, y, t)| phong_math::nlerp(black_box(x), y, t))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "phong f32", &p32, |(x, y, t)| {
+        phong_math::nlerp(black_box(x), y, t)
     });
-    g.bench_function("naive f32 lerp+normalize", |b| {
-        b.iter(|| {
-            p32.iter()
-                .map(|&(x, y, t)| black_box(x).lerp(y, t).normalize())
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "naive f32 lerp+normalize", &p32, |(x, y, t)| {
+        black_box(x).lerp(y, t).normalize()
     });
-    g.bench_function("phong f64", |b| {
-        b.iter(|| {
-            p64.iter()
-                .map(|&(x, y, t)| phong_math::f64::nlerp(black_box(x), y, t))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "phong f64", &p64, |(x, y, t)| {
+        phong_math::f64::nlerp(black_box(x), y, t)
     });
     g.finish();
 
@@ -327,56 +236,24 @@ fn interpolate(c: &mut Criterion, i: &Inputs) {
         .iter()
         .map(|(n, w)| (n.map(|v| v.as_vec3()), w.map(|x| x as f32)))
         .collect();
-    g.bench_function("phong f32 nlerp", |b| {
-        b.iter(|| {
-            tri32
-                .iter()
-                .map(|&(n, w)| phong_math::barycentric_nlerp(black_box(n), w))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "phong f32 nlerp", &tri32, |(n, w)| {
+        phong_math::barycentric_nlerp(black_box(n), w)
     });
-    g.bench_function("naive f32 nlerp", |b| {
-        b.iter(|| {
-            tri32
-                .iter()
-                .map(|&(n, w)| (black_box(n)[0] * w[0] + n[1] * w[1] + n[2] * w[2]).normalize())
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "naive f32 nlerp", &tri32, |(n, w)| {
+        (black_box(n)[0] * w[0] + n[1] * w[1] + n[2] * w[2]).normalize()
     });
-    g.bench_function("phong f32 slerp", |b| {
-        b.iter(|| {
-            tri32
-                .iter()
-                .map(|&(n, w)| phong_math::barycentric_slerp(black_box(n), w))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "phong f32 slerp", &tri32, |(n, w)| {
+        phong_math::barycentric_slerp(black_box(n), w)
     });
-    g.bench_function("glam f32 two chained slerps", |b| {
-        b.iter(|| {
-            tri32
-                .iter()
-                .map(|&(n, w)| {
-                    let n = black_box(n);
-                    n[0].slerp(n[1], w[1] / (w[0] + w[1])).slerp(n[2], w[2])
-                })
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "glam f32 two chained slerps", &tri32, |(n, w)| {
+        let n = black_box(n);
+        n[0].slerp(n[1], w[1] / (w[0] + w[1])).slerp(n[2], w[2])
     });
-    g.bench_function("phong f64 nlerp", |b| {
-        b.iter(|| {
-            tri64
-                .iter()
-                .map(|&(n, w)| phong_math::f64::barycentric_nlerp(black_box(n), w))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "phong f64 nlerp", &tri64, |(n, w)| {
+        phong_math::f64::barycentric_nlerp(black_box(n), w)
     });
-    g.bench_function("phong f64 slerp", |b| {
-        b.iter(|| {
-            tri64
-                .iter()
-                .map(|&(n, w)| phong_math::f64::barycentric_slerp(black_box(n), w))
-                .collect::<Vec<_>>()
-        })
+    over(&mut g, "phong f64 slerp", &tri64, |(n, w)| {
+        phong_math::f64::barycentric_slerp(black_box(n), w)
     });
     g.finish();
 }

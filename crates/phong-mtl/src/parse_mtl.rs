@@ -887,6 +887,45 @@ impl Parser<'_> {
         })
     }
 
+    /// The value `table` gives the option's word (the first of `avail`, matched
+    /// exactly), or `None` after a malformed-statement error: "`opt`: expected
+    /// `expected`" at the option when there is no word, the same with "found …"
+    /// at the word when the table does not have it.
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "private, called only by `option`, which has these in hand"
+    )]
+    fn one_of<T: Copy>(
+        &mut self,
+        n: u32,
+        stmt: &str,
+        opt_tok: &Token<'_>,
+        opt: &str,
+        avail: &[Token<'_>],
+        expected: &str,
+        table: &[(&str, T)],
+    ) -> Option<T> {
+        let Some(t) = avail.first() else {
+            self.ctx.malformed(
+                n,
+                opt_tok.column,
+                stmt,
+                format!("{opt}: expected {expected}"),
+            );
+            return None;
+        };
+        if let Some(&(_, v)) = table.iter().find(|(word, _)| *word == t.text) {
+            return Some(v);
+        }
+        self.ctx.malformed(
+            n,
+            t.column,
+            stmt,
+            format!("{opt}: expected {expected}, found \"{}\"", t.text),
+        );
+        None
+    }
+
     /// Parses the arguments of one known option; returns how many tokens it used.
     #[expect(
         clippy::too_many_arguments,
@@ -1004,63 +1043,43 @@ impl Parser<'_> {
                 Some(1)
             }
             "-imfchan" => {
-                let Some(t) = avail.first() else {
-                    missing(self, "one of r g b m l z");
-                    return None;
-                };
-                let c = match t.text {
-                    "r" => Channel::Red,
-                    "g" => Channel::Green,
-                    "b" => Channel::Blue,
-                    "m" => Channel::Matte,
-                    "l" => Channel::Luminance,
-                    "z" => Channel::Depth,
-                    other => {
-                        self.ctx.malformed(
-                            n,
-                            t.column,
-                            stmt,
-                            format!("-imfchan: expected one of r g b m l z, found \"{other}\""),
-                        );
-                        return None;
-                    }
-                };
-                opts.channel = Some(c);
+                let expected = "one of r g b m l z";
+                opts.channel =
+                    Some(self.one_of(n, stmt, opt_tok, opt, avail, expected, &CHANNELS)?);
                 Some(1)
             }
             _ => {
                 // "-type"
-                let Some(t) = avail.first() else {
-                    missing(
-                        self,
-                        "sphere or cube_top, cube_bottom, cube_front, cube_back, cube_left, cube_right",
-                    );
-                    return None;
-                };
-                let ty = match t.text {
-                    "sphere" => ReflectionType::Sphere,
-                    "cube_top" => ReflectionType::CubeTop,
-                    "cube_bottom" => ReflectionType::CubeBottom,
-                    "cube_front" => ReflectionType::CubeFront,
-                    "cube_back" => ReflectionType::CubeBack,
-                    "cube_left" => ReflectionType::CubeLeft,
-                    "cube_right" => ReflectionType::CubeRight,
-                    other => {
-                        self.ctx.malformed(
-                            n,
-                            t.column,
-                            stmt,
-                            format!("-type: unknown reflection type \"{other}\""),
-                        );
-                        return None;
-                    }
-                };
-                opts.reflection_type = Some(ty);
+                let expected =
+                    "sphere or cube_top, cube_bottom, cube_front, cube_back, cube_left, cube_right";
+                opts.reflection_type =
+                    Some(self.one_of(n, stmt, opt_tok, opt, avail, expected, &REFLECTION_TYPES)?);
                 Some(1)
             }
         }
     }
 }
+
+/// The words of `-imfchan`.
+const CHANNELS: [(&str, Channel); 6] = [
+    ("r", Channel::Red),
+    ("g", Channel::Green),
+    ("b", Channel::Blue),
+    ("m", Channel::Matte),
+    ("l", Channel::Luminance),
+    ("z", Channel::Depth),
+];
+
+/// The words of `-type`.
+const REFLECTION_TYPES: [(&str, ReflectionType); 7] = [
+    ("sphere", ReflectionType::Sphere),
+    ("cube_top", ReflectionType::CubeTop),
+    ("cube_bottom", ReflectionType::CubeBottom),
+    ("cube_front", ReflectionType::CubeFront),
+    ("cube_back", ReflectionType::CubeBack),
+    ("cube_left", ReflectionType::CubeLeft),
+    ("cube_right", ReflectionType::CubeRight),
+];
 
 /// The texture options of the MTL spec.
 const OPTIONS: &[&str] = &[

@@ -3,65 +3,20 @@
 //! takes the same path through the code as `/dev/null`.
 
 use std::fs;
-use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::sync::mpsc;
 use std::thread;
 use std::time::Duration;
 
 use phong_output::{Destination, Reason, Target, check_one_stdout, check_stdout, write};
+#[cfg(unix)]
+use phong_testkit::is_fifo;
+use phong_testkit::{is_symlink, mkfifo, pipe_reader, scratch_dir, sorted_names as names};
 use proptest::prelude::*;
 
 /// A fresh scratch folder for one test.
 fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("phong-output-{name}"));
-    if d.exists() {
-        // A previous run may have left a read-only folder.
-        make_writable(&d);
-        fs::remove_dir_all(&d).expect("old scratch folder removed");
-    }
-    fs::create_dir_all(&d).expect("scratch folder");
-    d
-}
-
-fn make_writable(d: &Path) {
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        for entry in walk(d) {
-            let _ = fs::set_permissions(&entry, fs::Permissions::from_mode(0o755));
-        }
-    }
-    #[cfg(not(unix))]
-    let _ = d;
-}
-
-/// `d` and the folders under it (links are not followed).
-fn walk(d: &Path) -> Vec<PathBuf> {
-    let mut out = vec![d.to_path_buf()];
-    if let Ok(entries) = fs::read_dir(d) {
-        for e in entries.flatten() {
-            if e.file_type().is_ok_and(|t| t.is_dir()) {
-                out.extend(walk(&e.path()));
-            }
-        }
-    }
-    out
-}
-
-/// The names in folder `d`, sorted.
-fn names(d: &Path) -> Vec<String> {
-    let mut v: Vec<String> = fs::read_dir(d)
-        .expect("list the folder")
-        .map(|e| {
-            e.expect("an entry")
-                .file_name()
-                .to_string_lossy()
-                .into_owned()
-        })
-        .collect();
-    v.sort();
-    v
+    scratch_dir(&Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("phong-output-{name}")))
 }
 
 fn dest(p: &Path) -> Destination {
@@ -119,13 +74,7 @@ fn a_symlink_is_followed_and_stays_a_link() {
         "the link's target is replaced"
     );
     write(&dest(&link), b"new bytes").expect("written through the link");
-    assert!(
-        fs::symlink_metadata(&link)
-            .expect("link")
-            .file_type()
-            .is_symlink(),
-        "the link is still a link"
-    );
+    assert!(is_symlink(&link), "the link is still a link");
     assert_eq!(
         fs::read_link(&link).expect("link"),
         Path::new("target.png"),
@@ -150,13 +99,7 @@ fn a_chain_of_relative_and_absolute_links_is_followed_to_its_end() {
     write(&dest(&d.join("a.png")), b"through two links").expect("written");
     assert_eq!(fs::read(&end).expect("end"), b"through two links", "end");
     for l in ["a.png", "sub/b.png"] {
-        assert!(
-            fs::symlink_metadata(d.join(l))
-                .expect("link")
-                .file_type()
-                .is_symlink(),
-            "{l} is still a link"
-        );
+        assert!(is_symlink(&d.join(l)), "{l} is still a link");
     }
     assert_eq!(
         names(&d.join("real")),
@@ -180,13 +123,7 @@ fn a_dangling_link_creates_its_target() {
     symlink("out/today.png", &link).expect("link");
     dest(&link).check_writable().expect("a dangling link");
     write(&dest(&link), b"new").expect("written");
-    assert!(
-        fs::symlink_metadata(&link)
-            .expect("link")
-            .file_type()
-            .is_symlink(),
-        "still a link"
-    );
+    assert!(is_symlink(&link), "still a link");
     assert_eq!(
         fs::read(d.join("out/today.png")).expect("target"),
         b"new",
@@ -220,40 +157,6 @@ fn a_loop_of_links_is_refused() {
     assert_eq!(names(&d), ["a", "b"], "nothing created");
 }
 
-/// Makes a named pipe with `mkfifo`; `false` if the tool is missing.
-fn mkfifo(p: &Path) -> bool {
-    match std::process::Command::new("mkfifo").arg(p).status() {
-        Ok(s) => {
-            assert!(s.success(), "mkfifo {} failed", p.display());
-            true
-        }
-        Err(e) => {
-            eprintln!("note: mkfifo not available ({e}); named-pipe case skipped");
-            false
-        }
-    }
-}
-
-#[cfg(unix)]
-fn is_fifo(p: &Path) -> bool {
-    use std::os::unix::fs::FileTypeExt;
-    fs::symlink_metadata(p).is_ok_and(|m| m.file_type().is_fifo())
-}
-
-/// Reads everything from the pipe at `p` on a thread; the receiver gets the bytes.
-fn reader(p: &Path) -> mpsc::Receiver<Vec<u8>> {
-    let (tx, rx) = mpsc::channel();
-    let p = p.to_path_buf();
-    thread::spawn(move || {
-        let mut bytes = Vec::new();
-        fs::File::open(&p)
-            .and_then(|mut f| f.read_to_end(&mut bytes))
-            .expect("the reader reads the pipe");
-        let _ = tx.send(bytes);
-    });
-    rx
-}
-
 /// Runs `f` on a thread and fails (rather than hangs) if it blocks.
 fn within<T: Send + 'static>(what: &str, f: impl FnOnce() -> T + Send + 'static) -> T {
     let (tx, rx) = mpsc::channel();
@@ -268,7 +171,7 @@ fn within<T: Send + 'static>(what: &str, f: impl FnOnce() -> T + Send + 'static)
 /// returns what the reader got.
 #[cfg(unix)]
 fn through_pipe(p: &Path, via: &Path, bytes: &[u8]) -> Vec<u8> {
-    let rx = reader(p);
+    let rx = pipe_reader(p);
     let (via, owned) = (via.to_path_buf(), bytes.to_vec());
     within("writing to the pipe", move || {
         write(&Destination::file(via), &owned)
@@ -319,13 +222,7 @@ fn a_link_to_a_named_pipe_is_written_through() {
         b"via a link",
         "bytes"
     );
-    assert!(
-        fs::symlink_metadata(&link)
-            .expect("link")
-            .file_type()
-            .is_symlink(),
-        "the link is still a link"
-    );
+    assert!(is_symlink(&link), "the link is still a link");
     assert_eq!(names(&d), ["out.png", "pipe"], "nothing created");
 }
 
@@ -496,10 +393,7 @@ fn round_trip(d: &Path, kind: Kind, bytes: &[u8]) -> Option<Vec<u8>> {
             }
             symlink("out", d.join("link")).expect("link");
             write(&dest(&d.join("link")), bytes).expect("written");
-            assert!(
-                fs::symlink_metadata(d.join("link")).is_ok_and(|m| m.file_type().is_symlink()),
-                "still a link"
-            );
+            assert!(is_symlink(&d.join("link")), "still a link");
             fs::read(&p).expect("read back")
         }
         Kind::Pipe => {

@@ -67,15 +67,6 @@ pub enum RenderError {
         /// Which value, e.g. `"lights[1]"`.
         what: String,
     },
-    /// A light of a type this renderer does not draw (a variant of
-    /// `phong_lighting::Light` newer than this crate).
-    #[error("lights[{index}]: this renderer does not support the light {light}")]
-    UnsupportedLight {
-        /// Index into `Scene::lights`.
-        index: usize,
-        /// The light, as `Debug` prints it.
-        light: String,
-    },
     /// A material run names a material that [`Scene::materials`](crate::Scene::materials)
     /// does not have (an empty `runs` names material 0).
     #[error("meshes[{mesh}]: material {material} does not exist ({count} materials)")]

@@ -16,7 +16,7 @@
 use std::borrow::Cow;
 
 use glam::{Mat4, Vec3, Vec4};
-use phong_lighting::{Light, Material, ShadeOptions};
+use phong_lighting::{Material, ShadeOptions};
 
 use crate::adaptive::{Budget, Technique, TriangleInput, bounds};
 use crate::camera::world_to_clip;
@@ -162,15 +162,7 @@ impl Renderer {
                     Target::Float { color, fresh },
                 )
             } else {
-                let stats = render_samples(scene, options, (iw, ih), &checked, samples)?;
-                downsample_into(
-                    samples,
-                    options.width,
-                    options.height,
-                    options.supersample,
-                    color,
-                );
-                Ok(stats)
+                render_supersampled(scene, options, (iw, ih), &checked, samples, color)
             }
         };
         let pool = pool_for(&mut self.pool, options.threads)?;
@@ -221,14 +213,8 @@ impl Renderer {
             if options.supersample == 1 {
                 render_sized(scene, options, (iw, ih), &checked, Target::Rgba8(rgba))
             } else {
-                let stats = render_samples(scene, options, (iw, ih), &checked, samples)?;
-                downsample_into(
-                    samples,
-                    options.width,
-                    options.height,
-                    options.supersample,
-                    resolved,
-                );
+                let stats =
+                    render_supersampled(scene, options, (iw, ih), &checked, samples, resolved)?;
                 crate::frame::encode_into::<false>(resolved, rgba);
                 Ok(stats)
             }
@@ -259,16 +245,18 @@ fn pool_for(
     }
 }
 
-/// The supersampled frame into `samples` (reused between frames).
-fn render_samples(
+/// The supersampled frame (`iw`×`ih` samples) into `samples`, then its box-filtered
+/// `width`×`height` pixels into `out` (both buffers reused between frames).
+fn render_supersampled(
     scene: &Scene,
     options: &RenderOptions,
     (iw, ih): (u32, u32),
     checked: &Checked,
     samples: &mut Vec<Vec3>,
+    out: &mut Vec<Vec3>,
 ) -> Result<RenderStats, RenderError> {
     let fresh = reuse_or_zero(samples, iw as usize * ih as usize);
-    render_sized(
+    let stats = render_sized(
         scene,
         options,
         (iw, ih),
@@ -277,7 +265,15 @@ fn render_samples(
             color: samples,
             fresh,
         },
-    )
+    )?;
+    downsample_into(
+        samples,
+        options.width,
+        options.height,
+        options.supersample,
+        out,
+    );
+    Ok(stats)
 }
 
 /// Makes `buf` hold `n` pixels: its own allocation when it is large enough
@@ -811,23 +807,7 @@ fn validate(scene: &Scene) -> Result<(), RenderError> {
         return nonfinite("ambient".into());
     }
     for (i, l) in scene.lights.iter().enumerate() {
-        let ok = match *l {
-            Light::Point {
-                position,
-                intensity,
-            } => position.is_finite() && intensity.is_finite(),
-            Light::Directional {
-                to_light,
-                intensity,
-            } => to_light.is_finite() && intensity.is_finite(),
-            _ => {
-                return Err(RenderError::UnsupportedLight {
-                    index: i,
-                    light: format!("{l:?}"),
-                });
-            }
-        };
-        if !ok {
+        if !l.is_finite() {
             return nonfinite(format!("lights[{i}]"));
         }
     }

@@ -118,7 +118,7 @@ fn light_at_eye_case(specular: SpecularModel) {
             let err = (img.color[i] - want).abs().max_element();
             assert!(
                 err <= EXACT_TOL,
-                "pixel ({x}, {y}): {} vs {want}",
+                "{specular:?}, pixel ({x}, {y}): {} vs {want}",
                 img.color[i]
             );
         }
@@ -249,7 +249,7 @@ fn naive_case(specular: SpecularModel) {
             let err = (img.color[i] - want).abs().max_element();
             assert!(
                 err <= EXACT_TOL,
-                "pixel ({x}, {y}): {} vs naive {want}",
+                "{specular:?}, pixel ({x}, {y}): {} vs naive {want}",
                 img.color[i]
             );
             checked += 1;
@@ -258,24 +258,17 @@ fn naive_case(specular: SpecularModel) {
     assert!(checked > 300, "the sphere is in view ({checked} pixels)");
 }
 
+/// Both specular models, each on its own (a failure names the model).
+const MODELS: [SpecularModel; 2] = [SpecularModel::Reflection, SpecularModel::HalfVector];
+
 #[test]
-fn general_scene_matches_a_naive_textbook_evaluation_reflection() {
-    naive_case(SpecularModel::Reflection);
+fn general_scene_matches_a_naive_textbook_evaluation() {
+    MODELS.into_iter().for_each(naive_case);
 }
 
 #[test]
-fn general_scene_matches_a_naive_textbook_evaluation_half_vector() {
-    naive_case(SpecularModel::HalfVector);
-}
-
-#[test]
-fn light_at_the_eye_matches_the_closed_form_reflection() {
-    light_at_eye_case(SpecularModel::Reflection);
-}
-
-#[test]
-fn light_at_the_eye_matches_the_closed_form_half_vector() {
-    light_at_eye_case(SpecularModel::HalfVector);
+fn light_at_the_eye_matches_the_closed_form() {
+    MODELS.into_iter().for_each(light_at_eye_case);
 }
 
 #[test]

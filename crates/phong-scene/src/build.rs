@@ -37,11 +37,12 @@ use phong_math::NormalWeighting;
 use phong_mtl::{MtlDefaults, ObjModel, ObjOptions, Strictness};
 use phong_raster::{MaterialRun, Mesh, Scene, Transform};
 
-use crate::error::{ErrorKind, SceneError, describe_io};
+use crate::error::{ErrorKind, SceneError};
 use crate::json::quoted as quote;
 use crate::{
     LoadedScene, MaterialSpec, MeshSpec, NormalsName, ObjectReport, ObjectSpec, SceneFile,
 };
+use phong_output::describe_io;
 
 fn err(file: &SceneFile, kind: ErrorKind, key: &str, message: impl Into<String>) -> SceneError {
     SceneError::new(kind, &file.file, key, message)

@@ -1,7 +1,7 @@
 //! [`SceneError`]: why a scene file cannot be used, naming the file, the key and where
 //! the key is written.
 
-use std::{fmt, io};
+use std::fmt;
 
 /// Who is at fault when a scene cannot be used.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -98,25 +98,5 @@ impl SceneError {
             self.location = crate::locate::locate(text, self.key.as_deref().unwrap_or(""));
         }
         self
-    }
-}
-
-/// An I/O error in words, for a message: `no such file or directory`, `permission
-/// denied` (the wording of `phong_output::describe_io`, which the `phong` command uses for
-/// the files it writes).
-pub(crate) fn describe_io(e: &io::Error) -> String {
-    match e.kind() {
-        io::ErrorKind::NotFound => "no such file or directory".to_owned(),
-        io::ErrorKind::PermissionDenied => "permission denied".to_owned(),
-        io::ErrorKind::IsADirectory => "is a directory".to_owned(),
-        _ => {
-            let s = e.to_string();
-            // "Read-only file system (os error 30)" → "read-only file system"
-            let s = s.split(" (os error").next().unwrap_or(&s);
-            let mut c = s.chars();
-            c.next().map_or_else(String::new, |first| {
-                first.to_lowercase().collect::<String>() + c.as_str()
-            })
-        }
     }
 }

@@ -9,12 +9,13 @@ use phong_lighting::Material;
 use phong_raster::RenderOptions;
 
 use crate::check::Check;
-use crate::error::{ErrorKind, SceneError, describe_io};
+use crate::error::{ErrorKind, SceneError};
 use crate::json::Json;
 use crate::limits::HARNESS_MAX_LIGHTS;
 use crate::{CameraSpec, LoadedScene, ObjectSpec, Resolution};
 use phong_lighting::SpecularModel;
 use phong_lighting::f64 as p64;
+use phong_output::describe_io;
 use phong_raster::Shading;
 
 /// A scene file, checked and with defaults filled in.

@@ -106,6 +106,23 @@ fn plot_err<E: std::error::Error + Send + Sync>(
     }
 }
 
+/// The SVG text of the figure `draw` makes on a [`PLOT_SIZE`] canvas; `name` names the
+/// figure in the error.
+fn svg_of(
+    name: &str,
+    draw: impl for<'a> FnOnce(
+        &DrawingArea<SVGBackend<'a>, Shift>,
+    ) -> Result<(), DrawingAreaErrorKind<std::io::Error>>,
+) -> Result<String, StudyError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, PLOT_SIZE).into_drawing_area();
+        draw(&root).map_err(plot_err(name))?;
+        root.present().map_err(plot_err(name))?;
+    }
+    Ok(svg)
+}
+
 /// Error against time for exponent `n`, log–log: every candidate as a marker (circle:
 /// icosphere, triangle: UV sphere), each technique's own Pareto front as a line, and
 /// the Pareto front over all techniques as a thick black line.
@@ -113,14 +130,9 @@ fn plot_err<E: std::error::Error + Send + Sync>(
 /// # Errors
 /// [`StudyError::Plot`] if plotters fails to draw (it does not for an SVG string).
 pub fn error_vs_time_svg(report: &StudyReport, n: f32) -> Result<String, StudyError> {
-    let name = format!("error-vs-time-n{n}");
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, PLOT_SIZE).into_drawing_area();
-        draw_error_vs_time(&root, report, n).map_err(plot_err(&name))?;
-        root.present().map_err(plot_err(&name))?;
-    }
-    Ok(svg)
+    svg_of(&format!("error-vs-time-n{n}"), |root| {
+        draw_error_vs_time(root, report, n)
+    })
 }
 
 fn draw_error_vs_time<DB: DrawingBackend>(
@@ -221,14 +233,9 @@ fn draw_error_vs_time<DB: DrawingBackend>(
 /// # Errors
 /// [`StudyError::Plot`] if plotters fails to draw (it does not for an SVG string).
 pub fn error_vs_triangles_svg(report: &StudyReport, n: f32) -> Result<String, StudyError> {
-    let name = format!("error-vs-triangles-n{n}");
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, PLOT_SIZE).into_drawing_area();
-        draw_error_vs_triangles(&root, report, n).map_err(plot_err(&name))?;
-        root.present().map_err(plot_err(&name))?;
-    }
-    Ok(svg)
+    svg_of(&format!("error-vs-triangles-n{n}"), |root| {
+        draw_error_vs_triangles(root, report, n)
+    })
 }
 
 fn draw_error_vs_triangles<DB: DrawingBackend>(

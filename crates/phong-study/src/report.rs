@@ -236,7 +236,7 @@ impl StudyReport {
                         let ratio = base.map_or(f64::NAN, |b| ratio(m.time.median, b.time.median));
                         let _ = writeln!(
                             s,
-                            "| {} | {} | {} | {} | {:.3} | {:.2} | {:.2} | {:.2e} | {:.1} | {:.1} | {:.1} | {:.1} % | {:.2} |",
+                            "| {} | {} | {} | {} | {:.3} | {:.2} | {:.2} | {} |",
                             n,
                             mesh.label(),
                             m.triangles,
@@ -244,12 +244,7 @@ impl StudyReport {
                             ms(m.time.median),
                             ratio,
                             ratio_min,
-                            m.error.rmse,
-                            m.error.max_lsb,
-                            m.error.interior_max_lsb,
-                            m.error.peak_lsb,
-                            100.0 * m.error.frac_over_lsb,
-                            m.error.mean_delta_e,
+                            error_cells(&m.error),
                         );
                     }
                 }
@@ -381,7 +376,7 @@ impl StudyReport {
             let c = &m.candidate;
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {} | {} | {:.3} | {:.3} | {:.2e} | {:.1} | {:.1} | {:.1} | {:.1} % | {:.2} | {} |",
+                "| {} | {} | {} | {} | {} | {:.3} | {:.3} | {} | {} |",
                 shading_name(c.shading),
                 power_name(c.power),
                 c.shininess,
@@ -389,17 +384,26 @@ impl StudyReport {
                 m.triangles,
                 ms(m.time.median),
                 ms(m.time.min),
-                m.error.rmse,
-                m.error.max_lsb,
-                m.error.interior_max_lsb,
-                m.error.peak_lsb,
-                100.0 * m.error.frac_over_lsb,
-                m.error.mean_delta_e,
+                error_cells(&m.error),
                 m.error.reference_only + m.error.candidate_only,
             );
         }
         s
     }
+}
+
+/// The error columns both Markdown tables share: RMSE, max, interior max and peak
+/// error in 8-bit steps, the share of pixels off by more than one step, mean ΔE.
+fn error_cells(e: &ErrorMetrics) -> String {
+    format!(
+        "{:.2e} | {:.1} | {:.1} | {:.1} | {:.1} % | {:.2}",
+        e.rmse,
+        e.max_lsb,
+        e.interior_max_lsb,
+        e.peak_lsb,
+        100.0 * e.frac_over_lsb,
+        e.mean_delta_e
+    )
 }
 
 /// Fits the orders of convergence of every technique, family and exponent (exact power).

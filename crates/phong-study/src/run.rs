@@ -76,6 +76,24 @@ fn study_material(shininess: f32) -> Material {
     }
 }
 
+/// The ground truth of [`study_scene`]`(n)` at `width`×`height`: the unit sphere at
+/// the origin, ray-cast in f64 with the Reflection model (`None`: invalid camera).
+fn study_reference(scene: &Scene, n: f32, width: u32, height: u32) -> Option<ReferenceImage> {
+    raycast_sphere(
+        scene,
+        &AnalyticSphere {
+            center: DVec3::ZERO,
+            radius: 1.0,
+            material: study_material(n),
+        },
+        &ReferenceOptions {
+            width,
+            height,
+            specular: SpecularModel::Reflection,
+        },
+    )
+}
+
 /// Builds the mesh of a [`MeshSpec`].
 fn build_mesh(spec: MeshSpec) -> Mesh {
     match spec {
@@ -110,20 +128,8 @@ pub fn run(
         }
         let n = c.shininess;
         let scene = study_scene(n);
-        let reference = raycast_sphere(
-            &scene,
-            &AnalyticSphere {
-                center: DVec3::ZERO,
-                radius: 1.0,
-                material: study_material(n),
-            },
-            &ReferenceOptions {
-                width: config.width,
-                height: config.height,
-                specular: SpecularModel::Reflection,
-            },
-        )
-        .ok_or(StudyError::Reference)?;
+        let reference =
+            study_reference(&scene, n, config.width, config.height).ok_or(StudyError::Reference)?;
         let interior = reference.interior(SILHOUETTE_BAND);
         let (floor, floor_cov) = f32_exact_geometry(&scene, config.width, config.height);
         f32_floor.push((
@@ -402,20 +408,7 @@ mod tests {
     fn study_scene_stays_between_background_and_one() {
         for n in [1.0, 10.0, 500.0] {
             let scene = study_scene(n);
-            let image = raycast_sphere(
-                &scene,
-                &AnalyticSphere {
-                    center: DVec3::ZERO,
-                    radius: 1.0,
-                    material: study_material(n),
-                },
-                &ReferenceOptions {
-                    width: 96,
-                    height: 96,
-                    specular: SpecularModel::Reflection,
-                },
-            )
-            .expect("valid camera");
+            let image = study_reference(&scene, n, 96, 96).expect("valid camera");
             let covered: Vec<DVec3> = image
                 .color
                 .iter()

@@ -153,7 +153,15 @@ pub(super) fn compare_images(
     ks.sort_unstable();
     ks.dedup();
     let verdicts = thresholds(&d, o);
-    let report = text_report(name_a, name_b, a, &d, &ks, &verdicts);
+    let r = Report {
+        name_a,
+        name_b,
+        a,
+        d: &d,
+        ks: &ks,
+        verdicts: &verdicts,
+    };
+    let report = text_report(&r);
     let to_stdout = matches!(o.json, Some(Destination::Stdout));
     if to_stdout {
         eprint!("{report}");
@@ -164,7 +172,7 @@ pub(super) fn compare_images(
         write_figure(&heatmap(a, b, o), h, quiet || to_stdout)?;
     }
     if let Some(j) = &o.json {
-        let json = json_report(name_a, name_b, a, &d, &ks, &verdicts);
+        let json = json_report(&r);
         j.write(format!("{json}\n").as_bytes())?;
         say(quiet || to_stdout, &format!("wrote {j}"));
     }
@@ -278,20 +286,29 @@ fn lsb3(x: [f64; 3]) -> String {
     )
 }
 
-fn text_report(
-    name_a: &str,
-    name_b: &str,
-    a: &StoredImage,
-    d: &Difference,
-    ks: &[u32],
-    verdicts: &[Verdict],
-) -> String {
+/// What both reports of one comparison show.
+struct Report<'a> {
+    /// The names of the two images, as the command line gave them.
+    name_a: &'a str,
+    name_b: &'a str,
+    /// The first image (its size).
+    a: &'a StoredImage,
+    /// The measured difference.
+    d: &'a Difference,
+    /// The levels `k` whose "pixels off by more than k/255" are counted.
+    ks: &'a [u32],
+    /// The thresholds asked for and how they came out.
+    verdicts: &'a [Verdict],
+}
+
+fn text_report(r: &Report<'_>) -> String {
     use std::fmt::Write as _;
+    let d = r.d;
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "{name_a} vs {name_b}: {}x{}, {} pixels (values in 1/255)",
-        a.width, a.height, d.pixels
+        "{} vs {}: {}x{}, {} pixels (values in 1/255)",
+        r.name_a, r.name_b, r.a.width, r.a.height, d.pixels
     );
     let _ = writeln!(
         s,
@@ -316,7 +333,7 @@ fn text_report(
         255.0 * d.max_abs_all(),
         lsb3(d.max_abs)
     );
-    for &k in ks {
+    for &k in r.ks {
         let _ = writeln!(
             s,
             "pixels off by > {k}/255: {} ({:.3} %)",
@@ -335,34 +352,30 @@ fn text_report(
     if let Some(e) = d.delta_e {
         let _ = writeln!(s, "ΔE*ab (CIE 1976) mean {:.4}, max {:.4}", e.mean, e.max);
     }
-    for v in verdicts {
+    for v in r.verdicts {
         let _ = writeln!(s, "{}: {}", if v.pass { "ok" } else { "FAIL" }, v.text);
     }
     s
 }
 
-fn json_report(
-    name_a: &str,
-    name_b: &str,
-    a: &StoredImage,
-    d: &Difference,
-    ks: &[u32],
-    verdicts: &[Verdict],
-) -> serde_json::Value {
+fn json_report(r: &Report<'_>) -> serde_json::Value {
+    let d = r.d;
     // In 1/255, rounded to 1e-9 so that 8-bit steps read as integers (75, not
     // 74.99999999999999).
     let lsb = |x: f64| (255.0 * x * 1e9).round() / 1e9;
     let per = |all: f64, c: [f64; 3]| serde_json::json!({"all": lsb(all), "r": lsb(c[0]), "g": lsb(c[1]), "b": lsb(c[2])});
-    let over: Vec<_> = ks
+    let over: Vec<_> = r
+        .ks
         .iter()
         .map(|&k| serde_json::json!({"k": k, "pixels": d.pixels_over(k), "percent": 100.0 * d.fraction_over(k)}))
         .collect();
-    let th: Vec<_> = verdicts
+    let th: Vec<_> = r
+        .verdicts
         .iter()
         .map(|v| serde_json::json!({"name": v.name, "limit": v.limit, "value": v.value, "pass": v.pass}))
         .collect();
     serde_json::json!({
-        "a": name_a, "b": name_b, "width": a.width, "height": a.height, "pixels": d.pixels,
+        "a": r.name_a, "b": r.name_b, "width": r.a.width, "height": r.a.height, "pixels": d.pixels,
         "units": "1/255",
         "mean_abs": per(d.mean_abs_all(), d.mean_abs),
         "rmse": per(d.rmse_all(), d.rmse),
@@ -371,7 +384,7 @@ fn json_report(
         "psnr_db": d.psnr(),
         "delta_e": d.delta_e.map(|e| serde_json::json!({"mean": e.mean, "max": e.max})),
         "thresholds": th,
-        "pass": verdicts.iter().all(|v| v.pass),
+        "pass": r.verdicts.iter().all(|v| v.pass),
     })
 }
 

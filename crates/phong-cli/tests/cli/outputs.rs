@@ -3,15 +3,15 @@
 //! never written (a named pipe takes the same path through the code as `/dev/null`).
 
 use std::fs;
-use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::sync::mpsc;
-use std::thread;
 use std::time::Duration;
 
 use crate::common;
 use common::{phong, s, text};
+#[cfg(unix)]
+use phong_testkit::is_fifo;
+use phong_testkit::{is_symlink, mkfifo, pipe_reader, scratch_dir, sorted_names as names};
 
 /// The 8-byte PNG signature.
 const PNG_SIGNATURE: &[u8] = b"\x89PNG\r\n\x1a\n";
@@ -28,31 +28,7 @@ fn scene() -> String {
 
 /// A fresh scratch folder for one test's outputs.
 fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("phong-cli-outputs-{name}"));
-    if d.exists() {
-        #[cfg(unix)]
-        {
-            use std::os::unix::fs::PermissionsExt;
-            let _ = fs::set_permissions(d.join("ro"), fs::Permissions::from_mode(0o755));
-        }
-        fs::remove_dir_all(&d).expect("old scratch folder removed");
-    }
-    fs::create_dir_all(&d).expect("scratch folder");
-    d
-}
-
-fn names(d: &Path) -> Vec<String> {
-    let mut v: Vec<String> = fs::read_dir(d)
-        .expect("list the folder")
-        .map(|e| {
-            e.expect("an entry")
-                .file_name()
-                .to_string_lossy()
-                .into_owned()
-        })
-        .collect();
-    v.sort();
-    v
+    scratch_dir(&Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("phong-cli-outputs-{name}")))
 }
 
 /// Asserts that `bytes` are exactly one PNG (signature first, `IEND` last) that decodes
@@ -210,44 +186,18 @@ fn dash_is_refused_on_a_terminal() {
     assert!(!shown.contains("PNG"), "no PNG on the terminal: {shown}");
 }
 
-/// Makes a named pipe with `mkfifo`; `false` if the tool is missing.
-fn mkfifo(p: &Path) -> bool {
-    match Command::new("mkfifo").arg(p).status() {
-        Ok(st) => {
-            assert!(st.success(), "mkfifo {} failed", p.display());
-            true
-        }
-        Err(e) => {
-            eprintln!("note: mkfifo not available ({e}); named-pipe case skipped");
-            false
-        }
-    }
-}
-
 #[cfg(unix)]
 #[test]
 fn a_named_pipe_receives_the_whole_png() {
-    use std::os::unix::fs::FileTypeExt;
     let dir = scratch("fifo");
     let pipe = dir.join("png.fifo");
     if !mkfifo(&pipe) {
         return;
     }
-    let (tx, rx) = mpsc::channel();
-    let reader = pipe.clone();
-    thread::spawn(move || {
-        let mut bytes = Vec::new();
-        fs::File::open(&reader)
-            .and_then(|mut f| f.read_to_end(&mut bytes))
-            .expect("the reader reads the pipe");
-        let _ = tx.send(bytes);
-    });
+    let rx = pipe_reader(&pipe);
     let r = phong(&["render", &scene(), "-o", s(&pipe), "--size", "200x150"]);
     assert!(r.status.success(), "{}", text(&r.stderr));
-    assert!(
-        fs::symlink_metadata(&pipe).is_ok_and(|m| m.file_type().is_fifo()),
-        "the pipe is still a pipe"
-    );
+    assert!(is_fifo(&pipe), "the pipe is still a pipe");
     let bytes = rx
         .recv_timeout(Duration::from_secs(60))
         .expect("the reader got everything");
@@ -267,10 +217,7 @@ fn a_symlinked_output_stays_a_link_and_its_target_gets_the_image() {
     symlink("renders/today.png", &link).expect("link");
     let r = phong(&["render", &scene(), "-o", s(&link)]);
     assert!(r.status.success(), "{}", text(&r.stderr));
-    assert!(
-        fs::symlink_metadata(&link).is_ok_and(|m| m.file_type().is_symlink()),
-        "still a link"
-    );
+    assert!(is_symlink(&link), "still a link");
     assert_exactly_a_png(&fs::read(&target).expect("target"), 96, 64);
     assert_eq!(names(&dir.join("renders")), ["today.png"], "no temporary");
 
@@ -287,10 +234,7 @@ fn a_symlinked_output_stays_a_link_and_its_target_gets_the_image() {
         "5",
     ]);
     assert!(r.status.success(), "{}", text(&r.stderr));
-    assert!(
-        fs::symlink_metadata(&figure).is_ok_and(|m| m.file_type().is_symlink()),
-        "still a link"
-    );
+    assert!(is_symlink(&figure), "still a link");
     let bytes = fs::read(dir.join("renders/shininess.png")).expect("target created");
     assert!(bytes.starts_with(PNG_SIGNATURE), "a PNG");
 }

@@ -1,28 +1,9 @@
 //! `split_creases`: vertices duplicated along sharp edges only.
 
+use crate::common::cube;
 use phong_math::glam::Vec3;
 use phong_math::{IndexError, NormalWeighting, split_creases, triangle_normal, vertex_normals};
 use proptest::prelude::*;
-
-/// The unit cube, 8 shared vertices, 12 counter-clockwise triangles.
-fn cube() -> (Vec<Vec3>, Vec<[u32; 3]>) {
-    let p = (0..8)
-        .map(|i| Vec3::new((i & 1) as f32, ((i >> 1) & 1) as f32, ((i >> 2) & 1) as f32))
-        .collect();
-    let quads = [
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-    ];
-    let t = quads
-        .iter()
-        .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
-        .collect();
-    (p, t)
-}
 
 /// A gently curved height field: no edge sharper than a few degrees.
 fn bumpy_grid(n: u32) -> (Vec<Vec3>, Vec<[u32; 3]>) {
@@ -46,7 +27,7 @@ fn bumpy_grid(n: u32) -> (Vec<Vec3>, Vec<[u32; 3]>) {
 
 #[test]
 fn cube_splits_into_flat_sides() {
-    let (p, t) = cube();
+    let (p, t) = cube(0);
     let split = split_creases(&p, &t, 45f32.to_radians()).expect("valid cube");
     assert_eq!(
         split.positions.len(),
@@ -80,7 +61,7 @@ fn smooth_mesh_is_unchanged() {
 
 #[test]
 fn nan_threshold_splits_nothing_and_negative_splits_everything() {
-    let (p, t) = cube();
+    let (p, t) = cube(0);
     let none = split_creases(&p, &t, f32::NAN).expect("valid");
     assert_eq!(none.positions.len(), 8, "NaN: nothing split");
     let all = split_creases(&p, &t, -1.0).expect("valid");
@@ -98,7 +79,7 @@ fn opposite_winding_is_a_crease() {
 
 #[test]
 fn degenerate_faces_neither_join_nor_split() {
-    let (mut p, mut t) = cube();
+    let (mut p, mut t) = cube(0);
     p.push(Vec3::new(2.0, 0.0, 0.0));
     t.push([0, 1, 8]); // collinear: zero area
     let split = split_creases(&p, &t, 45f32.to_radians()).expect("valid");
@@ -116,7 +97,7 @@ fn degenerate_faces_neither_join_nor_split() {
 
 #[test]
 fn out_of_range_is_an_error() {
-    let (p, mut t) = cube();
+    let (p, mut t) = cube(0);
     t[5][2] = 8;
     assert_eq!(
         split_creases(&p, &t, 1.0),

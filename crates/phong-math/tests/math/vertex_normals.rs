@@ -2,7 +2,7 @@
 
 use crate::common;
 
-use common::{max_abs_diff, max_ulps_f32, rotation, unit_dvec3};
+use common::{cube, max_abs_diff, max_ulps_f32, rotation, unit_dvec3};
 use phong_math::glam::{DVec3, Vec3};
 use phong_math::{IndexError, NormalWeighting, vertex_normals};
 use proptest::prelude::*;
@@ -122,31 +122,6 @@ proptest! {
             }
         }
     }
-}
-
-/// The unit cube with each side split along one of its two diagonals.
-fn cube(diagonals: u8) -> (Vec<Vec3>, Vec<[u32; 3]>) {
-    let p: Vec<Vec3> = (0..8)
-        .map(|i| Vec3::new((i & 1) as f32, ((i >> 1) & 1) as f32, ((i >> 2) & 1) as f32))
-        .collect();
-    // Quads counter-clockwise seen from outside.
-    let quads = [
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-    ];
-    let mut t = Vec::new();
-    for (i, q) in quads.iter().enumerate() {
-        if diagonals >> i & 1 == 0 {
-            t.extend([[q[0], q[1], q[2]], [q[0], q[2], q[3]]]);
-        } else {
-            t.extend([[q[0], q[1], q[3]], [q[1], q[2], q[3]]]);
-        }
-    }
-    (p, t)
 }
 
 #[test]

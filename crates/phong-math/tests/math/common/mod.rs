@@ -218,3 +218,30 @@ pub(crate) fn exact_normal_i128(v: [[i64; 3]; 3]) -> [Dd; 3] {
         Dd(d.0 * s, d.1 * s)
     }))
 }
+
+/// The unit cube (8 shared vertices) with side `i` split along its second diagonal
+/// where bit `i` of `diagonals` is set, along its first otherwise: 12 triangles,
+/// counter-clockwise seen from outside.
+pub(crate) fn cube(diagonals: u8) -> (Vec<Vec3>, Vec<[u32; 3]>) {
+    let p: Vec<Vec3> = (0..8)
+        .map(|i| Vec3::new((i & 1) as f32, ((i >> 1) & 1) as f32, ((i >> 2) & 1) as f32))
+        .collect();
+    // Quads counter-clockwise seen from outside.
+    let quads = [
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+    ];
+    let mut t = Vec::new();
+    for (i, q) in quads.iter().enumerate() {
+        if diagonals >> i & 1 == 0 {
+            t.extend([[q[0], q[1], q[2]], [q[0], q[2], q[3]]]);
+        } else {
+            t.extend([[q[0], q[1], q[3]], [q[1], q[2], q[3]]]);
+        }
+    }
+    (p, t)
+}

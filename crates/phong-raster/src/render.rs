@@ -27,7 +27,7 @@ use crate::par::prelude::*;
 use crate::par::{ThreadPool, build_pool};
 use crate::raster::{Floats, Rgba8, Tiles};
 use crate::scene::{Mesh, Scene};
-use crate::setup::{CHUNK_TRIS, Chunk, Payload, PhongAttrs, Source, TILE, Viewport, setup_chunk};
+use crate::setup::{Chunk, Payload, PhongAttrs, Source, TILE, Viewport, chunk_len, setup_chunk};
 use crate::shader::{Lighting, PixelShader, clamp01, light_points};
 use crate::simd::SimdPath;
 
@@ -401,9 +401,8 @@ fn render_sized(
         .iter()
         .enumerate()
         .flat_map(|(mi, m)| {
-            (0..m.triangles.len())
-                .step_by(CHUNK_TRIS)
-                .map(move |s| (mi, s, (s + CHUNK_TRIS).min(m.triangles.len())))
+            let (n, len) = (m.triangles.len(), chunk_len(m.triangles.len()));
+            (0..n).step_by(len).map(move |s| (mi, s, (s + len).min(n)))
         })
         .collect();
     if jobs.len() > MAX_CHUNKS {

@@ -32,8 +32,9 @@
 //! triangle than the 2 divisions per pixel they save, for the small triangles
 //! of a dense mesh.
 //!
-//! **Binning.** Triangles are set up in fixed chunks of [`CHUNK_TRIS`] source
-//! triangles (independent of the number of threads, so the output is too);
+//! **Binning.** Triangles are set up in chunks of at most [`CHUNK_TRIS`] source
+//! triangles, about an eighth of a smaller mesh each ([`chunk_len`]: the mesh
+//! alone decides, not the number of threads, so the output does not depend on it);
 //! each chunk keeps its own per-tile lists of local indices, and a tile walks
 //! the chunks in submission order, which is what makes the depth test's
 //! tie-breaking (first drawn wins under `GL_LESS`) deterministic.
@@ -52,8 +53,25 @@ pub(crate) const TILE: i32 = 32;
 /// during setup (see `emit`).
 const SMALL_BBOX_PIXELS: i32 = 4;
 
-/// Source triangles per setup chunk (local indices after clipping stay < 2¹⁶).
-pub(crate) const CHUNK_TRIS: usize = 8192;
+/// Most source triangles per setup chunk (local indices after clipping stay < 2¹⁶).
+const CHUNK_TRIS: usize = 8192;
+
+/// Fewest source triangles per setup chunk of a mesh that has more: a chunk costs
+/// every tile a walk of its lists, so a few hundred triangles is the least worth one.
+const MIN_CHUNK_TRIS: usize = 512;
+
+/// A mesh below `SPLIT · CHUNK_TRIS` triangles is set up in about this many chunks.
+const SPLIT: usize = 8;
+
+/// Source triangles per setup chunk for a mesh of `triangles`: [`CHUNK_TRIS`] for
+/// a large mesh; for a smaller one about `triangles / 8` (at least
+/// [`MIN_CHUNK_TRIS`]), so that its setup (and adaptive shading's choice, which
+/// is setup work) is shared between threads instead of running as one chunk on
+/// one thread. It depends on the mesh alone, never on the number of threads, so
+/// the image does not either.
+pub(crate) fn chunk_len(triangles: usize) -> usize {
+    triangles.div_ceil(SPLIT).clamp(MIN_CHUNK_TRIS, CHUNK_TRIS)
+}
 
 /// An affine function of the pixel position, relative to an origin pixel.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -424,6 +442,32 @@ fn emit(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Chunks of at most 8192 triangles (the local-index limit), at least 512
+    /// of a mesh that has that many, and at most about eight chunks below 65,536
+    /// triangles, so a small mesh's setup is shared between threads.
+    #[test]
+    fn chunk_len_splits_small_meshes_and_caps_large_ones() {
+        assert_eq!(chunk_len(0), 512, "an empty mesh makes no chunk either way");
+        assert_eq!(chunk_len(1), 512, "tiny mesh: one chunk");
+        assert_eq!(chunk_len(1_280), 512, "the study's sphere: three chunks");
+        assert_eq!(chunk_len(20_000), 2_500, "a CAD part: eight chunks");
+        assert_eq!(chunk_len(65_536), 8_192, "eight full chunks");
+        assert_eq!(chunk_len(1 << 20), 8_192, "large mesh: capped");
+        for n in (1..200_000).step_by(997) {
+            let len = chunk_len(n);
+            assert!((512..=8_192).contains(&len), "{n}: {len}");
+            let chunks = n.div_ceil(len);
+            assert!(
+                chunks <= 8 || len == 8_192,
+                "{n} triangles: {chunks} chunks of {len}"
+            );
+            assert!(
+                chunks >= 8 || len == 512 || n < 4_096,
+                "{n} triangles: only {chunks} chunks of {len}"
+            );
+        }
+    }
 
     /// Clip position of window pixel (x, y) at depth z, w = 1, on a 64×64 target.
     fn at(x: f32, y: f32, z: f32, w: f32) -> Vec4 {

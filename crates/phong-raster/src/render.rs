@@ -27,12 +27,9 @@ use crate::par::prelude::*;
 use crate::par::{ThreadPool, build_pool};
 use crate::raster::{Floats, Rgba8, Tiles};
 use crate::scene::{Mesh, Scene};
-use crate::setup::{Chunk, Payload, PhongAttrs, Source, TILE, Viewport, chunk_len, setup_chunk};
+use crate::setup::{Chunk, Payload, PhongAttrs, Source, TILE, Viewport, setup_chunk, setup_jobs};
 use crate::shader::{Lighting, PixelShader, clamp01, light_points};
 use crate::simd::SimdPath;
-
-/// Most setup chunks per frame (a pixel's triangle id stores the chunk in 16 bits).
-const MAX_CHUNKS: usize = 1 << 16;
 
 /// Renders one frame of `scene`.
 ///
@@ -396,18 +393,8 @@ fn render_sized(
         .collect::<Result<Vec<_>, _>>()?;
 
     let vp = Viewport::new(iw, ih, options.cull_backfaces);
-    let jobs: Vec<(usize, usize, usize)> = scene
-        .meshes
-        .iter()
-        .enumerate()
-        .flat_map(|(mi, m)| {
-            let (n, len) = (m.triangles.len(), chunk_len(m.triangles.len()));
-            (0..n).step_by(len).map(move |s| (mi, s, (s + len).min(n)))
-        })
-        .collect();
-    if jobs.len() > MAX_CHUNKS {
-        return Err(RenderError::TooManyTriangles);
-    }
+    let counts: Vec<usize> = scene.meshes.iter().map(|m| m.triangles.len()).collect();
+    let jobs = setup_jobs(&counts).ok_or(RenderError::TooManyTriangles)?;
     let (chunks, triangle_counts): (Vec<Chunk>, Vec<[usize; 3]>) = jobs
         .par_iter()
         .map(|&(mi, s, e)| {

@@ -33,7 +33,7 @@
 //! of a dense mesh.
 //!
 //! **Binning.** Triangles are set up in chunks of at most [`CHUNK_TRIS`] source
-//! triangles, about an eighth of a smaller mesh each ([`chunk_len`]: the mesh
+//! triangles, about an eighth of a smaller mesh each ([`setup_jobs`]: the scene
 //! alone decides, not the number of threads, so the output does not depend on it);
 //! each chunk keeps its own per-tile lists of local indices, and a tile walks
 //! the chunks in submission order, which is what makes the depth test's
@@ -69,8 +69,35 @@ const SPLIT: usize = 8;
 /// is setup work) is shared between threads instead of running as one chunk on
 /// one thread. It depends on the mesh alone, never on the number of threads, so
 /// the image does not either.
-pub(crate) fn chunk_len(triangles: usize) -> usize {
+fn chunk_len(triangles: usize) -> usize {
     triangles.div_ceil(SPLIT).clamp(MIN_CHUNK_TRIS, CHUNK_TRIS)
+}
+
+/// Most setup chunks per frame (a pixel's triangle id stores the chunk in 16 bits).
+const MAX_CHUNKS: usize = 1 << 16;
+
+/// The setup chunks `(mesh, first triangle, end)` of meshes of `counts` triangles, in
+/// draw order: each mesh in [`chunk_len`] chunks, or, where that would make more than
+/// [`MAX_CHUNKS`] (tens of thousands of small meshes), every mesh in chunks of
+/// [`CHUNK_TRIS`], so the most a frame can index stays 2¹⁶ chunks of 8,192. `None`
+/// when even that is too many. Like `chunk_len`, it depends on the scene alone.
+pub(crate) fn setup_jobs(counts: &[usize]) -> Option<Vec<(usize, usize, usize)>> {
+    let split = |len_of: fn(usize) -> usize| -> Vec<(usize, usize, usize)> {
+        counts
+            .iter()
+            .enumerate()
+            .flat_map(|(mi, &n)| {
+                let len = len_of(n);
+                (0..n).step_by(len).map(move |s| (mi, s, (s + len).min(n)))
+            })
+            .collect()
+    };
+    let jobs = split(chunk_len);
+    if jobs.len() <= MAX_CHUNKS {
+        return Some(jobs);
+    }
+    let jobs = split(|_| CHUNK_TRIS);
+    (jobs.len() <= MAX_CHUNKS).then_some(jobs)
 }
 
 /// An affine function of the pixel position, relative to an origin pixel.
@@ -446,6 +473,43 @@ mod tests {
     /// Chunks of at most 8192 triangles (the local-index limit), at least 512
     /// of a mesh that has that many, and at most about eight chunks below 65,536
     /// triangles, so a small mesh's setup is shared between threads.
+    /// The jobs cover every mesh's triangles once, in order, in `chunk_len`
+    /// chunks; past 2¹⁶ chunks every mesh falls back to full chunks, and past
+    /// 2¹⁶ of those the scene is refused. Both limits are tested at exactly 2¹⁶.
+    #[test]
+    fn setup_jobs_cover_every_triangle_and_respect_the_chunk_limit() {
+        let counts = [0, 1, 1_280, 20_000, 100_000];
+        let jobs = setup_jobs(&counts).expect("a few meshes");
+        for (mi, &n) in counts.iter().enumerate() {
+            let mine: Vec<_> = jobs.iter().filter(|j| j.0 == mi).collect();
+            let mut next = 0;
+            for &&(_, s, e) in &mine {
+                assert_eq!(s, next, "mesh {mi}: contiguous");
+                assert!(e > s && e - s <= chunk_len(n), "mesh {mi}: {s}..{e}");
+                next = e;
+            }
+            assert_eq!(next, n, "mesh {mi}: every triangle");
+        }
+        let per_mesh: Vec<usize> = (0..counts.len())
+            .map(|mi| jobs.iter().filter(|j| j.0 == mi).count())
+            .collect();
+        assert_eq!(per_mesh, [0, 1, 3, 8, 13], "chunks per mesh");
+        assert!(jobs.windows(2).all(|w| w[0] < w[1]), "in draw order");
+
+        // 2¹⁵ meshes of 600 triangles: two chunks each, exactly 2¹⁶: kept split.
+        let split = setup_jobs(&[600; 1 << 15]).expect("at the limit");
+        assert_eq!(split.len(), 1 << 16, "split at exactly the limit");
+        // 2¹⁶ such meshes: 2¹⁷ split chunks, so one chunk each, exactly 2¹⁶.
+        let whole = setup_jobs(&[600; 1 << 16]).expect("one chunk per mesh");
+        assert_eq!(whole.len(), 1 << 16, "one chunk per mesh");
+        assert!(
+            whole.iter().all(|&(_, s, e)| s == 0 && e == 600),
+            "whole meshes"
+        );
+        // One more mesh is more than a frame can index.
+        assert_eq!(setup_jobs(&[1; (1 << 16) + 1]), None, "too many chunks");
+    }
+
     #[test]
     fn chunk_len_splits_small_meshes_and_caps_large_ones() {
         assert_eq!(chunk_len(0), 512, "an empty mesh makes no chunk either way");

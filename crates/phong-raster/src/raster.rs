@@ -362,57 +362,19 @@ fn band_tiles<const LANES_PATH: bool>(
             }
             continue;
         }
-        for y in 0..rows {
-            let row = y * w + tx * tile;
-            let row_ids = &ids[y * tile..y * tile + cols];
-            #[expect(
-                clippy::cast_possible_truncation,
-                clippy::cast_possible_wrap,
-                reason = "< TILE"
-            )]
-            let py = y0 + y as i32;
-            let mut x = 0;
-            while x < cols {
-                let (end, id) = next_run(row_ids, x);
-                let Some(id) = id else {
-                    band.fill_background(row + x, end - x);
-                    x = end;
-                    continue;
-                };
-                // A run of pixels of one triangle: four at a time, then one by one.
-                let chunk = &chunks[(id >> 16) as usize];
-                let t = &chunk.tris[(id & 0xffff) as usize];
-                shaded[kind(&t.payload)] += end - x;
-                #[expect(
-                    clippy::cast_possible_truncation,
-                    clippy::cast_possible_wrap,
-                    reason = "< TILE"
-                )]
-                let px = |x: usize| x0 + x as i32;
-                match t.payload {
-                    Payload::Flat(c) => {
-                        band.fill_color(row + x, end - x, c);
-                        x = end;
-                        continue;
-                    }
-                    // Short runs (dense meshes) are cheaper four at a time.
-                    Payload::Gouraud(c) if LANES_PATH && end - x >= LANES / 2 => {
-                        gouraud_run(&mut band, t, c, (px(x), py), row + x, end - x);
-                        x = end;
-                        continue;
-                    }
-                    _ => {}
+        for r in TileRuns::new(chunks, &ids, (x0, y0, cols, rows), (tx * tile, w)) {
+            let Some((chunk, t)) = r.hit else {
+                band.fill_background(r.at, r.len());
+                continue;
+            };
+            shaded[kind(&t.payload)] += r.len();
+            match t.payload {
+                Payload::Flat(c) => band.fill_color(r.at, r.len(), c),
+                // Short runs (dense meshes) are cheaper four at a time.
+                Payload::Gouraud(c) if LANES_PATH && r.len() >= LANES / 2 => {
+                    gouraud_run(&mut band, t, c, (r.px, r.py), r.at, r.len());
                 }
-                while x + 4 <= end {
-                    for (i, c) in shader.shade4(chunk, t, px(x), py).into_iter().enumerate() {
-                        band.set(row + x + i, c);
-                    }
-                    x += 4;
-                }
-                while x < end {
-                    band.set(row + x, shader.shade(chunk, t, px(x), py));
-                    x += 1;
-                }
+                _ => shade_pixels(&mut band, shader, chunk, t, &r),
             }
         }
     }
@@ -429,6 +391,158 @@ fn next_run(row_ids: &[u32], x: usize) -> (usize, Option<u32>) {
         end += 1;
     }
     (end, (id != NONE).then_some(id))
+}
+
+/// A run of pixels of one triangle (or of background) in one row of a tile,
+/// as the visibility pass left it.
+struct Run<'a> {
+    /// The row in the tile.
+    y: usize,
+    /// The run's first column in the tile.
+    x: usize,
+    /// One past its last column.
+    end: usize,
+    /// The frame coordinates of its first pixel.
+    px: i32,
+    /// The frame row.
+    py: i32,
+    /// The index of its first pixel in the sink.
+    at: usize,
+    /// The triangle and its chunk; `None` for background.
+    hit: Option<(&'a Chunk, &'a SetupTri)>,
+}
+
+impl Run<'_> {
+    /// Its number of pixels.
+    #[inline(always)]
+    fn len(&self) -> usize {
+        self.end - self.x
+    }
+}
+
+/// The runs of equal ids in the rows of a tile at (`x0`, `y0`) of
+/// `cols`×`rows` pixels, row by row, left to right; row `y` of the tile is
+/// at `origin + y·stride` of the sink.
+struct TileRuns<'a, 'i> {
+    chunks: &'a [Chunk],
+    ids: &'i [u32; TILE_PIXELS],
+    x0: i32,
+    y0: i32,
+    cols: usize,
+    rows: usize,
+    origin: usize,
+    stride: usize,
+    /// The next run's row and column.
+    y: usize,
+    x: usize,
+    /// The ids of row `y`.
+    row: &'i [u32],
+}
+
+impl<'a, 'i> TileRuns<'a, 'i> {
+    #[inline(always)]
+    fn new(
+        chunks: &'a [Chunk],
+        ids: &'i [u32; TILE_PIXELS],
+        (x0, y0, cols, rows): (i32, i32, usize, usize),
+        (origin, stride): (usize, usize),
+    ) -> Self {
+        Self {
+            chunks,
+            ids,
+            x0,
+            y0,
+            cols,
+            rows,
+            origin,
+            stride,
+            y: 0,
+            x: 0,
+            row: &ids[..cols.min(TILE as usize)],
+        }
+    }
+}
+
+impl<'a> Iterator for TileRuns<'a, '_> {
+    type Item = Run<'a>;
+
+    #[inline(always)]
+    fn next(&mut self) -> Option<Run<'a>> {
+        if self.x == self.cols {
+            self.x = 0;
+            self.y += 1;
+            let start = self.y * TILE as usize;
+            self.row = self.ids.get(start..start + self.cols).unwrap_or(&[]);
+        }
+        if self.y >= self.rows {
+            return None;
+        }
+        let (y, x) = (self.y, self.x);
+        let (end, id) = next_run(self.row, x);
+        self.x = end;
+        let hit = id.map(|id| {
+            let chunk = &self.chunks[(id >> 16) as usize];
+            (chunk, &chunk.tris[(id & 0xffff) as usize])
+        });
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_possible_wrap,
+            reason = "< TILE"
+        )]
+        let (px, py) = (self.x0 + x as i32, self.y0 + y as i32);
+        Some(Run {
+            y,
+            x,
+            end,
+            px,
+            py,
+            at: self.origin + y * self.stride + x,
+            hit,
+        })
+    }
+}
+
+/// Shades the pixels of run `r` of triangle `t` one `shade` call each, four
+/// at a time (`shade4`) and the rest one by one.
+#[inline(always)]
+fn shade_pixels(
+    out: &mut impl Sink,
+    shader: &PixelShader<'_>,
+    chunk: &Chunk,
+    t: &SetupTri,
+    r: &Run<'_>,
+) {
+    let n = r.len();
+    let mut k = 0;
+    while k + 4 <= n {
+        for (i, c) in shader
+            .shade4(chunk, t, r.px + column_offset(k), r.py)
+            .into_iter()
+            .enumerate()
+        {
+            out.set(r.at + k + i, c);
+        }
+        k += 4;
+    }
+    while k < n {
+        out.set(
+            r.at + k,
+            shader.shade(chunk, t, r.px + column_offset(k), r.py),
+        );
+        k += 1;
+    }
+}
+
+/// A column offset inside a tile as a pixel coordinate offset.
+#[inline(always)]
+fn column_offset(k: usize) -> i32 {
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_possible_wrap,
+        reason = "< TILE"
+    )]
+    let k = k as i32;
+    k
 }
 
 /// Pass 1 for one triangle over the tile at (`x0`, `y0`) of `nx`×`ny` pixels.
@@ -604,76 +718,31 @@ impl PhongQueue {
     ) -> Shaded {
         let tile = TILE as usize;
         let slerp = shader.shading == Shading::PhongSlerp;
-        let mut shaded = [0; 3];
         self.len = 0;
-        for y in 0..rows {
-            let row_ids = &ids[y * tile..y * tile + cols];
-            #[expect(
-                clippy::cast_possible_truncation,
-                clippy::cast_possible_wrap,
-                reason = "< TILE"
-            )]
-            let py = y0 + y as i32;
-            let mut x = 0;
-            while x < cols {
-                let (end, id) = next_run(row_ids, x);
-                let Some(id) = id else {
-                    out.fill_background(origin + y * stride + x, end - x);
-                    x = end;
-                    continue;
-                };
-                let chunk = &chunks[(id >> 16) as usize];
-                let t = &chunk.tris[(id & 0xffff) as usize];
-                shaded[kind(&t.payload)] += end - x;
-                let at = origin + y * stride + x;
-                #[expect(
-                    clippy::cast_possible_truncation,
-                    clippy::cast_possible_wrap,
-                    reason = "< TILE"
-                )]
-                let px = x0 + x as i32;
-                match t.payload {
-                    Payload::Phong { attr, material } => self.push_run(
-                        chunk,
-                        t,
-                        attr,
-                        material,
-                        (x0, py),
-                        (y * tile, x, end),
-                        slerp,
-                    ),
-                    // Adaptive frames only: the runs of the cheaper
-                    // techniques, as their own frames shade them.
-                    Payload::Flat(c) => out.fill_color(at, end - x, c),
-                    Payload::Gouraud(c) if end - x >= LANES / 2 => {
-                        gouraud_run(out, t, c, (px, py), at, end - x);
-                    }
-                    Payload::Gouraud(_) => {
-                        let mut k = 0;
-                        while k + 4 <= end - x {
-                            #[expect(
-                                clippy::cast_possible_truncation,
-                                clippy::cast_possible_wrap,
-                                reason = "< TILE"
-                            )]
-                            let c = shader.shade4(chunk, t, px + k as i32, py);
-                            for (i, c) in c.into_iter().enumerate() {
-                                out.set(at + k + i, c);
-                            }
-                            k += 4;
-                        }
-                        while k < end - x {
-                            #[expect(
-                                clippy::cast_possible_truncation,
-                                clippy::cast_possible_wrap,
-                                reason = "< TILE"
-                            )]
-                            out.set(at + k, shader.shade(chunk, t, px + k as i32, py));
-                            k += 1;
-                        }
-                    }
+        let mut shaded = [0; 3];
+        for r in TileRuns::new(chunks, ids, (x0, y0, cols, rows), (origin, stride)) {
+            let Some((chunk, t)) = r.hit else {
+                out.fill_background(r.at, r.len());
+                continue;
+            };
+            shaded[kind(&t.payload)] += r.len();
+            match t.payload {
+                Payload::Phong { attr, material } => self.push_run(
+                    chunk,
+                    t,
+                    attr,
+                    material,
+                    (x0, r.py),
+                    (r.y * tile, r.x, r.end),
+                    slerp,
+                ),
+                // Adaptive frames only: the runs of the cheaper
+                // techniques, as their own frames shade them.
+                Payload::Flat(c) => out.fill_color(r.at, r.len(), c),
+                Payload::Gouraud(c) if r.len() >= LANES / 2 => {
+                    gouraud_run(out, t, c, (r.px, r.py), r.at, r.len());
                 }
-                x = end;
+                Payload::Gouraud(_) => shade_pixels(out, shader, chunk, t, &r),
             }
         }
         self.light(shader, slerp, out, origin, stride);

@@ -230,6 +230,27 @@ impl Check<'_> {
         }
     }
 
+    /// The value of the optional key `key` (`v`), one of `all` by its
+    /// `name`; the type's default when the key is absent.
+    fn choice<T: Copy + Default>(
+        &self,
+        v: Option<&Json>,
+        key: &str,
+        all: &[T],
+        name: impl Fn(T) -> &'static str,
+    ) -> Result<T, SceneError> {
+        let Some(v) = v else {
+            return Ok(T::default());
+        };
+        let words: Vec<&str> = all.iter().map(|&t| name(t)).collect();
+        let w = self.word(v, key, &words)?;
+        Ok(all
+            .iter()
+            .copied()
+            .find(|&t| name(t) == w)
+            .unwrap_or_default())
+    }
+
     fn word<'c>(&self, v: &Json, key: &str, list: &[&'c str]) -> Result<&'c str, SceneError> {
         if let Json::Str(s) = v
             && let Some(c) = list.iter().find(|c| **c == s)
@@ -263,14 +284,7 @@ impl Check<'_> {
                 return self.fail("lights", format!("expected an array, got {}", v.describe()));
             }
         };
-        let shading_words: Vec<&str> = Shading::ALL.iter().map(|s| s.name()).collect();
-        let shading = match top.get("shading") {
-            None => Shading::default(),
-            Some(v) => {
-                let w = self.word(v, "shading", &shading_words)?;
-                Shading::from_name(w).unwrap_or_default()
-            }
-        };
+        let shading = self.choice(top.get("shading"), "shading", &Shading::ALL, |s| s.name())?;
         let shading = match (top.get("adaptive_budget"), shading) {
             (None, s) => s,
             (Some(v), Shading::Adaptive(_)) => {
@@ -295,14 +309,9 @@ impl Check<'_> {
                 );
             }
         };
-        let specular_words: Vec<&str> = SpecularModel::ALL.iter().map(|s| s.name()).collect();
-        let specular = match top.get("specular") {
-            None => SpecularModel::default(),
-            Some(v) => {
-                let w = self.word(v, "specular", &specular_words)?;
-                SpecularModel::from_name(w).unwrap_or_default()
-            }
-        };
+        let specular = self.choice(top.get("specular"), "specular", &SpecularModel::ALL, |s| {
+            s.name()
+        })?;
         let objects = match top.get("objects") {
             Some(Json::Array(a)) => a
                 .iter()
@@ -641,6 +650,20 @@ mod tests {
         }
     }
 
+    /// Each case `(from, to, message, case)`: `base` with its first `from`
+    /// replaced by `to` is refused with an error that contains `message`.
+    /// A `from` that is not in `base` fails the test (it would test `base`
+    /// itself).
+    #[track_caller]
+    fn assert_refused(base: &str, cases: &[(&str, &str, &str, &str)]) {
+        for &(from, to, message, case) in cases {
+            let text = base.replacen(from, to, 1);
+            assert_ne!(text, base, "{case}: '{from}' is not in the scene");
+            let e = err(&text);
+            assert!(e.contains(message), "{case}: expected '{message}' in: {e}");
+        }
+    }
+
     #[test]
     fn defaults_are_the_documented_ones() {
         let s = parse(MINIMAL).expect("minimal scene parses");
@@ -683,10 +706,14 @@ mod tests {
             "{e}"
         );
         assert!(e.contains("did you mean 'transform'?"), "{e}");
-        let t = MINIMAL.replacen("\"near\"", "\"nearr\"", 1);
-        assert!(
-            err(&t).contains("key 'camera.nearr': unknown key"),
-            "camera keys are strict too"
+        assert_refused(
+            MINIMAL,
+            &[(
+                "\"near\"",
+                "\"nearr\"",
+                "key 'camera.nearr': unknown key",
+                "camera keys are strict too",
+            )],
         );
     }
 
@@ -719,15 +746,22 @@ mod tests {
             "s.json: key 'resolution[0]': expected an integer, got the number 64",
             "64.0 is not an integer in JSON terms"
         );
-        let t = MINIMAL.replacen("[64, 48]", "[0, 48]", 1);
-        assert!(
-            err(&t).contains("key 'resolution[0]': must be ≥ 1, got 0"),
-            "zero width"
-        );
-        let t = MINIMAL.replacen("\"level\": 2", "\"level\": 11", 1);
-        assert!(
-            err(&t).contains("key 'objects[0].mesh.level': 11 is too fine"),
-            "level limit"
+        assert_refused(
+            MINIMAL,
+            &[
+                (
+                    "[64, 48]",
+                    "[0, 48]",
+                    "key 'resolution[0]': must be ≥ 1, got 0",
+                    "zero width",
+                ),
+                (
+                    "\"level\": 2",
+                    "\"level\": 11",
+                    "key 'objects[0].mesh.level': 11 is too fine",
+                    "level limit",
+                ),
+            ],
         );
         let t = MINIMAL.replacen("\"level\": 2", "\"level\": 10", 1);
         assert!(parse(&t).is_ok(), "level 10 is the largest accepted");
@@ -760,10 +794,14 @@ mod tests {
                 "{to} must be refused naming {key}"
             );
         }
-        let t = MINIMAL.replacen(", \"far\": 100", "", 1);
-        assert!(
-            err(&t).contains("key 'camera.far': required key is missing"),
-            "all six keys required"
+        assert_refused(
+            MINIMAL,
+            &[(
+                ", \"far\": 100",
+                "",
+                "key 'camera.far': required key is missing",
+                "all six keys required",
+            )],
         );
     }
 
@@ -785,33 +823,34 @@ mod tests {
             },
             "directional light"
         );
-        let bad = ok.replacen(
-            "\"direction_to_light\": [0, 1, 0]",
-            "\"direction_to_light\": [0, 0, 0]",
-            1,
-        );
-        assert!(
-            err(&bad).contains("key 'lights[1].direction_to_light': must not be the zero vector"),
-            "zero"
-        );
-        let bad = ok.replacen("\"type\": \"point\"", "\"type\": \"spot\"", 1);
-        assert!(
-            err(&bad).contains("key 'lights[0].type': expected one of \"point\", \"directional\""),
-            "enum"
-        );
-        let bad = ok.replacen(
-            "\"position\": [1, 2, 3]",
-            "\"position\": [1, 2, 3], \"diffuse\": [1, 1, 1]",
-            1,
-        );
-        assert!(
-            err(&bad).contains("key 'lights[0].diffuse': unknown key"),
-            "harness-only light keys"
-        );
-        let bad = ok.replacen(", \"intensity\": [1, 1, 1]", "", 1);
-        assert!(
-            err(&bad).contains("key 'lights[0].intensity': required key is missing"),
-            "intensity"
+        assert_refused(
+            &ok,
+            &[
+                (
+                    "\"direction_to_light\": [0, 1, 0]",
+                    "\"direction_to_light\": [0, 0, 0]",
+                    "key 'lights[1].direction_to_light': must not be the zero vector",
+                    "zero",
+                ),
+                (
+                    "\"type\": \"point\"",
+                    "\"type\": \"spot\"",
+                    "key 'lights[0].type': expected one of \"point\", \"directional\"",
+                    "enum",
+                ),
+                (
+                    "\"position\": [1, 2, 3]",
+                    "\"position\": [1, 2, 3], \"diffuse\": [1, 1, 1]",
+                    "key 'lights[0].diffuse': unknown key",
+                    "harness-only light keys",
+                ),
+                (
+                    ", \"intensity\": [1, 1, 1]",
+                    "",
+                    "key 'lights[0].intensity': required key is missing",
+                    "intensity",
+                ),
+            ],
         );
     }
 
@@ -841,17 +880,28 @@ mod tests {
             matches!(s.objects[2].material, Some(MaterialSpec::Inline { shininess, .. }) if shininess == 32.0),
             "inline"
         );
-        let bad = t.replacen(", \"shininess\": 32", "", 1);
-        assert!(
-            err(&bad).contains("key 'objects[2].material.shininess': required key is missing"),
-            "all four"
-        );
-        let bad = t.replacen("\"shininess\": 32", "\"shininess\": -1", 1);
-        assert!(err(&bad).contains("must be ≥ 0"), "negative exponent");
-        let bad = t.replacen("\"mtl\": \"m/x.mtl\", ", "", 1);
-        assert!(
-            err(&bad).contains("key 'objects[0].material.mtl': required key is missing"),
-            "mtl form needs both"
+        assert_refused(
+            &t,
+            &[
+                (
+                    ", \"shininess\": 32",
+                    "",
+                    "key 'objects[2].material.shininess': required key is missing",
+                    "all four",
+                ),
+                (
+                    "\"shininess\": 32",
+                    "\"shininess\": -1",
+                    "must be ≥ 0",
+                    "negative exponent",
+                ),
+                (
+                    "\"mtl\": \"m/x.mtl\", ",
+                    "",
+                    "key 'objects[0].material.mtl': required key is missing",
+                    "mtl form needs both",
+                ),
+            ],
         );
         let bad = t.replacen("\"Polished-Bronze\"", "42", 1);
         assert!(
@@ -919,10 +969,14 @@ mod tests {
             (Shading::PhongSlerp, SpecularModel::HalfVector),
             "enums"
         );
-        let t = MINIMAL.replacen("\"objects\"", "\"shading\": \"Phong\", \"objects\"", 1);
-        assert!(
-            err(&t).contains("key 'shading': expected one of \"flat\""),
-            "enum values are exact"
+        assert_refused(
+            MINIMAL,
+            &[(
+                "\"objects\"",
+                "\"shading\": \"Phong\", \"objects\"",
+                "key 'shading': expected one of \"flat\"",
+                "enum values are exact",
+            )],
         );
     }
 

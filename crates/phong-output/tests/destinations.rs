@@ -3,6 +3,8 @@
 //! takes the same path through the code as `/dev/null`.
 
 use std::fs;
+#[cfg(unix)]
+use std::os::unix::fs::symlink;
 use std::path::{Path, PathBuf};
 use std::sync::mpsc;
 use std::thread;
@@ -10,7 +12,7 @@ use std::time::Duration;
 
 use phong_output::{Destination, Reason, Target, check_one_stdout, check_stdout, write};
 #[cfg(unix)]
-use phong_testkit::is_fifo;
+use phong_testkit::{in_read_only_folder, is_fifo, mode_of, old_file};
 use phong_testkit::{is_symlink, mkfifo, pipe_reader, scratch_dir, sorted_names as names};
 use proptest::prelude::*;
 
@@ -45,14 +47,12 @@ fn a_new_file_is_written_whole_and_no_temporary_is_left() {
 #[cfg(unix)]
 #[test]
 fn a_replaced_file_keeps_its_mode() {
-    use std::os::unix::fs::PermissionsExt;
     let d = scratch("mode");
     for mode in [0o640, 0o755, 0o600, 0o664] {
         let p = d.join(format!("m{mode:o}.txt"));
-        fs::write(&p, b"old").expect("old file");
-        fs::set_permissions(&p, fs::Permissions::from_mode(mode)).expect("chmod");
+        old_file(&p, mode);
         write(&dest(&p), b"new").expect("replaced");
-        let m = fs::metadata(&p).expect("metadata").permissions().mode() & 0o7777;
+        let m = mode_of(&p);
         assert_eq!(m, mode, "mode {mode:o} kept, got {m:o}");
         assert_eq!(fs::read(&p).expect("read back"), b"new", "content");
     }
@@ -61,7 +61,6 @@ fn a_replaced_file_keeps_its_mode() {
 #[cfg(unix)]
 #[test]
 fn a_symlink_is_followed_and_stays_a_link() {
-    use std::os::unix::fs::symlink;
     let d = scratch("link");
     let target = d.join("target.png");
     let link = d.join("link.png");
@@ -87,7 +86,6 @@ fn a_symlink_is_followed_and_stays_a_link() {
 #[cfg(unix)]
 #[test]
 fn a_chain_of_relative_and_absolute_links_is_followed_to_its_end() {
-    use std::os::unix::fs::symlink;
     let d = scratch("chain");
     fs::create_dir_all(d.join("sub")).expect("sub");
     fs::create_dir_all(d.join("real")).expect("real");
@@ -116,7 +114,6 @@ fn a_chain_of_relative_and_absolute_links_is_followed_to_its_end() {
 #[cfg(unix)]
 #[test]
 fn a_dangling_link_creates_its_target() {
-    use std::os::unix::fs::symlink;
     let d = scratch("dangling");
     fs::create_dir_all(d.join("out")).expect("out");
     let link = d.join("latest.png");
@@ -145,7 +142,6 @@ fn a_dangling_link_creates_its_target() {
 #[cfg(unix)]
 #[test]
 fn a_loop_of_links_is_refused() {
-    use std::os::unix::fs::symlink;
     let d = scratch("loop");
     symlink("b", d.join("a")).expect("a");
     symlink("a", d.join("b")).expect("b");
@@ -167,6 +163,15 @@ fn within<T: Send + 'static>(what: &str, f: impl FnOnce() -> T + Send + 'static)
         .unwrap_or_else(|_| panic!("{what} blocked"))
 }
 
+/// A fresh scratch folder `name` with a named pipe in it, `pipe`: the folder and the
+/// pipe, or `None` where no pipe can be made (the caller skips its case).
+#[cfg(unix)]
+fn scratch_with_pipe(name: &str) -> Option<(PathBuf, PathBuf)> {
+    let d = scratch(name);
+    let p = d.join("pipe");
+    mkfifo(&p).then_some((d, p))
+}
+
 /// Writes `bytes` to the pipe at `p` (through `via`) with a reader on the other end and
 /// returns what the reader got.
 #[cfg(unix)]
@@ -186,11 +191,9 @@ fn through_pipe(p: &Path, via: &Path, bytes: &[u8]) -> Vec<u8> {
 #[cfg(unix)]
 #[test]
 fn a_named_pipe_receives_the_whole_output() {
-    let d = scratch("fifo");
-    let p = d.join("pipe");
-    if !mkfifo(&p) {
+    let Some((d, p)) = scratch_with_pipe("fifo") else {
         return;
-    }
+    };
     assert_eq!(
         dest(&p).target().expect("resolved"),
         Target::Stream(p.clone()),
@@ -209,12 +212,9 @@ fn a_named_pipe_receives_the_whole_output() {
 #[cfg(unix)]
 #[test]
 fn a_link_to_a_named_pipe_is_written_through() {
-    use std::os::unix::fs::symlink;
-    let d = scratch("fifo-link");
-    let p = d.join("pipe");
-    if !mkfifo(&p) {
+    let Some((d, p)) = scratch_with_pipe("fifo-link") else {
         return;
-    }
+    };
     let link = d.join("out.png");
     symlink("pipe", &link).expect("link");
     assert_eq!(
@@ -226,29 +226,15 @@ fn a_link_to_a_named_pipe_is_written_through() {
     assert_eq!(names(&d), ["out.png", "pipe"], "nothing created");
 }
 
-/// Whether this process ignores file permissions (root, in CI): it can create a file in
-/// a folder without write permission.
-#[cfg(unix)]
-fn permissions_bypassed(read_only_folder: &Path) -> bool {
-    let probe = read_only_folder.join(".can-i-write");
-    let ok = fs::write(&probe, b"").is_ok();
-    let _ = fs::remove_file(&probe);
-    ok
-}
-
 #[cfg(unix)]
 #[test]
 fn a_read_only_folder_is_refused_and_its_file_left_as_it_was() {
-    use std::os::unix::fs::PermissionsExt;
     let d = scratch("read-only-folder");
     let ro = d.join("ro");
     fs::create_dir_all(&ro).expect("folder");
     let p = ro.join("a.png");
     fs::write(&p, b"old").expect("old file");
-    fs::set_permissions(&ro, fs::Permissions::from_mode(0o555)).expect("chmod");
-    if permissions_bypassed(&ro) {
-        eprintln!("note: permissions are not enforced for this user (root); check skipped");
-    } else {
+    in_read_only_folder(&ro, || {
         let e = dest(&p).check_writable().expect_err("read-only folder");
         assert_eq!(
             e.to_string(),
@@ -262,18 +248,15 @@ fn a_read_only_folder_is_refused_and_its_file_left_as_it_was() {
         assert!(e.to_string().ends_with("permission denied"), "{e}");
         assert_eq!(fs::read(&p).expect("old file"), b"old", "left as it was");
         assert_eq!(names(&ro), ["a.png"], "nothing left behind");
-    }
-    fs::set_permissions(&ro, fs::Permissions::from_mode(0o755)).expect("chmod back");
+    });
 }
 
 #[cfg(unix)]
 #[test]
 fn a_read_only_file_is_refused_even_for_root() {
-    use std::os::unix::fs::PermissionsExt;
     let d = scratch("read-only-file");
     let p = d.join("keep.png");
-    fs::write(&p, b"old").expect("old file");
-    fs::set_permissions(&p, fs::Permissions::from_mode(0o444)).expect("chmod");
+    old_file(&p, 0o444);
     let e = dest(&p).check_writable().expect_err("read-only file");
     assert!(matches!(e.reason, Reason::ReadOnly), "{e}");
     assert!(e.to_string().ends_with("the file is read-only"), "{e}");
@@ -373,7 +356,6 @@ fn kinds() -> impl Strategy<Value = Kind> {
 /// Writes `bytes` through a fresh destination of `kind` in `d`; what arrived.
 #[cfg(unix)]
 fn round_trip(d: &Path, kind: Kind, bytes: &[u8]) -> Option<Vec<u8>> {
-    use std::os::unix::fs::symlink;
     let _ = fs::remove_dir_all(d);
     fs::create_dir_all(d).expect("folder");
     let p = d.join("out");

@@ -1,5 +1,6 @@
 //! Scratch folders and the kinds of file an output test looks at: what is in a
-//! folder, named pipes with a reader on the other end, links that must stay links.
+//! folder, named pipes with a reader on the other end, links that must stay links,
+//! files and folders with given permissions.
 //! The tests of `phong-output` and of the `phong` command share them.
 
 use std::fs;
@@ -112,4 +113,73 @@ pub fn pipe_reader(p: &Path) -> mpsc::Receiver<Vec<u8>> {
         let _ = tx.send(bytes);
     });
     rx
+}
+
+/// Gives `p` (a file or a folder) the permission bits `mode`.
+///
+/// # Panics
+/// If the permissions cannot be set.
+#[cfg(unix)]
+pub fn set_mode(p: &Path, mode: u32) {
+    use std::os::unix::fs::PermissionsExt;
+    fs::set_permissions(p, fs::Permissions::from_mode(mode)).expect("chmod");
+}
+
+/// The permission bits of `p` (set-id and sticky bits included).
+///
+/// # Panics
+/// If `p` cannot be looked at.
+#[cfg(unix)]
+pub fn mode_of(p: &Path) -> u32 {
+    use std::os::unix::fs::PermissionsExt;
+    fs::metadata(p).expect("metadata").permissions().mode() & 0o7777
+}
+
+/// Writes `old` into a file at `p` and gives it the permission bits `mode`: a file
+/// that an output test expects to be replaced, or to be left as it was.
+///
+/// # Panics
+/// If the file cannot be written or its permissions set.
+#[cfg(unix)]
+pub fn old_file(p: &Path, mode: u32) {
+    fs::write(p, b"old").expect("old file");
+    set_mode(p, mode);
+}
+
+/// Makes the folder `ro` read-only (0o555), runs `check` unless this process ignores
+/// file permissions (root, in CI: it can still create a file there; a note says the
+/// check is skipped), then makes the folder writable again (0o755).
+///
+/// # Panics
+/// If the permissions cannot be set, or where `check` panics.
+#[cfg(unix)]
+pub fn in_read_only_folder(ro: &Path, check: impl FnOnce()) {
+    set_mode(ro, 0o555);
+    let probe = ro.join(".can-i-write");
+    let bypassed = fs::write(&probe, b"").is_ok();
+    let _ = fs::remove_file(&probe);
+    if bypassed {
+        eprintln!("note: permissions are not enforced for this user (root); check skipped");
+    } else {
+        check();
+    }
+    set_mode(ro, 0o755);
+}
+
+#[cfg(all(test, unix))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_read_only_folder_is_read_only_during_the_check_and_writable_after_it() {
+        let d = scratch_dir(
+            &std::env::temp_dir().join(format!("phong-testkit-ro-{}", std::process::id())),
+        );
+        old_file(&d.join("kept"), 0o444);
+        assert_eq!(mode_of(&d.join("kept")), 0o444, "the old file's mode");
+        in_read_only_folder(&d, || assert_eq!(mode_of(&d), 0o555, "during the check"));
+        assert_eq!(mode_of(&d), 0o755, "after the check");
+        assert_eq!(sorted_names(&d), ["kept"], "the probe is gone");
+        fs::remove_dir_all(&d).expect("clean up");
+    }
 }

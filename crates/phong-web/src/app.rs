@@ -122,8 +122,12 @@ fn material_index(name: &str) -> usize {
         .unwrap_or(0)
 }
 
-/// Serves the embedded models' files by name; anything else does not exist.
-fn read_embedded(path: &Path) -> io::Result<Vec<u8>> {
+/// Serves the embedded models' files (`MODELS`: OBJ and MTL) by file name, as the
+/// page reads them; anything else does not exist.
+///
+/// # Errors
+/// `NotFound` for a name no model has.
+pub fn read_embedded(path: &Path) -> io::Result<Vec<u8>> {
     let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
     MODELS
         .iter()

@@ -16,4 +16,6 @@
 mod app;
 pub mod exports;
 
-pub use app::{App, MAX_CANVAS_SIDE, MAX_ICOSPHERE_LEVEL, MODELS, MeshChoice, Model, PANELS};
+pub use app::{
+    App, MAX_CANVAS_SIDE, MAX_ICOSPHERE_LEVEL, MODELS, MeshChoice, Model, PANELS, read_embedded,
+};

@@ -2,30 +2,19 @@
 //! is where the camera puts it, every control changes what it should, and
 //! bad input is refused with a message that names it.
 
-use std::io;
 use std::path::Path;
 
 use phong_lighting::SpecularModel;
 use phong_raster::{Renderer, Shading};
-use phong_web::{App, MODELS, MeshChoice};
+use phong_web::{App, MODELS, MeshChoice, read_embedded};
 use proptest::prelude::*;
-
-/// The embedded models' files, served by name (as the page serves them).
-fn read_models(path: &Path) -> io::Result<Vec<u8>> {
-    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
-    MODELS
-        .iter()
-        .flat_map(|m| std::iter::once((m.file, m.obj)).chain(m.mtl.iter().copied()))
-        .find(|(f, _)| *f == name)
-        .map(|(_, b)| b.to_vec())
-        .ok_or_else(|| io::Error::new(io::ErrorKind::NotFound, name.to_owned()))
-}
 
 /// `phong render` of the page's scene file, as RGBA8: the scene file read
 /// back by `phong-scene` and drawn with the options it asks for.
 fn render_scene_file(app: &App) -> Vec<u8> {
     let json = app.scene_json();
-    let loaded = phong_scene::parse(&json, "page.json", Path::new(""), read_models)
+    // The embedded models' files, served by name as the page serves them.
+    let loaded = phong_scene::parse(&json, "page.json", Path::new(""), read_embedded)
         .unwrap_or_else(|e| panic!("the page's scene file loads: {e}\n{json}"));
     let o = &loaded.options;
     let mut rgba = vec![0; 4 * o.width as usize * o.height as usize];
@@ -92,6 +81,23 @@ mod serde_like {
 fn pixel(rgba: &[u8], width: usize, x: usize, y: usize) -> [u8; 4] {
     let i = 4 * (y * width + x);
     [rgba[i], rgba[i + 1], rgba[i + 2], rgba[i + 3]]
+}
+
+#[test]
+fn the_embedded_files_are_served_by_name_and_nothing_else() {
+    for m in MODELS {
+        let obj = read_embedded(&Path::new("models").join(m.file)).expect("the OBJ");
+        assert_eq!(obj, m.obj, "{}", m.file);
+        for (file, bytes) in m.mtl {
+            assert_eq!(
+                read_embedded(Path::new(file)).expect("the MTL"),
+                *bytes,
+                "{file}"
+            );
+        }
+    }
+    let e = read_embedded(Path::new("nope.obj")).expect_err("no such model");
+    assert_eq!(e.kind(), std::io::ErrorKind::NotFound, "{e}");
 }
 
 #[test]

@@ -12,17 +12,11 @@ pub(super) fn compare(a: &CompareArgs) -> Result<()> {
     a.output.check_writable()?;
     let input = Input::from_arg(a.input.as_deref(), COMPARE_SCENE);
     let loaded = figure_scene(&input, &a.frame, &a.edges)?;
-    let size = a.frame.size.unwrap_or_else(|| {
-        // Keep the scene's aspect at a panel height of 320 pixels.
-        let r = loaded.file.resolution;
-        let w = (320.0 * f64::from(r.width) / f64::from(r.height))
-            .round()
-            .clamp(1.0, f64::from(MAX_SIDE)) as u32;
-        FrameSize {
-            width: w,
-            height: 320,
-        }
-    });
+    // Keep the scene's aspect at a panel height of 320 pixels.
+    let size = a
+        .frame
+        .size
+        .unwrap_or_else(|| panel_size(loaded.file.resolution, 320));
     let spec = a.frame.specular.unwrap_or(loaded.file.specular);
     let mut modes = vec![
         (Shading::Flat, "Flat", "lit once per face"),
@@ -46,12 +40,7 @@ pub(super) fn compare(a: &CompareArgs) -> Result<()> {
         bar.inc();
     }
     bar.finish();
-    let what = match &input {
-        Input::Builtin(_) => "icosphere level 1".to_owned(),
-        Input::Model(p) | Input::Scene(p) => p
-            .file_name()
-            .map_or_else(String::new, |n| n.to_string_lossy().into_owned()),
-    };
+    let what = input.name("icosphere level 1");
     let heading = format!(
         "{what}: {} triangles, {}x{}, {} specular",
         loaded.triangles(),

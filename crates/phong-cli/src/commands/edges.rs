@@ -42,16 +42,10 @@ pub(super) fn edges(a: &EdgesArgs) -> Result<()> {
     for edge_args in &rows {
         worlds.push(load_with(&input, &a.frame, edge_args, model_size)?);
     }
-    let size = a.frame.size.unwrap_or_else(|| {
-        let r = worlds[0].file.resolution;
-        let w = (300.0 * f64::from(r.width) / f64::from(r.height))
-            .round()
-            .clamp(1.0, 16_384.0) as u32;
-        FrameSize {
-            width: w,
-            height: 300,
-        }
-    });
+    let size = a
+        .frame
+        .size
+        .unwrap_or_else(|| panel_size(worlds[0].file.resolution, 300));
     check_figure(rows.len() * modes.len(), modes.len(), size)?;
     warn_all(&worlds[1].warnings);
     let bar = Progress::bar(
@@ -83,12 +77,7 @@ pub(super) fn edges(a: &EdgesArgs) -> Result<()> {
         }
     }
     bar.finish();
-    let what = match &input {
-        Input::Builtin(_) => "machined part".to_owned(),
-        Input::Model(p) | Input::Scene(p) => p
-            .file_name()
-            .map_or_else(String::new, |n| n.to_string_lossy().into_owned()),
-    };
+    let what = input.name("machined part");
     let heading = format!(
         "{what}, {} triangles: smooth (top), split at {}° (bottom)",
         worlds[0].triangles(),

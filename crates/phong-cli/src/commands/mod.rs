@@ -106,6 +106,17 @@ impl Input {
             Some(p) => Input::Scene(p.to_path_buf()),
         }
     }
+
+    /// What a figure's heading calls the input: `builtin` for the embedded scene, else
+    /// the file's name.
+    fn name(&self, builtin: &str) -> String {
+        match self {
+            Input::Builtin(_) => builtin.to_owned(),
+            Input::Model(p) | Input::Scene(p) => p
+                .file_name()
+                .map_or_else(String::new, |n| n.to_string_lossy().into_owned()),
+        }
+    }
 }
 
 /// The scene for a model: one object with its own materials, framed by [`frame_model`].
@@ -219,6 +230,15 @@ fn frame_size(r: Resolution) -> FrameSize {
         width: r.width,
         height: r.height,
     }
+}
+
+/// A panel `height` pixels high with the aspect of `resolution` (its width rounded,
+/// within 1 to [`MAX_SIDE`]).
+fn panel_size(resolution: Resolution, height: u32) -> FrameSize {
+    let w = (f64::from(height) * f64::from(resolution.width) / f64::from(resolution.height))
+        .round()
+        .clamp(1.0, f64::from(MAX_SIDE)) as u32;
+    FrameSize { width: w, height }
 }
 
 /// Loads the input (built-in scene, model or scene file) with `--weighting` and

@@ -169,12 +169,7 @@ pub(super) fn profile(a: &ProfileArgs) -> Result<()> {
             }
         })
         .collect();
-    let what = match &input {
-        Input::Builtin(_) => "icosphere level 1".to_owned(),
-        Input::Model(p) | Input::Scene(p) => p
-            .file_name()
-            .map_or_else(String::new, |n| n.to_string_lossy().into_owned()),
-    };
+    let what = input.name("icosphere level 1");
     let heading =
         format!("{what}: intensity I along row {row} (marked at the sides), breaks circled");
     let figure = draw(&images, &titles, &heading, row, &profiles, &marks);
@@ -340,35 +335,32 @@ mod tests {
         v.iter().map(|&x| Some(x)).collect()
     }
 
+    /// 40 pixels rising by 0.01 a pixel up to x = 20 and by `slope` after it.
+    fn bent_ramp(slope: f64) -> Vec<f64> {
+        (0..40)
+            .map(|x| {
+                if x <= 20 {
+                    0.01 * f64::from(x)
+                } else {
+                    0.2 + slope * f64::from(x - 20)
+                }
+            })
+            .collect()
+    }
+
     #[test]
     fn a_ramp_has_no_break_and_a_bend_has_one_kink() {
         let ramp: Vec<f64> = (0..40).map(|x| 0.01 * f64::from(x)).collect();
         assert!(breaks(&some(&ramp)).is_empty(), "a straight line");
         // Slope 0.01 up to x = 20, then 0.012: a slope change of 0.002 > 0.05/255.
-        let bend: Vec<f64> = (0..40)
-            .map(|x| {
-                if x <= 20 {
-                    0.01 * f64::from(x)
-                } else {
-                    0.2 + 0.012 * f64::from(x - 20)
-                }
-            })
-            .collect();
+        let bend = bent_ramp(0.012);
         // The break lies between pixels 19 and 20 or 20 and 21: both second differences
         // around pixel 20 see it; the larger sum is at x = 19 (I(21) − I(20) − I(19) + I(18)).
         let b = breaks(&some(&bend));
         assert_eq!(b.len(), 1, "one kink: {b:?}");
         assert!(matches!(b[0], Break::Kink(19 | 20)), "{b:?}");
         // A slope change below the threshold (0.0001 < 0.05/255 = 0.000196) is none.
-        let faint: Vec<f64> = (0..40)
-            .map(|x| {
-                if x <= 20 {
-                    0.01 * f64::from(x)
-                } else {
-                    0.2 + 0.0101 * f64::from(x - 20)
-                }
-            })
-            .collect();
+        let faint = bent_ramp(0.0101);
         assert!(breaks(&some(&faint)).is_empty(), "below the threshold");
     }
 

@@ -1,69 +1,45 @@
 //! The real `phong` binary on good and bad input: messages, exit codes, images.
 
-use std::path::{Path, PathBuf};
+use phong_testkit::assert_contains;
 
 use crate::common;
-use common::{phong, scratch, text};
+use common::{crate_file, fails_with, ok, phong, png, s, scratch, text};
 
-fn data(rel: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data")
-        .join(rel)
+/// A file of this crate's `tests/data`, as an argument.
+fn data(rel: &str) -> String {
+    crate_file(&format!("tests/data/{rel}"))
 }
 
 /// Runs `args`, expects exit code `code` and one `error:` line on stderr containing every
 /// `needle`; no panic, no backtrace.
-fn fails(args: &[&str], code: i32, needles: &[&str]) -> String {
-    let out = phong(args);
-    let err = text(&out.stderr);
-    assert_eq!(
-        out.status.code(),
-        Some(code),
-        "exit code of {args:?}; stderr: {err}"
-    );
-    assert!(
-        !err.contains("panicked") && !err.contains("backtrace"),
-        "{args:?} panicked: {err}"
-    );
+#[track_caller]
+fn fails(args: &[&str], code: i32, needles: &[&str]) {
+    let err = text(&fails_with(args, code, &[]).stderr);
+    assert!(!err.contains("backtrace"), "{args:?} panicked: {err}");
     let lines: Vec<&str> = err.lines().filter(|l| !l.starts_with("warning:")).collect();
     assert_eq!(lines.len(), 1, "one line for {args:?}, got: {err}");
     assert!(lines[0].starts_with("error: "), "{args:?}: {err}");
     for n in needles {
         assert!(lines[0].contains(n), "{args:?}: {n:?} missing from: {err}");
     }
-    err
 }
 
 /// A bad scene given to `render`: exit code 1, the message names the file and `needles`,
 /// and no output file is created.
+#[track_caller]
 fn bad_scene(name: &str, needles: &[&str]) {
     let dir = scratch(&format!("bad-{name}"));
     let out = dir.join("out.png");
     let scene = data(&format!("bad/{name}"));
     let mut all = vec![name];
     all.extend_from_slice(needles);
-    fails(
-        &[
-            "render",
-            scene.to_str().expect("utf-8 path"),
-            "-o",
-            out.to_str().expect("utf-8 path"),
-        ],
-        1,
-        &all,
-    );
+    fails(&["render", &scene, "-o", s(&out)], 1, &all);
     assert!(!out.exists(), "{name}: nothing may be written");
     assert_eq!(
         std::fs::read_dir(&dir).expect("list").count(),
         0,
         "{name}: no temporary left"
     );
-}
-
-fn png(path: &Path) -> image::RgbImage {
-    image::open(path)
-        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-        .to_rgb8()
 }
 
 /// Share of pixels brighter than `level` in any channel.
@@ -155,13 +131,8 @@ fn zero_and_absurd_resolutions() {
         &["key 'resolution[0]': must be ≥ 1, got 0"],
     );
     bad_scene("absurd_resolution.json", &["key 'resolution'", "100000"]);
-    let e = phong(&["render", "--size", "0x480"]);
-    assert_eq!(e.status.code(), Some(2), "clap refuses a zero size");
-    assert!(
-        text(&e.stderr).contains("at least 1 pixel"),
-        "{}",
-        text(&e.stderr)
-    );
+    // Clap refuses a zero size.
+    fails_with(&["render", "--size", "0x480"], 2, &["at least 1 pixel"]);
     fails(
         &[
             "render",
@@ -259,11 +230,7 @@ fn missing_and_broken_obj() {
         &["key 'objects[0].mesh.path'", "broken.obj:3"],
     );
     let obj = data("bad/broken.obj");
-    fails(
-        &["render", obj.to_str().expect("utf-8"), "-o", "never.png"],
-        1,
-        &["broken.obj:3"],
-    );
+    fails(&["render", &obj, "-o", "never.png"], 1, &["broken.obj:3"]);
     fails(
         &["render", "no_such_model.obj", "-o", "never.png"],
         1,
@@ -312,27 +279,16 @@ fn other_scene_errors() {
 fn unwritable_outputs() {
     let dir = scratch("unwritable");
     let scene = data("ok/sphere.json");
-    let scene = scene.to_str().expect("utf-8");
     let missing = dir.join("no/such/folder/out.png");
     fails(
-        &["render", scene, "-o", missing.to_str().expect("utf-8")],
+        &["render", &scene, "-o", s(&missing)],
         1,
         &["out.png", "does not exist"],
     );
+    fails(&["render", &scene, "-o", s(&dir)], 1, &["is a directory"]);
+    let a = dir.join("a.png");
     fails(
-        &["render", scene, "-o", dir.to_str().expect("utf-8")],
-        1,
-        &["is a directory"],
-    );
-    fails(
-        &[
-            "render",
-            scene,
-            "-o",
-            dir.join("a.png").to_str().expect("utf-8"),
-            "--stats-json",
-            missing.to_str().expect("utf-8"),
-        ],
+        &["render", &scene, "-o", s(&a), "--stats-json", s(&missing)],
         1,
         &["does not exist"],
     );
@@ -347,7 +303,7 @@ fn unwritable_outputs() {
 fn study_refuses_a_file_as_its_folder() {
     let f = data("ok/sphere.json");
     fails(
-        &["study", "--quick", "--out", f.to_str().expect("utf-8")],
+        &["study", "--quick", "--out", &f],
         1,
         &["sphere.json", "not a folder"],
     );
@@ -360,8 +316,7 @@ fn usage_errors_exit_with_2() {
         &["frobnicate"],
         &["render", "--repeat", "0"],
     ] {
-        let out = phong(args);
-        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        fails_with(args, 2, &[]);
     }
 }
 
@@ -377,11 +332,11 @@ fn help_has_an_example_for_every_command_and_version_works() {
         "info",
         "study",
     ] {
-        let out = phong(&[cmd, "--help"]);
-        assert!(out.status.success(), "{cmd} --help");
-        assert!(
-            text(&out.stdout).contains(&format!("Examples:\n  phong {cmd}")),
-            "{cmd} --help has an example"
+        let out = ok(&[cmd, "--help"]);
+        assert_contains(
+            &text(&out.stdout),
+            &format!("Examples:\n  phong {cmd}"),
+            &format!("{cmd} --help has an example"),
         );
     }
     let out = phong(&["--version"]);
@@ -396,8 +351,7 @@ fn help_has_an_example_for_every_command_and_version_works() {
 fn builtin_scene_renders_a_lit_picture() {
     let dir = scratch("builtin");
     let out = dir.join("render.png");
-    let r = phong(&["render", "-o", out.to_str().expect("utf-8")]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
+    ok(&["render", "-o", s(&out)]);
     let img = png(&out);
     assert_eq!(
         img.dimensions(),
@@ -415,17 +369,11 @@ fn builtin_scene_renders_a_lit_picture() {
 fn scene_with_obj_and_its_own_materials() {
     let dir = scratch("sphere");
     let out = dir.join("s.png");
-    let r = phong(&[
-        "render",
-        data("ok/sphere.json").to_str().expect("utf-8"),
-        "-o",
-        out.to_str().expect("utf-8"),
-    ]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
-    let err = text(&r.stderr);
-    assert!(
-        err.contains("missing"),
-        "the unknown usemtl is reported: {err}"
+    let r = ok(&["render", &data("ok/sphere.json"), "-o", s(&out)]);
+    assert_contains(
+        &text(&r.stderr),
+        "missing",
+        "the unknown usemtl is reported",
     );
     let img = png(&out);
     assert_eq!(img.dimensions(), (96, 64), "scene resolution");
@@ -436,16 +384,8 @@ fn scene_with_obj_and_its_own_materials() {
 fn model_is_framed_automatically() {
     let dir = scratch("model");
     let out = dir.join("bunny.png");
-    let bunny = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/bunny.obj");
-    let r = phong(&[
-        "render",
-        bunny.to_str().expect("utf-8"),
-        "-o",
-        out.to_str().expect("utf-8"),
-        "--size",
-        "200x150",
-    ]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
+    let bunny = crate_file("scenes/bunny.obj");
+    ok(&["render", &bunny, "-o", s(&out), "--size", "200x150"]);
     let img = png(&out);
     assert_eq!(img.dimensions(), (200, 150), "--size");
     let share = lit_share(&img, 30);
@@ -469,23 +409,18 @@ fn stats_json_has_exactly_the_documented_shape() {
     let dir = scratch("stats");
     let out = dir.join("s.png");
     let json = dir.join("t.json");
-    let r = phong(&[
+    let r = ok(&[
         "render",
-        data("ok/sphere.json").to_str().expect("utf-8"),
+        &data("ok/sphere.json"),
         "-o",
-        out.to_str().expect("utf-8"),
+        s(&out),
         "--repeat",
         "3",
         "--stats",
         "--stats-json",
-        json.to_str().expect("utf-8"),
+        s(&json),
     ]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
-    assert!(
-        text(&r.stdout).contains("median of 3 runs"),
-        "{}",
-        text(&r.stdout)
-    );
+    assert_contains(&text(&r.stdout), "median of 3 runs", "--stats");
     let v: serde_json::Value =
         serde_json::from_slice(&std::fs::read(&json).expect("stats file")).expect("JSON");
     let obj = v.as_object().expect("object");
@@ -523,26 +458,19 @@ fn stats_json_has_exactly_the_documented_shape() {
 #[test]
 fn saved_scene_renders_the_same_image() {
     let dir = scratch("save");
-    let (a, b, s) = (dir.join("a.png"), dir.join("b.png"), dir.join("scene.json"));
-    let bunny = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/bunny.obj");
-    let r = phong(&[
+    let (a, b, saved) = (dir.join("a.png"), dir.join("b.png"), dir.join("scene.json"));
+    let bunny = crate_file("scenes/bunny.obj");
+    ok(&[
         "render",
-        bunny.to_str().expect("utf-8"),
+        &bunny,
         "--size",
         "120x90",
         "-o",
-        a.to_str().expect("utf-8"),
+        s(&a),
         "--save-scene",
-        s.to_str().expect("utf-8"),
+        s(&saved),
     ]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
-    let r = phong(&[
-        "render",
-        s.to_str().expect("utf-8"),
-        "-o",
-        b.to_str().expect("utf-8"),
-    ]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
+    ok(&["render", s(&saved), "-o", s(&b)]);
     assert_eq!(
         png(&a),
         png(&b),
@@ -554,8 +482,7 @@ fn saved_scene_renders_the_same_image() {
 fn figures_have_their_panels() {
     let dir = scratch("figures");
     let c = dir.join("compare.png");
-    let r = phong(&["compare", "-o", c.to_str().expect("utf-8"), "--repeat", "1"]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
+    ok(&["compare", "-o", s(&c), "--repeat", "1"]);
     let img = png(&c);
     assert!(
         img.width() > 3 * 320 && img.height() > 320,
@@ -563,54 +490,38 @@ fn figures_have_their_panels() {
         img.dimensions()
     );
     let m = dir.join("materials.png");
-    let r = phong(&[
-        "materials",
-        "-o",
-        m.to_str().expect("utf-8"),
-        "--size",
-        "64x64",
-    ]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
+    ok(&["materials", "-o", s(&m), "--size", "64x64"]);
     assert!(png(&m).width() > 6 * 64, "six columns");
-    let s = dir.join("shininess.png");
-    let r = phong(&[
+    let sh = dir.join("shininess.png");
+    ok(&[
         "shininess",
         "-o",
-        s.to_str().expect("utf-8"),
+        s(&sh),
         "--exponents",
         "5,10,500",
         "--size",
         "80x80",
     ]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
-    assert!(png(&s).width() > 3 * 80, "three panels");
+    assert!(png(&sh).width() > 3 * 80, "three panels");
 }
 
 #[test]
 fn info_reports_counts_materials_and_warnings() {
-    let out = phong(&["info", data("ok/sphere.json").to_str().expect("utf-8")]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
-    let s = text(&out.stdout);
-    assert!(
-        s.contains("objects[0] icosphere 2: 162 vertices, 320 triangles"),
-        "{s}"
-    );
-    assert!(
-        s.contains("objects[1] cube: 8 vertices, 12 triangles"),
-        "{s}"
-    );
-    assert!(
-        s.contains("\"red\""),
-        "the cube's MTL materials are listed: {s}"
-    );
-    assert!(
-        s.contains("missing"),
-        "the unknown usemtl is a warning: {s}"
-    );
-    let bunny = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/bunny.obj");
-    let out = phong(&["info", bunny.to_str().expect("utf-8")]);
-    let s = text(&out.stdout);
-    assert!(s.contains("1839 vertices, 3674 triangles"), "{s}");
+    let shown = text(&ok(&["info", &data("ok/sphere.json")]).stdout);
+    for (needle, what) in [
+        (
+            "objects[0] icosphere 2: 162 vertices, 320 triangles",
+            "the icosphere",
+        ),
+        ("objects[1] cube: 8 vertices, 12 triangles", "the cube"),
+        ("\"red\"", "the cube's MTL materials are listed"),
+        ("missing", "the unknown usemtl is a warning"),
+    ] {
+        assert_contains(&shown, needle, what);
+    }
+    let bunny = crate_file("scenes/bunny.obj");
+    let shown = text(&ok(&["info", &bunny]).stdout);
+    assert_contains(&shown, "1839 vertices, 3674 triangles", "the bunny");
 }
 
 /// `--shading adaptive --budget`, `--show-choice` and the per-technique
@@ -633,8 +544,7 @@ fn adaptive_shading_budget_and_show_choice() {
     )
     .expect("write scene");
     let (json, png, choice) = (path("stats.json"), path("a.png"), path("c.png"));
-    let r = phong(&["render", &scene, "-q", "-o", &png, "--stats-json", &json]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
+    ok(&["render", &scene, "-q", "-o", &png, "--stats-json", &json]);
     let v: serde_json::Value =
         serde_json::from_slice(&std::fs::read(&json).expect("stats file")).expect("JSON");
     let t = &v["techniques"];
@@ -648,7 +558,7 @@ fn adaptive_shading_budget_and_show_choice() {
         "Gouraud and Phong both used: {t}"
     );
     // --show-choice: green (Gouraud) and red (Phong) triangles appear.
-    let r = phong(&[
+    ok(&[
         "render",
         &scene,
         "-q",
@@ -658,7 +568,6 @@ fn adaptive_shading_budget_and_show_choice() {
         "-o",
         &choice,
     ]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
     let img = image::open(&choice).expect("a PNG").to_rgb8();
     let mut seen = [0usize; 4];
     for p in img.pixels() {

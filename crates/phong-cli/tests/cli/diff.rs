@@ -5,7 +5,8 @@ use std::path::{Path, PathBuf};
 use std::process::Output;
 
 use crate::common;
-use common::{phong, s, scratch, text};
+use common::{crate_file, fails_with, ok, png, s, scratch, text};
+use phong_testkit::assert_contains;
 
 /// A 10×10 grey picture, and the same with pixel (3, 4) 3/255 brighter in red.
 fn pair(dir: &Path) -> (PathBuf, PathBuf) {
@@ -26,8 +27,7 @@ fn json(out: &Output) -> serde_json::Value {
 fn one_pixel_off_gives_exact_metrics_in_json() {
     let dir = scratch("json");
     let (a, b) = pair(&dir);
-    let out = phong(&["diff", s(&a), s(&b), "--json", "-", "--max-over", "2:1"]);
-    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let out = ok(&["diff", s(&a), s(&b), "--json", "-", "--max-over", "2:1"]);
     let j = json(&out);
     // 3/255 in one channel of one pixel out of 100: mean over 300 values = 0.01/255.
     assert_eq!(j["mean_abs"]["all"], 0.01, "{j}");
@@ -45,10 +45,10 @@ fn one_pixel_off_gives_exact_metrics_in_json() {
     assert!((psnr - 63.3596).abs() < 1e-3, "{psnr}");
     assert_eq!(j["pass"], true, "1 % ≤ 1 %");
     // The report goes to standard error when the JSON takes standard output.
-    assert!(
-        text(&out.stderr).contains("pixels off by > 2/255: 1 (1.000 %)"),
-        "{}",
-        text(&out.stderr)
+    assert_contains(
+        &text(&out.stderr),
+        "pixels off by > 2/255: 1 (1.000 %)",
+        "the report",
     );
 }
 
@@ -56,7 +56,7 @@ fn one_pixel_off_gives_exact_metrics_in_json() {
 fn thresholds_exceeded_exit_1_with_the_reason() {
     let dir = scratch("thresholds");
     let (a, b) = pair(&dir);
-    let out = phong(&[
+    let args = [
         "diff",
         s(&a),
         s(&b),
@@ -64,31 +64,23 @@ fn thresholds_exceeded_exit_1_with_the_reason() {
         "2:0.5",
         "--max-mean",
         "0.5",
-    ]);
-    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    ];
+    let out = fails_with(&args, 1, &[]);
     assert_eq!(
         text(&out.stderr),
         "thresholds exceeded: pixels off by > 2/255 1.0000 % > 0.5 %\n"
     );
     let report = text(&out.stdout);
-    assert!(
-        report.contains("ok: mean |d| 0.0100/255 <= 0.5/255"),
-        "{report}"
-    );
-    assert!(report.contains("FAIL: pixels off by > 2/255"), "{report}");
-    let out = phong(&["diff", s(&a), s(&b), "--max-abs", "2", "--min-psnr", "70"]);
-    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    assert_contains(&report, "ok: mean |d| 0.0100/255 <= 0.5/255", "report");
+    assert_contains(&report, "FAIL: pixels off by > 2/255", "report");
+    let args = ["diff", s(&a), s(&b), "--max-abs", "2", "--min-psnr", "70"];
+    let out = fails_with(&args, 1, &[]);
     assert_eq!(
         text(&out.stderr),
         "thresholds exceeded: max |d| 3.0000/255 > 2/255; PSNR 63.36 dB < 70 dB\n"
     );
-    let same = phong(&["diff", s(&a), s(&a), "--max-abs", "0", "--min-psnr", "200"]);
-    assert_eq!(
-        same.status.code(),
-        Some(0),
-        "identical: {}",
-        text(&same.stderr)
-    );
+    // Identical images pass the strictest thresholds.
+    ok(&["diff", s(&a), s(&a), "--max-abs", "0", "--min-psnr", "200"]);
 }
 
 #[test]
@@ -117,19 +109,16 @@ fn trouble_exits_2_with_one_clear_line() {
             ),
         ),
     ] {
-        let out = phong(&args);
-        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let out = fails_with(&args, 2, &[]);
         assert_eq!(text(&out.stderr), message, "{args:?}");
     }
-    let out = phong(&["diff", s(&a), s(&not_png)]);
-    assert_eq!(out.status.code(), Some(2), "not a PNG");
+    let err = text(&fails_with(&["diff", s(&a), s(&not_png)], 2, &[]).stderr);
     assert!(
-        text(&out.stderr).starts_with(&format!(
+        err.starts_with(&format!(
             "error: {}: not a PNG image this program reads: ",
             s(&not_png)
         )),
-        "{}",
-        text(&out.stderr)
+        "not a PNG: {err}"
     );
     for bad in [
         &["--max-over", "2"][..],
@@ -140,12 +129,10 @@ fn trouble_exits_2_with_one_clear_line() {
     ] {
         let mut args = vec!["diff", s(&a), s(&a)];
         args.extend_from_slice(bad);
-        let out = phong(&args);
-        assert_eq!(out.status.code(), Some(2), "{bad:?} is a usage error");
+        let err = text(&fails_with(&args, 2, &[]).stderr);
         assert!(
-            text(&out.stderr).starts_with("error: invalid value"),
-            "{bad:?}: {}",
-            text(&out.stderr)
+            err.starts_with("error: invalid value"),
+            "{bad:?} is a usage error: {err}"
         );
     }
 }
@@ -156,15 +143,13 @@ fn quiet_silences_the_heat_map_message() {
     let dir = scratch("quiet");
     let (a, b) = pair(&dir);
     let h = dir.join("h.png");
-    let loud = phong(&["diff", s(&a), s(&b), "--heatmap", s(&h)]);
-    assert_eq!(loud.status.code(), Some(0), "{}", text(&loud.stderr));
-    assert!(
-        text(&loud.stderr).contains(&format!("wrote {}", s(&h))),
-        "the heat map is announced: {}",
-        text(&loud.stderr)
+    let loud = ok(&["diff", s(&a), s(&b), "--heatmap", s(&h)]);
+    assert_contains(
+        &text(&loud.stderr),
+        &format!("wrote {}", s(&h)),
+        "the heat map is announced",
     );
-    let quiet = phong(&["diff", s(&a), s(&b), "--heatmap", s(&h), "-q"]);
-    assert_eq!(quiet.status.code(), Some(0), "{}", text(&quiet.stderr));
+    let quiet = ok(&["diff", s(&a), s(&b), "--heatmap", s(&h), "-q"]);
     assert!(
         quiet.stderr.is_empty(),
         "-q: nothing on standard error: {}",
@@ -177,9 +162,8 @@ fn heat_map_colours_the_differing_pixel() {
     let dir = scratch("heatmap");
     let (a, b) = pair(&dir);
     let h = dir.join("h.png");
-    let out = phong(&["diff", s(&a), s(&b), "--heatmap", s(&h), "-q"]);
-    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
-    let img = image::open(&h).expect("heat map").to_rgb8();
+    ok(&["diff", s(&a), s(&b), "--heatmap", s(&h), "-q"]);
+    let img = png(&h);
     // The image at (12, 12) (the figure's gap), the legend below; at least 360 wide.
     assert_eq!(img.width(), 360 + 24, "width");
     assert!(
@@ -199,7 +183,7 @@ fn heat_map_colours_the_differing_pixel() {
         "an identical pixel: the bottom colour"
     );
     let h2 = dir.join("h2.png");
-    let out = phong(&[
+    ok(&[
         "diff",
         s(&a),
         s(&b),
@@ -210,8 +194,7 @@ fn heat_map_colours_the_differing_pixel() {
         "--scale",
         "6",
     ]);
-    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
-    let img = image::open(&h2).expect("heat map").to_rgb8();
+    let img = png(&h2);
     // 3 of 6: the middle of the scale (inferno at 0.5).
     assert_eq!(
         img.get_pixel(12 + 3, 12 + 4).0,
@@ -227,62 +210,41 @@ fn heat_map_colours_the_differing_pixel() {
     );
 }
 
-fn compare_scene() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/compare.json")
-}
-
 #[test]
 fn check_renders_and_compares() {
     let dir = scratch("check");
     let ours = dir.join("ours.png");
-    let scene = compare_scene();
-    let out = phong(&["render", s(&scene), "-o", s(&ours), "-q"]);
-    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
-    let out = phong(&["check", s(&scene), s(&ours), "--max-abs", "0"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "the same renderer: {}",
-        text(&out.stderr)
-    );
-    assert!(
-        text(&out.stdout).contains("PSNR infinite (identical)"),
-        "{}",
-        text(&out.stdout)
+    let scene = crate_file("scenes/compare.json");
+    ok(&["render", &scene, "-o", s(&ours), "-q"]);
+    let out = ok(&["check", &scene, s(&ours), "--max-abs", "0"]);
+    assert_contains(
+        &text(&out.stdout),
+        "PSNR infinite (identical)",
+        "the same renderer",
     );
     // Gouraud against our Phong render: the highlight differs.
-    let out = phong(&[
+    let args = [
         "check",
-        s(&scene),
+        &scene,
         s(&ours),
         "--shading",
         "gouraud",
         "--max-abs",
         "10",
-    ]);
-    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
-    assert!(
-        text(&out.stderr).starts_with("thresholds exceeded: max |d| "),
-        "{}",
-        text(&out.stderr)
-    );
+    ];
+    let err = text(&fails_with(&args, 1, &[]).stderr);
+    assert!(err.starts_with("thresholds exceeded: max |d| "), "{err}");
     let small = dir.join("small.png");
     image::RgbImage::new(4, 3).save(&small).expect("small");
-    let out = phong(&["check", s(&scene), s(&small)]);
-    assert_eq!(out.status.code(), Some(2), "sizes differ");
-    assert!(
-        text(&out.stderr).contains("is 320x320 but"),
-        "{}",
-        text(&out.stderr)
-    );
+    // The sizes differ.
+    fails_with(&["check", &scene, s(&small)], 2, &["is 320x320 but"]);
 }
 
 #[test]
 fn profile_finds_steps_for_flat_and_kinks_for_gouraud() {
     let dir = scratch("profile");
-    let (png, csv) = (dir.join("p.png"), dir.join("p.csv"));
-    let out = phong(&["profile", "-o", s(&png), "--csv", s(&csv), "-q"]);
-    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let (figure, csv) = (dir.join("p.png"), dir.join("p.csv"));
+    ok(&["profile", "-o", s(&figure), "--csv", s(&csv), "-q"]);
     let table = std::fs::read_to_string(&csv).expect("csv");
     let rows: Vec<Vec<&str>> = table
         .lines()
@@ -309,7 +271,7 @@ fn profile_finds_steps_for_flat_and_kinks_for_gouraud() {
     assert_eq!(rows[0][1], "", "background");
     assert!(rows[160][5].parse::<f64>().is_ok_and(|v| v > 0.0), "object");
     // The figure is no blank: the three curve colours are drawn.
-    let img = image::open(&png).expect("figure").to_rgb8();
+    let img = png(&figure);
     for colour in [[230, 159, 0], [86, 180, 233], [0, 158, 115]] {
         let n = img.pixels().filter(|p| p.0 == colour).count();
         assert!(n > 300, "{colour:?} drawn {n} times");
@@ -319,17 +281,15 @@ fn profile_finds_steps_for_flat_and_kinks_for_gouraud() {
 #[test]
 fn profile_refuses_a_row_outside_the_image() {
     let dir = scratch("profile-row");
-    let out = phong(&["profile", "-o", s(&dir.join("p.png")), "--row", "320"]);
-    assert_eq!(out.status.code(), Some(1), "bad input");
+    let p = dir.join("p.png");
+    let out = fails_with(&["profile", "-o", s(&p), "--row", "320"], 1, &[]);
     assert_eq!(
         text(&out.stderr),
         "error: --row 320: the image has rows 0 to 319 (320x320)\n"
     );
-    let out = phong(&["profile", "-o", s(&dir.join("p.png")), "--shading", "flat"]);
-    assert_eq!(out.status.code(), Some(1), "bad input");
-    assert!(
-        text(&out.stderr).contains("--shading does not apply to `phong profile`"),
-        "{}",
-        text(&out.stderr)
+    fails_with(
+        &["profile", "-o", s(&p), "--shading", "flat"],
+        1,
+        &["--shading does not apply to `phong profile`"],
     );
 }

@@ -9,34 +9,23 @@
 //! are (+144); at 90° or more nothing is.
 
 use std::path::Path;
-use std::process::Output;
 
 use phong_cli::{GAP, TextSize};
+use phong_testkit::assert_contains;
 
 use crate::common;
-use common::{phong, scratch, text};
+use common::{crate_file, fails_with, ok, png, s, scratch, text};
 
 fn part() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenes/part.obj")
-        .display()
-        .to_string()
+    crate_file("scenes/part.obj")
 }
 
+/// A scene of the repository's `scenes/` folder.
 fn repo_scene(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../scenes")
-        .join(name)
-        .display()
-        .to_string()
+    crate_file(&format!("../../scenes/{name}"))
 }
 
-fn ok(args: &[&str]) -> Output {
-    let out = phong(args);
-    assert!(out.status.success(), "{args:?}: {}", text(&out.stderr));
-    out
-}
-
+/// What `phong info` with `args` prints.
 fn info(args: &[&str]) -> String {
     let mut all = vec!["info"];
     all.extend_from_slice(args);
@@ -44,20 +33,9 @@ fn info(args: &[&str]) -> String {
 }
 
 /// Exit code 2 (a usage error) with every needle in the message, and no panic.
+#[track_caller]
 fn usage_error(args: &[&str], needles: &[&str]) {
-    let out = phong(args);
-    let err = text(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    assert!(!err.contains("panicked"), "{args:?}: {err}");
-    for n in needles {
-        assert!(err.contains(n), "{args:?}: {n:?} missing from {err}");
-    }
-}
-
-fn png(path: &Path) -> image::RgbImage {
-    image::open(path)
-        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-        .to_rgb8()
+    fails_with(args, 2, needles);
 }
 
 // --- --weighting and --crease ---------------------------------------------------------
@@ -86,36 +64,47 @@ fn bad_weighting_and_crease_values_are_usage_errors() {
 #[test]
 fn info_reports_the_vertices_the_split_added() {
     let p = part();
-    let s = info(&[&p]);
-    assert!(
-        s.contains("part: 242 vertices, 480 triangles, normals computed, weighting uniform\n"),
-        "{s}"
-    );
-    assert!(!s.contains("hard edges"), "no split without --crease: {s}");
-    let s = info(&[&p, "--crease", "30"]);
-    assert!(
-        s.contains("482 vertices, 480 triangles, normals computed, weighting uniform, hard edges above 30°: 240 vertices added"),
-        "{s}"
+    let shown = info(&[&p]);
+    assert_contains(
+        &shown,
+        "part: 242 vertices, 480 triangles, normals computed, weighting uniform\n",
+        "no options",
     );
     assert!(
-        s.contains("hard edges: the crease split added 240 vertices"),
-        "{s}"
+        !shown.contains("hard edges"),
+        "no split without --crease: {shown}"
     );
-    let s = info(&[&p, "--crease", "50", "--weighting", "angle"]);
-    assert!(
-        s.contains("386 vertices, 480 triangles, normals computed, weighting angle, hard edges above 50°: 144 vertices added"),
-        "{s}"
+    let shown = info(&[&p, "--crease", "30"]);
+    assert_contains(
+        &shown,
+        "482 vertices, 480 triangles, normals computed, weighting uniform, hard edges above 30°: 240 vertices added",
+        "--crease 30",
     );
-    let s = info(&[&p, "--crease", "90"]);
-    assert!(s.contains("above 90°: 0 vertices added"), "{s}");
-    assert!(
-        info(&[&p, "--crease", "none"]).contains("242 vertices"),
-        "none"
+    assert_contains(
+        &shown,
+        "hard edges: the crease split added 240 vertices",
+        "--crease 30",
+    );
+    assert_contains(
+        &info(&[&p, "--crease", "50", "--weighting", "angle"]),
+        "386 vertices, 480 triangles, normals computed, weighting angle, hard edges above 50°: 144 vertices added",
+        "--crease 50 --weighting angle",
+    );
+    assert_contains(
+        &info(&[&p, "--crease", "90"]),
+        "above 90°: 0 vertices added",
+        "--crease 90",
+    );
+    assert_contains(
+        &info(&[&p, "--crease", "none"]),
+        "242 vertices",
+        "--crease none",
     );
     for w in ["uniform", "area", "angle", "max"] {
-        assert!(
-            info(&[&p, "--weighting", w]).contains(&format!("normals computed, weighting {w}\n")),
-            "--weighting {w}"
+        assert_contains(
+            &info(&[&p, "--weighting", w]),
+            &format!("normals computed, weighting {w}\n"),
+            &format!("--weighting {w}"),
         );
     }
 }
@@ -123,15 +112,15 @@ fn info_reports_the_vertices_the_split_added() {
 #[test]
 fn scene_keys_are_reported_and_overridden() {
     let scene = repo_scene("part_hard_edges.json");
-    let s = info(&[&scene]);
-    assert!(
-        s.contains("weighting angle, hard edges above 30°: 240 vertices added"),
-        "the scene's own keys: {s}"
+    assert_contains(
+        &info(&[&scene]),
+        "weighting angle, hard edges above 30°: 240 vertices added",
+        "the scene's own keys",
     );
-    let s = info(&[&scene, "--crease", "none", "--weighting", "max"]);
-    assert!(
-        s.contains("part: 242 vertices, 480 triangles, normals computed, weighting max\n"),
-        "--crease none and --weighting win: {s}"
+    assert_contains(
+        &info(&[&scene, "--crease", "none", "--weighting", "max"]),
+        "part: 242 vertices, 480 triangles, normals computed, weighting max\n",
+        "--crease none and --weighting win",
     );
 }
 
@@ -149,15 +138,16 @@ fn crease_on_file_normals_switches_them_to_computed_with_a_note() {
         ),
     )
     .expect("scene");
-    let out = ok(&["info", scene.to_str().expect("utf-8"), "--crease", "30"]);
-    let s = text(&out.stdout);
-    assert!(
-        s.contains("482 vertices, 480 triangles, normals computed"),
-        "{s}"
+    let shown = info(&[s(&scene), "--crease", "30"]);
+    assert_contains(
+        &shown,
+        "482 vertices, 480 triangles, normals computed",
+        "split",
     );
-    assert!(
-        s.contains("objects[0]: --crease 30: computed normals instead of the file's"),
-        "the note: {s}"
+    assert_contains(
+        &shown,
+        "objects[0]: --crease 30: computed normals instead of the file's",
+        "the note",
     );
 }
 
@@ -175,7 +165,7 @@ fn render_and_compare_apply_the_crease() {
             "--crease",
             crease,
             "-o",
-            out.to_str().expect("utf-8"),
+            s(out),
         ]);
     }
     let (a, b) = (png(&smooth), png(&hard));
@@ -201,7 +191,7 @@ fn render_and_compare_apply_the_crease() {
         "--weighting",
         "angle",
         "-o",
-        c.to_str().expect("utf-8"),
+        s(&c),
     ]);
     assert!(png(&c).width() > 3 * 64, "three panels");
 }
@@ -228,7 +218,7 @@ fn panel(fig: &image::RgbImage, col: u32, row: u32, side: u32) -> Vec<[u8; 3]> {
 fn edges_figure_changes_gouraud_and_phong_but_not_flat() {
     let dir = scratch("figure");
     let f = dir.join("edges.png");
-    ok(&["edges", "--size", "96x96", "-o", f.to_str().expect("utf-8")]);
+    ok(&["edges", "--size", "96x96", "-o", s(&f)]);
     let fig = png(&f);
     let side = 96;
     let lit = |p: &[[u8; 3]]| p.iter().filter(|c| c.iter().any(|&v| v > 40)).count();
@@ -268,12 +258,10 @@ fn edges_figure_changes_gouraud_and_phong_but_not_flat() {
 
 #[test]
 fn edges_refuses_shading_and_takes_a_model() {
-    let out = phong(&["edges", "--shading", "flat", "-o", "never.png"]);
-    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
-    assert!(
-        text(&out.stderr).contains("--shading does not apply to `phong edges`"),
-        "{}",
-        text(&out.stderr)
+    fails_with(
+        &["edges", "--shading", "flat", "-o", "never.png"],
+        1,
+        &["--shading does not apply to `phong edges`"],
     );
     assert!(!Path::new("never.png").exists(), "nothing written");
     let dir = scratch("figure-model");
@@ -288,13 +276,12 @@ fn edges_refuses_shading_and_takes_a_model() {
         "--weighting",
         "area",
         "-o",
-        f.to_str().expect("utf-8"),
+        s(&f),
     ]);
-    assert!(text(&out.stderr).contains("wrote"), "{}", text(&out.stderr));
+    assert_contains(&text(&out.stderr), "wrote", "the figure is announced");
     assert!(png(&f).width() > 3 * 48, "three columns");
-    let out = phong(&["edges", "no/such.obj", "-o", f.to_str().expect("utf-8")]);
-    assert_eq!(out.status.code(), Some(1), "missing model");
-    assert!(text(&out.stderr).contains("no/such.obj"), "names the file");
+    // A missing model: the message names the file.
+    fails_with(&["edges", "no/such.obj", "-o", s(&f)], 1, &["no/such.obj"]);
 }
 
 // --- --save-scene writes every override -------------------------------------------------
@@ -303,30 +290,20 @@ fn edges_refuses_shading_and_takes_a_model() {
 /// options, and checks that both images are the same bit for bit; returns the saved text.
 fn saved_renders_the_same(name: &str, input: Option<&str>, overrides: &[&str]) -> String {
     let dir = scratch(&format!("save-{name}"));
-    let (a, b, s) = (dir.join("a.png"), dir.join("b.png"), dir.join("s.json"));
+    let (a, b, saved) = (dir.join("a.png"), dir.join("b.png"), dir.join("s.json"));
     let mut args = vec!["render"];
     args.extend(input);
     args.extend_from_slice(overrides);
-    args.extend_from_slice(&[
-        "-o",
-        a.to_str().expect("utf-8"),
-        "--save-scene",
-        s.to_str().expect("utf-8"),
-    ]);
+    args.extend_from_slice(&["-o", s(&a), "--save-scene", s(&saved)]);
     ok(&args);
-    ok(&[
-        "render",
-        s.to_str().expect("utf-8"),
-        "-o",
-        b.to_str().expect("utf-8"),
-    ]);
+    ok(&["render", s(&saved), "-o", s(&b)]);
     let (ia, ib) = (png(&a), png(&b));
     assert_eq!(ia.dimensions(), ib.dimensions(), "{name}: size");
     assert!(
         ia.as_raw() == ib.as_raw(),
         "{name}: the saved scene renders bit-identically"
     );
-    std::fs::read_to_string(&s).expect("saved scene")
+    std::fs::read_to_string(&saved).expect("saved scene")
 }
 
 #[test]
@@ -374,7 +351,7 @@ fn every_render_override_goes_into_the_saved_scene() {
         }
         all.extend_from_slice(options);
         let saved = saved_renders_the_same(name, Some(&p), &all);
-        assert!(saved.contains(expected), "{name}: {expected} in\n{saved}");
+        assert_contains(&saved, expected, name);
     }
     // All of them at once, on a scene file whose own keys they replace.
     let saved = saved_renders_the_same(
@@ -402,7 +379,7 @@ fn every_render_override_goes_into_the_saved_scene() {
         "\"weighting\": \"angle\"",
         "\"crease_deg\": 45.5",
     ] {
-        assert!(saved.contains(key), "{key} in\n{saved}");
+        assert_contains(&saved, key, "all");
     }
 }
 
@@ -424,7 +401,7 @@ fn the_builtin_scene_saves_its_overrides_too() {
             "40",
         ],
     );
-    assert!(saved.contains("\"shading\": \"gouraud\""), "{saved}");
+    assert_contains(&saved, "\"shading\": \"gouraud\"", "builtin");
     assert!(
         !saved.contains("\"material\": {"),
         "every object jade: {saved}"
@@ -434,7 +411,7 @@ fn the_builtin_scene_saves_its_overrides_too() {
 #[test]
 fn crease_none_removes_a_scenes_crease_from_the_saved_scene() {
     let dir = scratch("save-none");
-    let s = dir.join("s.json");
+    let (a, saved) = (dir.join("a.png"), dir.join("s.json"));
     let scene = repo_scene("part_hard_edges.json");
     ok(&[
         "render",
@@ -444,25 +421,23 @@ fn crease_none_removes_a_scenes_crease_from_the_saved_scene() {
         "--crease",
         "none",
         "-o",
-        dir.join("a.png").to_str().expect("utf-8"),
+        s(&a),
         "--save-scene",
-        s.to_str().expect("utf-8"),
+        s(&saved),
     ]);
-    let saved = std::fs::read_to_string(&s).expect("saved");
+    let saved = std::fs::read_to_string(&saved).expect("saved");
     assert!(!saved.contains("crease_deg"), "{saved}");
-    assert!(
-        saved.contains("\"weighting\": \"angle\""),
-        "the scene's own: {saved}"
-    );
+    assert_contains(&saved, "\"weighting\": \"angle\"", "the scene's own");
 }
 
 #[test]
 fn options_the_format_cannot_hold_are_named() {
     let dir = scratch("save-unsaved");
-    let s = dir.join("s.json");
+    let (a, b, saved) = (dir.join("a.png"), dir.join("b.png"), dir.join("s.json"));
+    let part = part();
     let out = ok(&[
         "render",
-        &part(),
+        &part,
         "--size",
         "40x30",
         "--supersample",
@@ -470,27 +445,25 @@ fn options_the_format_cannot_hold_are_named() {
         "--cull-backfaces",
         "--srgb",
         "-o",
-        dir.join("a.png").to_str().expect("utf-8"),
+        s(&a),
         "--save-scene",
-        s.to_str().expect("utf-8"),
+        s(&saved),
     ]);
-    let err = text(&out.stderr);
-    assert!(
-        err.contains(
-            "warning: --save-scene: the scene format has no key for --supersample 2, --cull-backfaces, --srgb;"
-        ),
-        "{err}"
+    assert_contains(
+        &text(&out.stderr),
+        "warning: --save-scene: the scene format has no key for --supersample 2, --cull-backfaces, --srgb;",
+        "the warning",
     );
-    assert!(s.exists(), "the scene is still written");
+    assert!(saved.exists(), "the scene is still written");
     let out = ok(&[
         "render",
-        &part(),
+        &part,
         "--size",
         "40x30",
         "-o",
-        dir.join("b.png").to_str().expect("utf-8"),
+        s(&b),
         "--save-scene",
-        s.to_str().expect("utf-8"),
+        s(&saved),
     ]);
     assert!(
         !text(&out.stderr).contains("no key for"),

@@ -3,15 +3,17 @@
 //! never written (a named pipe takes the same path through the code as `/dev/null`).
 
 use std::fs;
-use std::path::{Path, PathBuf};
+#[cfg(unix)]
+use std::os::unix::fs::symlink;
+use std::path::PathBuf;
 use std::process::Command;
 use std::time::Duration;
 
 use crate::common;
-use common::{phong, s, text};
+use common::{crate_file, fails_with, ok, s, text};
+use phong_testkit::{assert_contains, is_symlink, mkfifo, pipe_reader, sorted_names as names};
 #[cfg(unix)]
-use phong_testkit::is_fifo;
-use phong_testkit::{is_symlink, mkfifo, pipe_reader, scratch_dir, sorted_names as names};
+use phong_testkit::{in_read_only_folder, is_fifo, mode_of, old_file};
 
 /// The 8-byte PNG signature.
 const PNG_SIGNATURE: &[u8] = b"\x89PNG\r\n\x1a\n";
@@ -19,16 +21,12 @@ const PNG_SIGNATURE: &[u8] = b"\x89PNG\r\n\x1a\n";
 const PNG_END: &[u8] = b"\0\0\0\0IEND\xae\x42\x60\x82";
 
 fn scene() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data/ok/sphere.json")
-        .to_str()
-        .expect("utf-8 path")
-        .to_owned()
+    crate_file("tests/data/ok/sphere.json")
 }
 
 /// A fresh scratch folder for one test's outputs.
 fn scratch(name: &str) -> PathBuf {
-    scratch_dir(&Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("phong-cli-outputs-{name}")))
+    common::scratch(&format!("outputs-{name}"))
 }
 
 /// Asserts that `bytes` are exactly one PNG (signature first, `IEND` last) that decodes
@@ -53,10 +51,8 @@ fn assert_exactly_a_png(bytes: &[u8], w: u32, h: u32) -> image::RgbImage {
 fn dash_writes_exactly_the_png_to_standard_output_and_messages_to_standard_error() {
     let dir = scratch("stdout");
     let file = dir.join("a.png");
-    let r = phong(&["render", &scene(), "-o", s(&file)]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
-    let r = phong(&["render", &scene(), "-o", "-", "--stats"]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
+    ok(&["render", &scene(), "-o", s(&file)]);
+    let r = ok(&["render", &scene(), "-o", "-", "--stats"]);
     assert_exactly_a_png(&r.stdout, 96, 64);
     assert_eq!(
         r.stdout,
@@ -64,15 +60,12 @@ fn dash_writes_exactly_the_png_to_standard_output_and_messages_to_standard_error
         "the same bytes as the file"
     );
     let err = text(&r.stderr);
-    assert!(
-        err.contains("triangles      332"),
-        "--stats on stderr: {err}"
-    );
-    assert!(err.contains("wrote standard output (96x64"), "{err}");
+    assert_contains(&err, "triangles      332", "--stats on stderr");
+    assert_contains(&err, "wrote standard output (96x64", "the message");
     assert_eq!(names(&dir), ["a.png"], "no file named '-'");
 
     // The figures too.
-    let r = phong(&[
+    let r = ok(&[
         "shininess",
         "-o",
         "-",
@@ -82,7 +75,6 @@ fn dash_writes_exactly_the_png_to_standard_output_and_messages_to_standard_error
         "5,50",
         "-q",
     ]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
     assert!(r.stdout.starts_with(PNG_SIGNATURE), "a PNG");
     assert!(r.stderr.is_empty(), "quiet: {}", text(&r.stderr));
 }
@@ -91,7 +83,7 @@ fn dash_writes_exactly_the_png_to_standard_output_and_messages_to_standard_error
 fn stats_json_goes_to_standard_output_alone() {
     let dir = scratch("stats-stdout");
     let png = dir.join("a.png");
-    let r = phong(&[
+    let r = ok(&[
         "render",
         &scene(),
         "-o",
@@ -100,12 +92,12 @@ fn stats_json_goes_to_standard_output_alone() {
         "-",
         "--stats",
     ]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
     let v: serde_json::Value = serde_json::from_slice(&r.stdout).expect("stdout is JSON alone");
     assert_eq!(v["triangles"], 332, "triangles");
-    assert!(
-        text(&r.stderr).contains("triangles      332"),
-        "--stats moved to stderr"
+    assert_contains(
+        &text(&r.stderr),
+        "triangles      332",
+        "--stats moved to stderr",
     );
     assert_exactly_a_png(&fs::read(&png).expect("the PNG"), 96, 64);
 }
@@ -138,20 +130,17 @@ fn two_outputs_on_standard_output_are_refused() {
         let scene = scene();
         let mut all = vec!["render", scene.as_str()];
         all.extend(&args);
-        let r = phong(&all);
-        assert_eq!(r.status.code(), Some(1), "{args:?}: {}", text(&r.stderr));
-        assert!(
-            text(&r.stderr).contains(needle),
-            "{args:?}: {}",
-            text(&r.stderr)
-        );
+        let r = fails_with(&all, 1, &[needle]);
         assert!(r.stdout.is_empty(), "{args:?}: nothing on stdout");
     }
     assert!(names(&dir).is_empty(), "nothing written");
     // The built-in scene needs its bunny beside the saved scene.
-    let r = phong(&["render", "-o", s(&dir.join("b.png")), "--save-scene", "-"]);
-    assert_eq!(r.status.code(), Some(1), "{}", text(&r.stderr));
-    assert!(text(&r.stderr).contains("bunny.obj"), "{}", text(&r.stderr));
+    let b = dir.join("b.png");
+    fails_with(
+        &["render", "-o", s(&b), "--save-scene", "-"],
+        1,
+        &["bunny.obj"],
+    );
     assert!(names(&dir).is_empty(), "nothing written");
 }
 
@@ -195,8 +184,7 @@ fn a_named_pipe_receives_the_whole_png() {
         return;
     }
     let rx = pipe_reader(&pipe);
-    let r = phong(&["render", &scene(), "-o", s(&pipe), "--size", "200x150"]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
+    ok(&["render", &scene(), "-o", s(&pipe), "--size", "200x150"]);
     assert!(is_fifo(&pipe), "the pipe is still a pipe");
     let bytes = rx
         .recv_timeout(Duration::from_secs(60))
@@ -208,15 +196,13 @@ fn a_named_pipe_receives_the_whole_png() {
 #[cfg(unix)]
 #[test]
 fn a_symlinked_output_stays_a_link_and_its_target_gets_the_image() {
-    use std::os::unix::fs::symlink;
     let dir = scratch("link");
     fs::create_dir_all(dir.join("renders")).expect("folder");
     let target = dir.join("renders/today.png");
     fs::write(&target, b"old").expect("old target");
     let link = dir.join("latest.png");
     symlink("renders/today.png", &link).expect("link");
-    let r = phong(&["render", &scene(), "-o", s(&link)]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
+    ok(&["render", &scene(), "-o", s(&link)]);
     assert!(is_symlink(&link), "still a link");
     assert_exactly_a_png(&fs::read(&target).expect("target"), 96, 64);
     assert_eq!(names(&dir.join("renders")), ["today.png"], "no temporary");
@@ -224,7 +210,7 @@ fn a_symlinked_output_stays_a_link_and_its_target_gets_the_image() {
     // A dangling link, for a figure: the target is created.
     let figure = dir.join("figure.png");
     symlink("renders/shininess.png", &figure).expect("link");
-    let r = phong(&[
+    ok(&[
         "shininess",
         "-o",
         s(&figure),
@@ -233,7 +219,6 @@ fn a_symlinked_output_stays_a_link_and_its_target_gets_the_image() {
         "--exponents",
         "5",
     ]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
     assert!(is_symlink(&figure), "still a link");
     let bytes = fs::read(dir.join("renders/shininess.png")).expect("target created");
     assert!(bytes.starts_with(PNG_SIGNATURE), "a PNG");
@@ -242,19 +227,15 @@ fn a_symlinked_output_stays_a_link_and_its_target_gets_the_image() {
 #[cfg(unix)]
 #[test]
 fn a_replaced_output_keeps_its_mode() {
-    use std::os::unix::fs::PermissionsExt;
     let dir = scratch("mode");
     let out = dir.join("a.png");
     let json = dir.join("t.json");
     for p in [&out, &json] {
-        fs::write(p, b"old").expect("old file");
-        fs::set_permissions(p, fs::Permissions::from_mode(0o640)).expect("chmod");
+        old_file(p, 0o640);
     }
-    let r = phong(&["render", &scene(), "-o", s(&out), "--stats-json", s(&json)]);
-    assert!(r.status.success(), "{}", text(&r.stderr));
+    ok(&["render", &scene(), "-o", s(&out), "--stats-json", s(&json)]);
     for p in [&out, &json] {
-        let mode = fs::metadata(p).expect("metadata").permissions().mode() & 0o777;
-        assert_eq!(mode, 0o640, "{} keeps its mode", p.display());
+        assert_eq!(mode_of(p), 0o640, "{} keeps its mode", p.display());
     }
     assert_exactly_a_png(&fs::read(&out).expect("the PNG"), 96, 64);
 }
@@ -262,59 +243,38 @@ fn a_replaced_output_keeps_its_mode() {
 #[cfg(unix)]
 #[test]
 fn a_read_only_folder_or_file_is_refused_before_rendering() {
-    use std::os::unix::fs::PermissionsExt;
     let dir = scratch("read-only");
     let ro = dir.join("ro");
     fs::create_dir_all(&ro).expect("folder");
     let kept = dir.join("kept.png");
-    fs::write(&kept, b"old").expect("old file");
-    fs::set_permissions(&kept, fs::Permissions::from_mode(0o444)).expect("chmod");
-    let r = phong(&["render", &scene(), "-o", s(&kept)]);
-    assert_eq!(r.status.code(), Some(1), "{}", text(&r.stderr));
-    assert!(
-        text(&r.stderr).contains("kept.png: cannot write the output: the file is read-only"),
-        "{}",
-        text(&r.stderr)
+    old_file(&kept, 0o444);
+    fails_with(
+        &["render", &scene(), "-o", s(&kept)],
+        1,
+        &["kept.png: cannot write the output: the file is read-only"],
     );
     assert_eq!(fs::read(&kept).expect("kept"), b"old", "left as it was");
 
-    fs::set_permissions(&ro, fs::Permissions::from_mode(0o555)).expect("chmod");
-    let probe = ro.join("probe");
-    let bypassed = fs::write(&probe, b"").is_ok();
-    let _ = fs::remove_file(&probe);
-    if bypassed {
-        eprintln!("note: permissions are not enforced for this user (root); check skipped");
-    } else {
+    in_read_only_folder(&ro, || {
         let out = ro.join("a.png");
-        let r = phong(&["render", &scene(), "-o", s(&out)]);
-        assert_eq!(r.status.code(), Some(1), "{}", text(&r.stderr));
-        assert!(
-            text(&r.stderr).contains(&format!(
-                "{}: cannot write the output: permission denied",
-                out.display()
-            )),
-            "{}",
-            text(&r.stderr)
+        let denied = format!(
+            "{}: cannot write the output: permission denied",
+            out.display()
         );
+        fails_with(&["render", &scene(), "-o", s(&out)], 1, &[&denied]);
         assert!(names(&ro).is_empty(), "nothing left in the folder");
-    }
-    fs::set_permissions(&ro, fs::Permissions::from_mode(0o755)).expect("chmod back");
+    });
 }
 
 #[test]
 fn a_missing_folder_is_refused_before_rendering() {
     let dir = scratch("missing");
     let out = dir.join("no/such/folder/out.png");
-    let r = phong(&["render", &scene(), "-o", s(&out)]);
-    assert_eq!(r.status.code(), Some(1), "{}", text(&r.stderr));
-    assert!(
-        text(&r.stderr).contains(&format!(
-            "{}: cannot write the output: folder {} does not exist",
-            out.display(),
-            dir.join("no/such/folder").display()
-        )),
-        "{}",
-        text(&r.stderr)
+    let missing = format!(
+        "{}: cannot write the output: folder {} does not exist",
+        out.display(),
+        dir.join("no/such/folder").display()
     );
+    fails_with(&["render", &scene(), "-o", s(&out)], 1, &[&missing]);
     assert!(names(&dir).is_empty(), "nothing created");
 }

@@ -91,87 +91,90 @@ fn f32s(v: &[DVec3]) -> Vec<Vec3> {
     v.iter().map(|v| v.as_vec3()).collect()
 }
 
-fn normalize(c: &mut Criterion, i: &Inputs) {
-    let mut g = c.benchmark_group("normalize");
-    g.throughput(Throughput::Elements(N as u64));
-    let (v64, v32) = (&i.vectors, f32s(&i.vectors));
-    over(&mut g, "phong f32", &v32, |v| {
-        phong_math::normalize(black_box(v))
-    });
-    over(&mut g, "glam f32 normalize", &v32, |v| {
-        black_box(v).normalize()
-    });
-    over(&mut g, "glam f32 try_normalize", &v32, |v| {
-        black_box(v).try_normalize()
-    });
-    over(&mut g, "phong f64", v64, |v| {
-        phong_math::f64::normalize(black_box(v))
-    });
-    over(&mut g, "glam f64 normalize", v64, |v| {
-        black_box(v).normalize()
-    });
+/// Runs `benches` as the group `name` of `c`, each iteration counted as
+/// `elements` calls.
+fn group(
+    c: &mut Criterion,
+    name: &str,
+    elements: usize,
+    benches: impl FnOnce(&mut BenchmarkGroup<'_, WallTime>),
+) {
+    let mut g = c.benchmark_group(name);
+    g.throughput(Throughput::Elements(elements as u64));
+    benches(&mut g);
     g.finish();
+}
+
+fn normalize(c: &mut Criterion, i: &Inputs) {
+    let (v64, v32) = (&i.vectors, f32s(&i.vectors));
+    group(c, "normalize", N, |g| {
+        over(g, "phong f32", &v32, |v| {
+            phong_math::normalize(black_box(v))
+        });
+        over(g, "glam f32 normalize", &v32, |v| black_box(v).normalize());
+        over(g, "glam f32 try_normalize", &v32, |v| {
+            black_box(v).try_normalize()
+        });
+        over(g, "phong f64", v64, |v| {
+            phong_math::f64::normalize(black_box(v))
+        });
+        over(g, "glam f64 normalize", v64, |v| black_box(v).normalize());
+    });
 }
 
 fn triangle_normal(c: &mut Criterion, i: &Inputs) {
-    let mut g = c.benchmark_group("triangle_normal");
-    g.throughput(Throughput::Elements(N as u64));
     let t64 = &i.triangles;
     let t32: Vec<[Vec3; 3]> = t64.iter().map(|t| t.map(|v| v.as_vec3())).collect();
-    over(&mut g, "phong f32", &t32, |t| {
-        phong_math::triangle_normal(t[0], t[1], black_box(t[2]))
+    group(c, "triangle_normal", N, |g| {
+        over(g, "phong f32", &t32, |t| {
+            phong_math::triangle_normal(t[0], t[1], black_box(t[2]))
+        });
+        over(g, "naive f32", &t32, |t| {
+            (t[1] - t[0]).cross(black_box(t[2]) - t[0]).normalize()
+        });
+        over(g, "phong f64", t64, |t| {
+            phong_math::f64::triangle_normal(t[0], t[1], black_box(t[2]))
+        });
+        over(g, "naive f64", t64, |t| {
+            (t[1] - t[0]).cross(black_box(t[2]) - t[0]).normalize()
+        });
     });
-    over(&mut g, "naive f32", &t32, |t| {
-        (t[1] - t[0]).cross(black_box(t[2]) - t[0]).normalize()
-    });
-    over(&mut g, "phong f64", t64, |t| {
-        phong_math::f64::triangle_normal(t[0], t[1], black_box(t[2]))
-    });
-    over(&mut g, "naive f64", t64, |t| {
-        (t[1] - t[0]).cross(black_box(t[2]) - t[0]).normalize()
-    });
-    g.finish();
 }
 
-fn reflect(c: &mut Criterion, i: &Inputs) {
-    let mut g = c.benchmark_group("reflect");
-    g.throughput(Throughput::Elements(N as u64));
+/// The functions of two unit vectors: `reflect` and `angle_between`.
+fn unit_pairs(c: &mut Criterion, i: &Inputs) {
     let (u64s, u32s) = (&i.units, pairs32(&i.units));
-    over(&mut g, "phong f32", &u32s, |(l, n)| {
-        phong_math::reflect(black_box(l), n)
+    group(c, "reflect", N, |g| {
+        over(g, "phong f32", &u32s, |(l, n)| {
+            phong_math::reflect(black_box(l), n)
+        });
+        over(g, "glam f32 (-L).reflect(N)", &u32s, |(l, n)| {
+            (-black_box(l)).reflect(n)
+        });
+        over(g, "phong f64", u64s, |(l, n)| {
+            phong_math::f64::reflect(black_box(l), n)
+        });
+        over(g, "glam f64 (-L).reflect(N)", u64s, |(l, n)| {
+            (-black_box(l)).reflect(n)
+        });
     });
-    over(&mut g, "glam f32 (-L).reflect(N)", &u32s, |(l, n)| {
-        (-black_box(l)).reflect(n)
+    group(c, "angle_between", N, |g| {
+        over(g, "phong f32", &u32s, |(x, y)| {
+            phong_math::angle_between(black_box(x), y)
+        });
+        over(g, "glam f32 (acos)", &u32s, |(x, y)| {
+            black_box(x).angle_between(y)
+        });
+        over(g, "naive f32 atan2", &u32s, |(x, y)| {
+            black_box(x).cross(y).length().atan2(x.dot(y))
+        });
+        over(g, "phong f64", u64s, |(x, y)| {
+            phong_math::f64::angle_between(black_box(x), y)
+        });
+        over(g, "glam f64 (acos)", u64s, |(x, y)| {
+            black_box(x).angle_between(y)
+        });
     });
-    over(&mut g, "phong f64", u64s, |(l, n)| {
-        phong_math::f64::reflect(black_box(l), n)
-    });
-    over(&mut g, "glam f64 (-L).reflect(N)", u64s, |(l, n)| {
-        (-black_box(l)).reflect(n)
-    });
-    g.finish();
-}
-
-fn angle_between(c: &mut Criterion, i: &Inputs) {
-    let mut g = c.benchmark_group("angle_between");
-    g.throughput(Throughput::Elements(N as u64));
-    let (u64s, u32s) = (&i.units, pairs32(&i.units));
-    over(&mut g, "phong f32", &u32s, |(x, y)| {
-        phong_math::angle_between(black_box(x), y)
-    });
-    over(&mut g, "glam f32 (acos)", &u32s, |(x, y)| {
-        black_box(x).angle_between(y)
-    });
-    over(&mut g, "naive f32 atan2", &u32s, |(x, y)| {
-        black_box(x).cross(y).length().atan2(x.dot(y))
-    });
-    over(&mut g, "phong f64", u64s, |(x, y)| {
-        phong_math::f64::angle_between(black_box(x), y)
-    });
-    over(&mut g, "glam f64 (acos)", u64s, |(x, y)| {
-        black_box(x).angle_between(y)
-    });
-    g.finish();
 }
 
 /// The lecture's formula, straight: θ = acos(n0·n1), divide by sin θ.
@@ -181,8 +184,6 @@ fn lecture_slerp(a: Vec3, b: Vec3, t: f32) -> Vec3 {
 }
 
 fn interpolate(c: &mut Criterion, i: &Inputs) {
-    let mut g = c.benchmark_group("slerp");
-    g.throughput(Throughput::Elements(N as u64));
     let p64: Vec<(DVec3, DVec3, f64)> = i
         .near_units
         .iter()
@@ -193,38 +194,32 @@ fn interpolate(c: &mut Criterion, i: &Inputs) {
         .iter()
         .map(|&(a, b, t)| (a.as_vec3(), b.as_vec3(), t as f32))
         .collect();
-    over(&mut g, "phong f32", &p32, |(x, y, t)| {
-        phong_math::slerp(black_box(x), y, t)
+    group(c, "slerp", N, |g| {
+        over(g, "phong f32", &p32, |(x, y, t)| {
+            phong_math::slerp(black_box(x), y, t)
+        });
+        over(g, "glam f32", &p32, |(x, y, t)| black_box(x).slerp(y, t));
+        over(g, "lecture f32", &p32, |(x, y, t)| {
+            lecture_slerp(black_box(x), y, t)
+        });
+        over(g, "phong f64", &p64, |(x, y, t)| {
+            phong_math::f64::slerp(black_box(x), y, t)
+        });
+        over(g, "glam f64", &p64, |(x, y, t)| black_box(x).slerp(y, t));
     });
-    over(&mut g, "glam f32", &p32, |(x, y, t)| {
-        black_box(x).slerp(y, t)
-    });
-    over(&mut g, "lecture f32", &p32, |(x, y, t)| {
-        lecture_slerp(black_box(x), y, t)
-    });
-    over(&mut g, "phong f64", &p64, |(x, y, t)| {
-        phong_math::f64::slerp(black_box(x), y, t)
-    });
-    over(&mut g, "glam f64", &p64, |(x, y, t)| {
-        black_box(x).slerp(y, t)
-    });
-    g.finish();
 
-    let mut g = c.benchmark_group("nlerp");
-    g.throughput(Throughput::Elements(N as u64));
-    over(&mut g, "phong f32", &p32, |(x, y, t)| {
-        phong_math::nlerp(black_box(x), y, t)
+    group(c, "nlerp", N, |g| {
+        over(g, "phong f32", &p32, |(x, y, t)| {
+            phong_math::nlerp(black_box(x), y, t)
+        });
+        over(g, "naive f32 lerp+normalize", &p32, |(x, y, t)| {
+            black_box(x).lerp(y, t).normalize()
+        });
+        over(g, "phong f64", &p64, |(x, y, t)| {
+            phong_math::f64::nlerp(black_box(x), y, t)
+        });
     });
-    over(&mut g, "naive f32 lerp+normalize", &p32, |(x, y, t)| {
-        black_box(x).lerp(y, t).normalize()
-    });
-    over(&mut g, "phong f64", &p64, |(x, y, t)| {
-        phong_math::f64::nlerp(black_box(x), y, t)
-    });
-    g.finish();
 
-    let mut g = c.benchmark_group("barycentric");
-    g.throughput(Throughput::Elements(N as u64));
     let tri64: Vec<([DVec3; 3], [f64; 3])> = i
         .near_units
         .iter()
@@ -236,26 +231,27 @@ fn interpolate(c: &mut Criterion, i: &Inputs) {
         .iter()
         .map(|(n, w)| (n.map(|v| v.as_vec3()), w.map(|x| x as f32)))
         .collect();
-    over(&mut g, "phong f32 nlerp", &tri32, |(n, w)| {
-        phong_math::barycentric_nlerp(black_box(n), w)
+    group(c, "barycentric", N, |g| {
+        over(g, "phong f32 nlerp", &tri32, |(n, w)| {
+            phong_math::barycentric_nlerp(black_box(n), w)
+        });
+        over(g, "naive f32 nlerp", &tri32, |(n, w)| {
+            (black_box(n)[0] * w[0] + n[1] * w[1] + n[2] * w[2]).normalize()
+        });
+        over(g, "phong f32 slerp", &tri32, |(n, w)| {
+            phong_math::barycentric_slerp(black_box(n), w)
+        });
+        over(g, "glam f32 two chained slerps", &tri32, |(n, w)| {
+            let n = black_box(n);
+            n[0].slerp(n[1], w[1] / (w[0] + w[1])).slerp(n[2], w[2])
+        });
+        over(g, "phong f64 nlerp", &tri64, |(n, w)| {
+            phong_math::f64::barycentric_nlerp(black_box(n), w)
+        });
+        over(g, "phong f64 slerp", &tri64, |(n, w)| {
+            phong_math::f64::barycentric_slerp(black_box(n), w)
+        });
     });
-    over(&mut g, "naive f32 nlerp", &tri32, |(n, w)| {
-        (black_box(n)[0] * w[0] + n[1] * w[1] + n[2] * w[2]).normalize()
-    });
-    over(&mut g, "phong f32 slerp", &tri32, |(n, w)| {
-        phong_math::barycentric_slerp(black_box(n), w)
-    });
-    over(&mut g, "glam f32 two chained slerps", &tri32, |(n, w)| {
-        let n = black_box(n);
-        n[0].slerp(n[1], w[1] / (w[0] + w[1])).slerp(n[2], w[2])
-    });
-    over(&mut g, "phong f64 nlerp", &tri64, |(n, w)| {
-        phong_math::f64::barycentric_nlerp(black_box(n), w)
-    });
-    over(&mut g, "phong f64 slerp", &tri64, |(n, w)| {
-        phong_math::f64::barycentric_slerp(black_box(n), w)
-    });
-    g.finish();
 }
 
 /// A UV sphere: `rings × segments` quads, two triangles each.
@@ -287,56 +283,53 @@ fn sphere(rings: u32, segments: u32) -> (Vec<DVec3>, Vec<[u32; 3]>) {
 fn mesh(c: &mut Criterion) {
     let (p64, t) = sphere(64, 128);
     let p32 = f32s(&p64);
-    let mut g = c.benchmark_group("vertex_normals");
-    g.throughput(Throughput::Elements(t.len() as u64));
-    for w in [
-        NormalWeighting::Uniform,
-        NormalWeighting::Area,
-        NormalWeighting::Angle,
-        NormalWeighting::Max,
-    ] {
-        g.bench_with_input(
-            BenchmarkId::new("phong f32", format!("{w:?}")),
-            &w,
-            |b, &w| b.iter(|| phong_math::vertex_normals(black_box(&p32), &t, w)),
-        );
-        g.bench_with_input(
-            BenchmarkId::new("phong f64", format!("{w:?}")),
-            &w,
-            |b, &w| b.iter(|| phong_math::f64::vertex_normals(black_box(&p64), &t, w)),
-        );
-    }
-    g.bench_function(BenchmarkId::new("naive f32", "Uniform"), |b| {
-        b.iter(|| {
-            let mut acc = vec![Vec3::ZERO; p32.len()];
-            for tri in &t {
-                let [a, b, c] = tri.map(|i| black_box(&p32)[i as usize]);
-                let n = (b - a).cross(c - a).normalize_or_zero();
-                for &i in tri {
-                    acc[i as usize] += n;
+    group(c, "vertex_normals", t.len(), |g| {
+        for w in [
+            NormalWeighting::Uniform,
+            NormalWeighting::Area,
+            NormalWeighting::Angle,
+            NormalWeighting::Max,
+        ] {
+            g.bench_with_input(
+                BenchmarkId::new("phong f32", format!("{w:?}")),
+                &w,
+                |b, &w| b.iter(|| phong_math::vertex_normals(black_box(&p32), &t, w)),
+            );
+            g.bench_with_input(
+                BenchmarkId::new("phong f64", format!("{w:?}")),
+                &w,
+                |b, &w| b.iter(|| phong_math::f64::vertex_normals(black_box(&p64), &t, w)),
+            );
+        }
+        g.bench_function(BenchmarkId::new("naive f32", "Uniform"), |b| {
+            b.iter(|| {
+                let mut acc = vec![Vec3::ZERO; p32.len()];
+                for tri in &t {
+                    let [a, b, c] = tri.map(|i| black_box(&p32)[i as usize]);
+                    let n = (b - a).cross(c - a).normalize_or_zero();
+                    for &i in tri {
+                        acc[i as usize] += n;
+                    }
                 }
-            }
-            acc.into_iter()
-                .map(Vec3::normalize_or_zero)
-                .collect::<Vec<_>>()
-        })
+                acc.into_iter()
+                    .map(Vec3::normalize_or_zero)
+                    .collect::<Vec<_>>()
+            })
+        });
     });
-    g.finish();
 
-    let mut g = c.benchmark_group("split_creases");
-    g.throughput(Throughput::Elements(t.len() as u64));
-    g.bench_function("phong f32", |b| {
-        b.iter(|| phong_math::split_creases(black_box(&p32), &t, 0.5))
+    group(c, "split_creases", t.len(), |g| {
+        g.bench_function("phong f32", |b| {
+            b.iter(|| phong_math::split_creases(black_box(&p32), &t, 0.5))
+        });
     });
-    g.finish();
 }
 
 fn all(c: &mut Criterion) {
     let i = inputs();
     normalize(c, &i);
     triangle_normal(c, &i);
-    reflect(c, &i);
-    angle_between(c, &i);
+    unit_pairs(c, &i);
     interpolate(c, &i);
     mesh(c);
 }

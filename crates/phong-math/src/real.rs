@@ -223,10 +223,29 @@ macro_rules! impl_vector {
 impl_vector!(Vec3, f32);
 impl_vector!(DVec3, f64);
 
+/// Methods of [`Real`] on `Self`: `fn name(self, args) = method | function`
+/// calls the `std` method `method` of `$F` with the `std` feature, and the
+/// `libm` function `function` of `$F` without it.
+macro_rules! std_or_libm {
+    ($F:ident: $(
+        $(#[$attr:meta])*
+        fn $name:ident(self $(, $arg:ident)*) = $method:ident | $libm:ident;
+    )*) => {
+        $(
+            $(#[$attr])*
+            #[inline(always)]
+            fn $name(self $(, $arg: Self)*) -> Self {
+                #[cfg(feature = "std")]
+                return std::primitive::$F::$method(self $(, $arg)*);
+                #[cfg(not(feature = "std"))]
+                return libm::Libm::<$F>::$libm(self $(, $arg)*);
+            }
+        )*
+    };
+}
+
 macro_rules! impl_real {
-    ($F:ident, $bits:ty, mant = $mant:expr, ebits = $ebits:expr, bias = $bias:expr,
-     lift = $lift:expr, std = $std:ident, libm = [$sqrt:ident, $sin:ident, $cos:ident,
-     $atan2:ident, $fma:ident]) => {
+    ($F:ident, $bits:ident, lift = $lift:expr) => {
         impl Real for $F {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -235,49 +254,24 @@ macro_rules! impl_real {
             const MAX: Self = $F::MAX;
             const PI: Self = core::$F::consts::PI;
             const NAN: Self = $F::NAN;
-            const MANT: u32 = $mant;
-            const EBITS: u32 = $ebits;
-            const BIAS: i32 = $bias;
+            // The layout of the IEEE 754 type: the leading bit is not stored,
+            // and the exponent field is what the sign and mantissa leave.
+            const MANT: u32 = $F::MANTISSA_DIGITS - 1;
+            const EBITS: u32 = $bits::BITS - 1 - Self::MANT;
+            const BIAS: i32 = $F::MAX_EXP - 1;
             const LIFT: i32 = $lift;
             #[inline(always)]
             fn lit(x: f64) -> Self {
                 x as $F
             }
-            #[inline(always)]
-            fn sqrt(self) -> Self {
-                #[cfg(feature = "std")]
-                return $std::primitive::$F::sqrt(self);
-                #[cfg(not(feature = "std"))]
-                return libm::$sqrt(self);
-            }
-            #[inline(always)]
-            fn sin(self) -> Self {
-                #[cfg(feature = "std")]
-                return $std::primitive::$F::sin(self);
-                #[cfg(not(feature = "std"))]
-                return libm::$sin(self);
-            }
-            #[inline(always)]
-            fn cos(self) -> Self {
-                #[cfg(feature = "std")]
-                return $std::primitive::$F::cos(self);
-                #[cfg(not(feature = "std"))]
-                return libm::$cos(self);
-            }
-            #[inline(always)]
-            fn atan2(self, x: Self) -> Self {
-                #[cfg(feature = "std")]
-                return $std::primitive::$F::atan2(self, x);
-                #[cfg(not(feature = "std"))]
-                return libm::$atan2(self, x);
-            }
-            #[cfg(target_feature = "fma")]
-            #[inline(always)]
-            fn fma(self, a: Self, b: Self) -> Self {
-                #[cfg(feature = "std")]
-                return $std::primitive::$F::mul_add(self, a, b);
-                #[cfg(not(feature = "std"))]
-                return libm::$fma(self, a, b);
+            std_or_libm! {
+                $F:
+                fn sqrt(self) = sqrt | sqrt;
+                fn sin(self) = sin | sin;
+                fn cos(self) = cos | cos;
+                fn atan2(self, x) = atan2 | atan2;
+                #[cfg(target_feature = "fma")]
+                fn fma(self, a, b) = mul_add | fma;
             }
             #[inline(always)]
             fn is_finite(self) -> bool {
@@ -307,30 +301,18 @@ macro_rules! impl_real {
     };
 }
 
-impl_real!(
-    f32,
-    u32,
-    mant = 23,
-    ebits = 8,
-    bias = 127,
-    lift = 64,
-    std = std,
-    libm = [sqrtf, sinf, cosf, atan2f, fmaf]
-);
-impl_real!(
-    f64,
-    u64,
-    mant = 52,
-    ebits = 11,
-    bias = 1023,
-    lift = 128,
-    std = std,
-    libm = [sqrt, sin, cos, atan2, fma]
-);
+impl_real!(f32, u32, lift = 64);
+impl_real!(f64, u64, lift = 128);
 
 #[cfg(test)]
 mod tests {
     use super::Real;
+
+    #[test]
+    fn layouts_are_ieee_binary32_and_binary64() {
+        assert_eq!((f32::MANT, f32::EBITS, f32::BIAS), (23, 8, 127), "f32");
+        assert_eq!((f64::MANT, f64::EBITS, f64::BIAS), (52, 11, 1023), "f64");
+    }
 
     #[test]
     fn exponent_and_ldexp_cover_subnormals() {

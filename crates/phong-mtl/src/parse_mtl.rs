@@ -133,15 +133,14 @@ pub(crate) struct Ctx<'f> {
 }
 
 impl Ctx<'_> {
+    /// The error `msg` at `line:column`, in statement `stmt` of this file.
+    fn error_at(&self, line: u32, column: u32, stmt: &str, msg: impl Into<String>) -> Diagnostic {
+        Diagnostic::new(self.file, line, column, stmt, msg, Severity::Error)
+    }
+
     pub(crate) fn malformed(&mut self, line: u32, column: u32, stmt: &str, msg: impl Into<String>) {
-        self.errors.push(MtlError::Malformed(Diagnostic::new(
-            self.file,
-            line,
-            column,
-            stmt,
-            msg,
-            Severity::Error,
-        )));
+        let d = self.error_at(line, column, stmt, msg);
+        self.errors.push(MtlError::Malformed(d));
     }
 
     pub(crate) fn warn(&mut self, line: u32, column: u32, stmt: &str, msg: impl Into<String>) {
@@ -166,42 +165,30 @@ impl Ctx<'_> {
         problem: &str,
         action: &str,
     ) -> bool {
-        match self.strictness {
-            Strictness::Strict => {
-                self.malformed(line, column, stmt, problem);
-                false
-            }
-            Strictness::Lenient => {
-                self.warn(line, column, stmt, format!("{problem}; {action}"));
-                true
-            }
-        }
+        let d = self.error_at(line, column, stmt, problem);
+        self.strict_error(MtlError::Malformed, d, action)
     }
 
-    /// A value outside the spec's range: an error in strict mode (returns
-    /// false), a warning `problem; action` in lenient mode (returns true).
-    pub(crate) fn out_of_range(
+    /// In strict mode the error `kind(problem)` (returns false); in lenient
+    /// mode the warning `problem; action` at the same place (returns true: go
+    /// on).
+    fn strict_error(
         &mut self,
-        line: u32,
-        column: u32,
-        stmt: &str,
-        problem: &str,
+        kind: fn(Diagnostic) -> MtlError,
+        problem: Diagnostic,
         action: &str,
     ) -> bool {
         match self.strictness {
             Strictness::Strict => {
-                self.errors.push(MtlError::OutOfRange(Diagnostic::new(
-                    self.file,
-                    line,
-                    column,
-                    stmt,
-                    problem,
-                    Severity::Error,
-                )));
+                self.errors.push(kind(problem));
                 false
             }
             Strictness::Lenient => {
-                self.warn(line, column, stmt, format!("{problem}; {action}"));
+                self.warnings.push(Diagnostic {
+                    message: format!("{}; {action}", problem.message),
+                    severity: Severity::Warning,
+                    ..problem
+                });
                 true
             }
         }
@@ -578,6 +565,8 @@ impl Parser<'_> {
         self.clamp(n, tok, stmt, v, lo, hi)
     }
 
+    /// `v` clamped to `[lo, hi]`. A value outside the spec's range is an
+    /// error in strict mode (`None`), a warning in lenient mode (the bound).
     fn clamp(
         &mut self,
         n: u32,
@@ -587,29 +576,22 @@ impl Parser<'_> {
         lo: f32,
         hi: f32,
     ) -> Option<f32> {
-        if v < lo {
-            self.ctx
-                .out_of_range(
-                    n,
-                    tok.column,
-                    stmt,
-                    &format!("{} is below the minimum {lo}", tok.text),
-                    &format!("clamped to {lo}"),
-                )
-                .then_some(lo)
+        let (bound, side) = if v < lo {
+            (lo, "below the minimum")
         } else if v > hi {
-            self.ctx
-                .out_of_range(
-                    n,
-                    tok.column,
-                    stmt,
-                    &format!("{} is above the maximum {hi}", tok.text),
-                    &format!("clamped to {hi}"),
-                )
-                .then_some(hi)
+            (hi, "above the maximum")
         } else {
-            Some(v)
-        }
+            return Some(v);
+        };
+        let problem = format!("{} is {side} {bound}", tok.text);
+        let problem = self.ctx.error_at(n, tok.column, stmt, problem);
+        self.ctx
+            .strict_error(
+                MtlError::OutOfRange,
+                problem,
+                &format!("clamped to {bound}"),
+            )
+            .then_some(bound)
     }
 
     fn illum(&mut self, n: u32, kw: &Token<'_>, args: &[Token<'_>]) -> Option<u32> {
@@ -649,30 +631,10 @@ impl Parser<'_> {
         if !self.extra(n, stmt, rest) {
             return None;
         }
-        if value < 0.0 {
-            self.ctx
-                .out_of_range(
-                    n,
-                    tok.column,
-                    stmt,
-                    &format!("{} is below the minimum 0", tok.text),
-                    "clamped to 0",
-                )
-                .then_some(0)
-        } else if value > 10.0 {
-            self.ctx
-                .out_of_range(
-                    n,
-                    tok.column,
-                    stmt,
-                    &format!("{} is above the maximum 10", tok.text),
-                    "clamped to 10",
-                )
-                .then_some(10)
-        } else {
-            // 0 ≤ value ≤ 10 and integral: the cast is exact.
-            Some(value as u32)
-        }
+        // Integral, so the rounding to f32 keeps it on its side of 0 and 10,
+        // and a value in [0, 10] is exact and casts exactly.
+        self.clamp(n, tok, stmt, value as f32, 0.0, 10.0)
+            .map(|v| v as u32)
     }
 
     fn color(

@@ -1,6 +1,7 @@
 //! SVG plots of the report, drawn with plotters.
 
 use plotters::coord::Shift;
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
 
 use phong_lighting::SpecularPower;
@@ -106,13 +107,17 @@ fn plot_err<E: std::error::Error + Send + Sync>(
     }
 }
 
-/// The SVG text of the figure `draw` makes on a [`PLOT_SIZE`] canvas; `name` names the
+/// The drawing area of a plot: an SVG canvas of [`PLOT_SIZE`].
+type Canvas<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+
+/// What drawing on a [`Canvas`] gives.
+type Drawn = Result<(), DrawingAreaErrorKind<std::io::Error>>;
+
+/// The SVG text of the figure `draw` makes on a [`Canvas`]; `name` names the
 /// figure in the error.
 fn svg_of(
     name: &str,
-    draw: impl for<'a> FnOnce(
-        &DrawingArea<SVGBackend<'a>, Shift>,
-    ) -> Result<(), DrawingAreaErrorKind<std::io::Error>>,
+    draw: impl for<'a> FnOnce(&Canvas<'a>) -> Drawn,
 ) -> Result<String, StudyError> {
     let mut svg = String::new();
     {
@@ -122,6 +127,94 @@ fn svg_of(
     }
     Ok(svg)
 }
+
+/// The exact-power measurements of exponent `n`, of every technique of the study.
+fn all_series(report: &StudyReport, n: f32) -> Vec<&Measurement> {
+    report
+        .config
+        .shadings
+        .iter()
+        .flat_map(|&s| series(report, s, n))
+        .collect()
+}
+
+/// The median time per frame of `m`, in milliseconds.
+fn median_ms(m: &Measurement) -> f64 {
+    ms(m.time.median)
+}
+
+/// The (median time in ms, RMSE) points of `measurements` on their Pareto front.
+fn time_error_front(measurements: &[&Measurement]) -> Vec<(f64, f64)> {
+    let xy: Vec<(f64, f64)> = measurements
+        .iter()
+        .map(|m| (median_ms(m), m.error.rmse))
+        .collect();
+    pareto_front(&xy).into_iter().map(|i| xy[i]).collect()
+}
+
+/// The legend sample of a line drawn with `style`: a horizontal stroke `len` wide.
+fn legend_line(
+    len: i32,
+    style: impl Into<ShapeStyle>,
+) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
+    let style = style.into();
+    move |(x, y)| PathElement::new(vec![(x, y), (x + len, y)], style)
+}
+
+/// Draws the chart's legend at `position`, on a translucent white box.
+fn draw_legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    chart
+        .configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.4))
+        .draw()
+}
+
+/// The RMSE label of a log axis tick: `1e-3`.
+fn exponent_label(v: &f64) -> String {
+    format!("{v:.0e}")
+}
+
+/// A log–log chart on `area` of RMSE over `yr` against `x`, with its caption
+/// and its axes drawn: `x_desc` names the x axis and `x_label` labels its ticks.
+fn rmse_chart<'a, DB, X>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: String,
+    x: X,
+    x_desc: &str,
+    x_label: &dyn Fn(&f64) -> String,
+    yr: std::ops::Range<f64>,
+) -> Result<RmseChart<'a, DB, X>, DrawingAreaErrorKind<DB::ErrorType>>
+where
+    DB: DrawingBackend,
+    X: AsRangedCoord<Value = f64>,
+    X::CoordDescType: ValueFormatter<f64>,
+{
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, ("sans-serif", 20))
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(72)
+        .build_cartesian_2d(x, yr.log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc("RMSE (linear intensity)")
+        .x_label_formatter(x_label)
+        .y_label_formatter(&exponent_label)
+        .max_light_lines(1)
+        .light_line_style(RGBColor(240, 240, 240))
+        .draw()?;
+    Ok(chart)
+}
+
+/// The chart [`rmse_chart`] makes with the x axis `X`.
+type RmseChart<'a, DB, X> =
+    ChartContext<'a, DB, Cartesian2d<<X as AsRangedCoord>::CoordDescType, LogCoord<f64>>>;
 
 /// Error against time for exponent `n`, log–log: every candidate as a marker (circle:
 /// icosphere, triangle: UV sphere), each technique's own Pareto front as a line, and
@@ -135,64 +228,34 @@ pub fn error_vs_time_svg(report: &StudyReport, n: f32) -> Result<String, StudyEr
     })
 }
 
-fn draw_error_vs_time<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    report: &StudyReport,
-    n: f32,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+fn draw_error_vs_time(root: &Canvas<'_>, report: &StudyReport, n: f32) -> Drawn {
     root.fill(&WHITE)?;
     let (upper, lower) = root.split_vertically(PLOT_SIZE.1 - 28);
-    let all: Vec<&Measurement> = report
-        .config
-        .shadings
-        .iter()
-        .flat_map(|&s| series(report, s, n))
-        .collect();
-    let xr = log_range(all.iter().map(|m| ms(m.time.median)));
+    let all = all_series(report, n);
+    let xr = log_range(all.iter().map(|m| median_ms(m)));
     let yr = log_range(all.iter().map(|m| m.error.rmse));
-    let mut chart = ChartBuilder::on(&upper)
-        .caption(
-            format!(
-                "RMSE against time per frame, n = {n} ({}×{}, {} thread)",
-                report.config.width,
-                report.config.height,
-                report
-                    .config
-                    .threads
-                    .map_or_else(|| "all".to_owned(), |t| t.to_string())
-            ),
-            ("sans-serif", 20),
-        )
-        .margin(16)
-        .x_label_area_size(48)
-        .y_label_area_size(72)
-        .build_cartesian_2d(
-            xr.clone().log_scale().with_key_points(one_two_five(&xr)),
-            yr.log_scale(),
-        )?;
-    chart
-        .configure_mesh()
-        .x_desc("median time per frame (ms)")
-        .y_desc("RMSE (linear intensity)")
-        .x_label_formatter(&|v| short_number(*v))
-        .y_label_formatter(&|v| format!("{v:.0e}"))
-        .max_light_lines(1)
-        .light_line_style(RGBColor(240, 240, 240))
-        .draw()?;
+    let caption = format!(
+        "RMSE against time per frame, n = {n} ({}×{}, {} thread)",
+        report.config.width,
+        report.config.height,
+        report
+            .config
+            .threads
+            .map_or_else(|| "all".to_owned(), |t| t.to_string())
+    );
+    let x = xr.clone().log_scale().with_key_points(one_two_five(&xr));
+    let x_label = |v: &f64| short_number(*v);
+    let x_desc = "median time per frame (ms)";
+    let mut chart = rmse_chart(&upper, caption, x, x_desc, &x_label, yr)?;
     for &shading in &report.config.shadings {
         let pts = series(report, shading, n);
         let c = colour(shading);
-        let xy: Vec<(f64, f64)> = pts
-            .iter()
-            .map(|m| (ms(m.time.median), m.error.rmse))
-            .collect();
-        let front: Vec<(f64, f64)> = pareto_front(&xy).into_iter().map(|i| xy[i]).collect();
         chart
-            .draw_series(LineSeries::new(front, c.stroke_width(2)))?
+            .draw_series(LineSeries::new(time_error_front(&pts), c.stroke_width(2)))?
             .label(shading_name(shading))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+            .legend(legend_line(20, c.stroke_width(2)));
         chart.draw_series(pts.iter().map(|m| {
-            let p = (ms(m.time.median), m.error.rmse);
+            let p = (median_ms(m), m.error.rmse);
             if m.candidate.mesh.family() == "ico" {
                 Circle::new(p, 3, c.filled()).into_dyn()
             } else {
@@ -200,23 +263,12 @@ fn draw_error_vs_time<DB: DrawingBackend>(
             }
         }))?;
     }
-    let xy: Vec<(f64, f64)> = all
-        .iter()
-        .map(|m| (ms(m.time.median), m.error.rmse))
-        .collect();
-    let front: Vec<(f64, f64)> = pareto_front(&xy).into_iter().map(|i| xy[i]).collect();
+    let thick = BLACK.mix(0.6).stroke_width(4);
     chart
-        .draw_series(LineSeries::new(front, BLACK.mix(0.6).stroke_width(4)))?
+        .draw_series(LineSeries::new(time_error_front(&all), thick))?
         .label("Pareto front (all)")
-        .legend(|(x, y)| {
-            PathElement::new(vec![(x, y), (x + 20, y)], BLACK.mix(0.6).stroke_width(4))
-        });
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.mix(0.4))
-        .draw()?;
+        .legend(legend_line(20, thick));
+    draw_legend(&mut chart, SeriesLabelPosition::UpperRight)?;
     lower.draw(&Text::new(
         "markers: ● icosphere, ▲ UV sphere; thin lines: each technique's Pareto front; \
          thick grey line: the Pareto front over all techniques",
@@ -238,41 +290,18 @@ pub fn error_vs_triangles_svg(report: &StudyReport, n: f32) -> Result<String, St
     })
 }
 
-fn draw_error_vs_triangles<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    report: &StudyReport,
-    n: f32,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+fn draw_error_vs_triangles(root: &Canvas<'_>, report: &StudyReport, n: f32) -> Drawn {
     root.fill(&WHITE)?;
-    let all: Vec<&Measurement> = report
-        .config
-        .shadings
-        .iter()
-        .flat_map(|&s| series(report, s, n))
-        .collect();
+    let all = all_series(report, n);
     let xr = log_range(all.iter().map(|m| m.triangles as f64));
     let yr = log_range(all.iter().map(|m| m.error.rmse));
-    let mut chart = ChartBuilder::on(root)
-        .caption(
-            format!(
-                "RMSE against triangle count, n = {n} ({}×{})",
-                report.config.width, report.config.height
-            ),
-            ("sans-serif", 20),
-        )
-        .margin(16)
-        .x_label_area_size(48)
-        .y_label_area_size(72)
-        .build_cartesian_2d(xr.clone().log_scale(), yr.clone().log_scale())?;
-    chart
-        .configure_mesh()
-        .x_desc("triangles")
-        .y_desc("RMSE (linear intensity)")
-        .x_label_formatter(&|v| format!("{v:.0}"))
-        .y_label_formatter(&|v| format!("{v:.0e}"))
-        .max_light_lines(1)
-        .light_line_style(RGBColor(240, 240, 240))
-        .draw()?;
+    let caption = format!(
+        "RMSE against triangle count, n = {n} ({}×{})",
+        report.config.width, report.config.height
+    );
+    let x_label = |v: &f64| format!("{v:.0}");
+    let x = xr.clone().log_scale();
+    let mut chart = rmse_chart(root, caption, x, "triangles", &x_label, yr.clone())?;
     // Guide lines: error ∝ h ∝ T^(-1/2) and error ∝ h² ∝ T^(-1), through the
     // top-left corner region so that they do not cover the data.
     let (x0, x1) = (xr.start, xr.end);
@@ -288,7 +317,7 @@ fn draw_error_vs_triangles<DB: DrawingBackend>(
                 style.stroke_width(1),
             ))?
             .label(label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+            .legend(legend_line(20, style));
     }
     for &shading in &report.config.shadings {
         let c = colour(shading);
@@ -323,13 +352,13 @@ fn draw_error_vs_triangles<DB: DrawingBackend>(
                 chart
                     .draw_series(LineSeries::new(pts.clone(), style))?
                     .label(label)
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+                    .legend(legend_line(20, style));
                 chart.draw_series(pts.iter().map(|&p| Circle::new(p, 3, c.filled())))?;
             } else {
                 chart
                     .draw_series(DashedLineSeries::new(pts.clone(), 8, 4, style))?
                     .label(label)
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y)], style));
+                    .legend(legend_line(8, style));
                 chart.draw_series(
                     pts.iter()
                         .map(|&p| TriangleMarker::new(p, 4, c.stroke_width(1))),
@@ -337,12 +366,7 @@ fn draw_error_vs_triangles<DB: DrawingBackend>(
             }
         }
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerLeft)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.mix(0.4))
-        .draw()?;
+    draw_legend(&mut chart, SeriesLabelPosition::LowerLeft)?;
     Ok(())
 }
 

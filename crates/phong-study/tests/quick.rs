@@ -11,7 +11,8 @@ use glam::{DVec3, Vec3};
 use phong_lighting::{Illum, Light, Material, SpecularPower};
 use phong_raster::{Camera, Mesh, RenderOptions, Scene, Shading, render};
 use phong_study::{
-    MeshSpec, StudyConfig, StudyReport, output_names, run, study_scene, write_outputs,
+    ConvergenceFit, MeshSpec, StudyConfig, StudyReport, output_names, run, study_scene,
+    write_outputs,
 };
 
 /// The quick report, computed once for all tests of this file.
@@ -34,6 +35,23 @@ fn rmse(mesh: MeshSpec, shading: Shading, n: f32) -> f64 {
 }
 
 const ICO: fn(u32) -> MeshSpec = |level| MeshSpec::Icosphere { level };
+
+/// Asserts that the order of `fit` is strictly inside the band of its technique:
+/// order 1 for flat shading (face normal off by O(h)), order 2 for Gouraud and
+/// Phong; bands of ±0.3 (flat) and ±0.4 (smooth) leave room for pre-asymptotic
+/// terms, and a wrong normal drops the order. `what` names the case.
+fn assert_order_is_as_expected(fit: &ConvergenceFit, what: &str) {
+    let (lo, hi) = if fit.shading == Shading::Flat {
+        (0.7, 1.3)
+    } else {
+        (1.6, 2.4)
+    };
+    assert!(
+        fit.order > lo && fit.order < hi,
+        "{what}: order {} not in ({lo}, {hi}): {fit:?}",
+        fit.order
+    );
+}
 
 #[test]
 fn every_candidate_is_measured_with_finite_numbers() {
@@ -105,26 +123,19 @@ fn error_falls_with_tessellation() {
 
 #[test]
 fn orders_of_convergence_are_as_expected() {
-    let r = report();
     // n = 10: the highlight is wide, so 320..20,480 triangles are in the asymptotic regime.
-    // Flat: order 1 (face normal off by O(h)). Gouraud, Phong: order 2.
-    // Bands of ±0.3 (flat) and ±0.4 (smooth) leave room for pre-asymptotic terms;
-    // a wrong normal drops the order. Affine (not perspective-correct)
-    // interpolation does not: on these small triangles its error is O(h²) as
-    // well and only raises the constant (by about 10 %, measured), so
+    // Affine (not perspective-correct) interpolation does not drop the order:
+    // on these small triangles its error is O(h²) as well and only raises the
+    // constant (by about 10 %, measured), so
     // `phong_interpolation_is_perspective_correct` checks that directly.
-    for (sh, lo, hi) in [
-        (Shading::Flat, 0.7, 1.3),
-        (Shading::Gouraud, 1.6, 2.4),
-        (Shading::Phong, 1.6, 2.4),
-        (Shading::PhongSlerp, 1.6, 2.4),
+    for sh in [
+        Shading::Flat,
+        Shading::Gouraud,
+        Shading::Phong,
+        Shading::PhongSlerp,
     ] {
-        let f = r.fit(sh, "ico", 10.0).expect("fit exists");
-        assert!(
-            f.order > lo && f.order < hi,
-            "{sh:?} order {} not in ({lo}, {hi}): {f:?}",
-            f.order
-        );
+        let f = report().fit(sh, "ico", 10.0).expect("fit exists");
+        assert_order_is_as_expected(f, &format!("{sh:?}"));
     }
 }
 
@@ -206,37 +217,31 @@ fn power_options_cost_error_as_documented() {
     // ≤ max |a − b| (the triangle inequality over the same pixel set), and
     // |a − b| ≤ ks·Il·|p_a − p_b| per light: so each option's rmse is within
     // its documented power error (times ks·ΣIl) of the exact power's rmse.
-    let r = report();
     for n in [10.0, 500.0] {
-        let exact = r
-            .find(ICO(3), Shading::Phong, n, SpecularPower::Powf)
-            .unwrap();
-        let int = r
-            .find(ICO(3), Shading::Phong, n, SpecularPower::Integer)
-            .unwrap();
-        // Integer powers are exact powers for integer n: ≤ 2 ulp, the same image
-        // up to f32 rounding.
-        assert!(
-            (int.error.rmse - exact.error.rmse).abs() <= F32_NOISE,
-            "n={n}: integer {:?} vs powf {:?}",
-            int.error,
-            exact.error
-        );
-        let fast = r
-            .find(ICO(3), Shading::Phong, n, SpecularPower::Fast)
-            .unwrap();
-        let d = (fast.error.rmse - exact.error.rmse).abs();
-        assert!(
-            d <= FAST_RELATIVE * KS_IL + F32_NOISE,
-            "n={n}: Fast moves the rmse by {d:e}: {:?} vs {:?}",
-            fast.error,
-            exact.error
-        );
+        let phong = |power| {
+            report()
+                .find(ICO(3), Shading::Phong, n, power)
+                .unwrap_or_else(|| panic!("n={n}: {power:?} measured"))
+        };
+        let exact = phong(SpecularPower::Powf);
+        for (power, bound) in [
+            // Integer powers are exact powers for integer n: ≤ 2 ulp, the same
+            // image up to f32 rounding.
+            (SpecularPower::Integer, F32_NOISE),
+            (SpecularPower::Fast, FAST_RELATIVE * KS_IL + F32_NOISE),
+        ] {
+            let other = phong(power);
+            let d = (other.error.rmse - exact.error.rmse).abs();
+            assert!(
+                d <= bound,
+                "n={n}: {power:?} moves the rmse by {d:e}: {:?} vs powf {:?}",
+                other.error,
+                exact.error
+            );
+        }
         // Schlick is a different lobe: it moves the error by up to its
         // documented distance, and (the reference uses xⁿ) it does add error.
-        let schlick = r
-            .find(ICO(3), Shading::Phong, n, SpecularPower::Schlick)
-            .unwrap();
+        let schlick = phong(SpecularPower::Schlick);
         let d = schlick.error.rmse - exact.error.rmse;
         assert!(
             d.abs() <= SCHLICK_ABSOLUTE * KS_IL,
@@ -492,26 +497,20 @@ fn phong_worst_pixels_are_at_the_silhouette() {
 
 #[test]
 fn fine_meshes_show_the_asymptotic_orders() {
-    let r = report();
-    for (sh, lo, hi) in [
-        (Shading::Flat, 0.7, 1.3),
-        (Shading::Gouraud, 1.6, 2.4),
-        (Shading::Phong, 1.6, 2.4),
+    // At n = 500 Phong is already asymptotic on 5,000–20,000 triangles.
+    for (sh, n) in [
+        (Shading::Flat, 10.0),
+        (Shading::Gouraud, 10.0),
+        (Shading::Phong, 10.0),
+        (Shading::Phong, 500.0),
     ] {
-        let f = r
+        let f = report()
             .fine_fits
             .iter()
-            .find(|f| f.shading == sh && f.family == "ico" && f.shininess == 10.0)
+            .find(|f| f.shading == sh && f.family == "ico" && f.shininess == n)
             .expect("fine fit exists");
-        assert!(f.order > lo && f.order < hi, "{sh:?}: {f:?}");
+        assert_order_is_as_expected(f, &format!("fine fit of {sh:?} at n={n}"));
     }
-    // At n = 500 Phong is already asymptotic on 5,000–20,000 triangles.
-    let p = r
-        .fine_fits
-        .iter()
-        .find(|f| f.shading == Shading::Phong && f.family == "ico" && f.shininess == 500.0)
-        .expect("fine fit exists");
-    assert!(p.order > 1.6 && p.order < 2.4, "{p:?}");
 }
 
 /// Adaptive shading is measured at the four budgets, each within its budget

@@ -164,22 +164,15 @@ fn cancelling_faces_give_exactly_zero() {
         Vec3::new(1.3, -0.4, 0.2),
         Vec3::new(-0.2, 0.9, 1.1),
     ];
-    let t = [[0, 1, 2], [0, 2, 1]];
-    for w in ALL {
-        assert_eq!(
-            vertex_normals(&p, &t, w).expect("valid"),
-            vec![Vec3::ZERO; 3],
-            "{w:?}"
-        );
-    }
-    // Also when the reversed copy is listed with its corners rotated.
-    let t = [[0, 1, 2], [1, 0, 2]];
-    for w in ALL {
-        assert_eq!(
-            vertex_normals(&p, &t, w).expect("valid"),
-            vec![Vec3::ZERO; 3],
-            "{w:?}"
-        );
+    // A triangle and its reversed copy, also with the copy's corners rotated.
+    for t in [[[0, 1, 2], [0, 2, 1]], [[0, 1, 2], [1, 0, 2]]] {
+        for w in ALL {
+            assert_eq!(
+                vertex_normals(&p, &t, w).expect("valid"),
+                vec![Vec3::ZERO; 3],
+                "{t:?} {w:?}"
+            );
+        }
     }
 }
 

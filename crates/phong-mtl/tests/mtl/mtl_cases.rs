@@ -8,6 +8,7 @@ use phong_mtl::{
     Channel, ColorSpec, Dissolve, MapKind, MtlError, MtlLibrary, ReflectionType, Severity,
     Strictness, parse_mtl, xyz_to_linear_srgb,
 };
+use phong_testkit::utf16_with_bom;
 
 fn data(name: &str) -> Vec<u8> {
     let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -26,6 +27,10 @@ fn strict(name: &str) -> Result<MtlLibrary, phong_mtl::MtlErrors> {
 
 fn rgb(r: f32, g: f32, b: f32) -> Option<ColorSpec> {
     Some(ColorSpec::Rgb(Vec3::new(r, g, b)))
+}
+
+fn dissolve(factor: f32, halo: bool) -> Option<Dissolve> {
+    Some(Dissolve { factor, halo })
 }
 
 #[test]
@@ -163,23 +168,9 @@ fn spectral_and_xyz_forms_are_kept() {
 #[test]
 fn dissolve_halo_and_tr() {
     let halo = strict("d_halo.mtl").expect("d -halo");
-    assert_eq!(
-        halo.materials[0].d,
-        Some(Dissolve {
-            factor: 0.5,
-            halo: true
-        }),
-        "halo"
-    );
+    assert_eq!(halo.materials[0].d, dissolve(0.5, true), "halo");
     let both = strict("d_and_tr.mtl").expect("d and Tr");
-    assert_eq!(
-        both.materials[0].d,
-        Some(Dissolve {
-            factor: 0.75,
-            halo: false
-        }),
-        "d"
-    );
+    assert_eq!(both.materials[0].d, dissolve(0.75, false), "d");
     assert_eq!(both.materials[0].tr, Some(0.5), "Tr kept as written");
 }
 
@@ -217,6 +208,59 @@ fn illum_fallbacks() {
     );
     let lib = parse_mtl(b"newmtl a\nillum 11\n", "i.mtl", Strictness::Lenient).expect("clamped");
     assert_eq!(lib.materials[0].illum, Some(10), "clamped to 10");
+}
+
+/// Lenient mode clamps a value outside the spec's range with a warning that
+/// names the bound; strict mode makes the same problem an out-of-range error.
+#[test]
+fn out_of_range_values_name_the_bound_they_are_clamped_to() {
+    for (statement, warning) in [
+        ("Ns -5", "2:4: Ns: -5 is below the minimum 0; clamped to 0"),
+        (
+            "Ni 0",
+            "2:4: Ni: 0 is below the minimum 0.001; clamped to 0.001",
+        ),
+        (
+            "Ni 20",
+            "2:4: Ni: 20 is above the maximum 10; clamped to 10",
+        ),
+        (
+            "Tr 1.5",
+            "2:4: Tr: 1.5 is above the maximum 1; clamped to 1",
+        ),
+        (
+            "d -0.5",
+            "2:3: d: -0.5 is below the minimum 0; clamped to 0",
+        ),
+        (
+            "Kd 1 -2 0",
+            "2:6: Kd: -2 is below the minimum 0; clamped to 0",
+        ),
+        (
+            "illum -1",
+            "2:7: illum: -1 is below the minimum 0; clamped to 0",
+        ),
+        (
+            "illum 11",
+            "2:7: illum: 11 is above the maximum 10; clamped to 10",
+        ),
+        (
+            "illum 99999999999",
+            "2:7: illum: 99999999999 is above the maximum 10; clamped to 10",
+        ),
+    ] {
+        let text = format!("newmtl a\n{statement}\n");
+        let lib = parse_mtl(text.as_bytes(), "r.mtl", Strictness::Lenient).expect(statement);
+        let warnings: Vec<String> = lib.warnings.iter().map(ToString::to_string).collect();
+        assert_eq!(warnings, [format!("r.mtl:{warning}")], "{statement}");
+        let err = parse_mtl(text.as_bytes(), "r.mtl", Strictness::Strict).expect_err(statement);
+        let (problem, _) = warning.split_once(';').expect("problem; action");
+        assert_eq!(err.to_string(), format!("r.mtl:{problem}"), "{statement}");
+        assert!(
+            matches!(err.errors[..], [MtlError::OutOfRange(_)]),
+            "{statement}: {err}"
+        );
+    }
 }
 
 #[test]
@@ -306,14 +350,7 @@ fn spec_full_statement_list_keeps_everything() {
     let m = &lib.materials[0];
     assert_eq!(m.tf, rgb(0.9885, 0.9885, 0.9885), "Tf");
     assert_eq!(m.illum, Some(6), "illum");
-    assert_eq!(
-        m.d,
-        Some(Dissolve {
-            factor: 0.66,
-            halo: true
-        }),
-        "d -halo"
-    );
+    assert_eq!(m.d, dissolve(0.66, true), "d -halo");
     assert_eq!(m.sharpness, Some(60.0), "sharpness");
     assert_eq!(m.ni, Some(1.19713), "Ni");
     assert_eq!(
@@ -452,18 +489,7 @@ fn load_mtl_reports_io_errors_and_names_the_path() {
 fn utf16_mtl_with_bom_reads_like_utf8() {
     let text = "newmtl red\r\nKd 1 0 0\r\nNs 60\r\n";
     for big_endian in [false, true] {
-        let mut b = if big_endian {
-            vec![0xFE, 0xFF]
-        } else {
-            vec![0xFF, 0xFE]
-        };
-        for u in text.encode_utf16() {
-            b.extend(if big_endian {
-                u.to_be_bytes()
-            } else {
-                u.to_le_bytes()
-            });
-        }
+        let b = utf16_with_bom(text, big_endian);
         let lib = parse_mtl(&b, "u16.mtl", Strictness::Strict).expect("UTF-16 is read");
         assert_eq!(lib.materials[0].name, "red", "big-endian {big_endian}");
         assert_eq!(lib.materials[0].kd, rgb(1.0, 0.0, 0.0), "Kd");

@@ -18,6 +18,12 @@ fn load(name: &str) -> ObjModel {
     load_obj(path(name), &ObjOptions::default()).unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// Asserts that the file `name` loads to the triangles `expected`; `what`
+/// names the case.
+fn assert_triangles(name: &str, expected: &[[u32; 3]], what: &str) {
+    assert_eq!(load(name).triangles, expected, "{name}: {what}");
+}
+
 fn strict() -> ObjOptions {
     ObjOptions {
         strictness: Strictness::Strict,
@@ -69,33 +75,17 @@ fn pippo_has_two_runs() {
 
 #[test]
 fn polygons_are_fans_from_the_first_vertex() {
-    assert_eq!(
-        load("obj_quad.obj").triangles,
-        [[0, 1, 2], [0, 2, 3]],
-        "quad"
-    );
-    assert_eq!(
-        load("obj_pentagon.obj").triangles,
-        [[0, 1, 2], [0, 2, 3], [0, 3, 4]],
-        "pentagon"
-    );
+    assert_triangles("obj_quad.obj", &[[0, 1, 2], [0, 2, 3]], "quad");
+    let pentagon = [[0, 1, 2], [0, 2, 3], [0, 3, 4]];
+    assert_triangles("obj_pentagon.obj", &pentagon, "pentagon");
     // Concave at vertex 4 (index 3): the fan from vertex 1 still covers the
     // outline here, because vertex 1 sees every other vertex.
-    let concave = load("obj_concave_pentagon.obj");
-    assert_eq!(
-        concave.triangles,
-        [[0, 1, 2], [0, 2, 3], [0, 3, 4]],
-        "concave: same fan"
-    );
+    assert_triangles("obj_concave_pentagon.obj", &pentagon, "concave: same fan");
 }
 
 #[test]
 fn negative_indices() {
-    assert_eq!(
-        load("obj_negative_indices.obj").triangles,
-        [[0, 1, 2]],
-        "relative"
-    );
+    assert_triangles("obj_negative_indices.obj", &[[0, 1, 2]], "relative");
     let e = error("obj_negative_index_out_of_range.obj");
     assert!(
         e.contains("obj_negative_index_out_of_range.obj:4:3: f: relative vertex index -4"),
@@ -240,11 +230,7 @@ fn two_libraries_on_one_line() {
 
 #[test]
 fn line_continuation_and_w() {
-    assert_eq!(
-        load("obj_line_continuation.obj").triangles,
-        [[0, 1, 2]],
-        "joined"
-    );
+    assert_triangles("obj_line_continuation.obj", &[[0, 1, 2]], "joined");
     let w = load("obj_vertex_w.obj");
     assert_eq!(
         w.positions[3],

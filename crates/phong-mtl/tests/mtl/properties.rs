@@ -65,6 +65,21 @@ fn write(ms: &[Gen]) -> String {
     s
 }
 
+/// Fewer than `max_lines` lines, each a keyword from `kw` followed by up to
+/// five arguments from `arg`.
+fn soup(
+    kw: impl Strategy<Value = &'static str>,
+    arg: impl Strategy<Value = String>,
+    max_lines: usize,
+) -> impl Strategy<Value = String> {
+    prop::collection::vec((kw, prop::collection::vec(arg, 0..6)), 0..max_lines).prop_map(|lines| {
+        lines
+            .into_iter()
+            .map(|(k, a)| format!("{k} {}\n", a.join(" ")))
+            .collect()
+    })
+}
+
 /// Lines that look like MTL: known keywords with random arguments.
 fn mtl_soup() -> impl Strategy<Value = String> {
     let kw = prop::sample::select(vec![
@@ -105,12 +120,7 @@ fn mtl_soup() -> impl Strategy<Value = String> {
         (-20i64..20).prop_map(|i| i.to_string()),
         "[ -~]{0,6}",
     ];
-    prop::collection::vec((kw, prop::collection::vec(arg, 0..6)), 0..30).prop_map(|lines| {
-        lines
-            .into_iter()
-            .map(|(k, a)| format!("{k} {}\n", a.join(" ")))
-            .collect()
-    })
+    soup(kw, arg, 30)
 }
 
 /// Lines that look like OBJ.
@@ -125,12 +135,7 @@ fn obj_soup() -> impl Strategy<Value = String> {
         any::<f32>().prop_map(|f| f.to_string()),
         "[ -~]{0,5}",
     ];
-    prop::collection::vec((kw, prop::collection::vec(arg, 0..6)), 0..40).prop_map(|lines| {
-        lines
-            .into_iter()
-            .map(|(k, a)| format!("{k} {}\n", a.join(" ")))
-            .collect()
-    })
+    soup(kw, arg, 40)
 }
 
 /// Valid OBJ files: random vertices and faces with in-range indices

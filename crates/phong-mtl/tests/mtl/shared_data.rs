@@ -34,17 +34,7 @@ fn tobj_mtl(bytes: &[u8]) -> TobjMtl {
 }
 
 fn tobj_obj(path: &Path) -> (String, Option<usize>) {
-    #[allow(
-        clippy::needless_update,
-        reason = "tobj's cargo features, which other crates may enable, add fields"
-    )]
-    let opts = tobj::LoadOptions {
-        single_index: false,
-        triangulate: true,
-        ignore_points: true,
-        ignore_lines: true,
-        ..tobj::LoadOptions::default()
-    };
+    let opts = crate::common::tobj_options();
     match catch_unwind(|| tobj::load_obj(path, &opts)) {
         Ok(Ok((models, mats))) => {
             let tris: usize = models.iter().map(|m| m.mesh.indices.len() / 3).sum();

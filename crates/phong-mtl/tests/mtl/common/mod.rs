@@ -32,18 +32,24 @@ pub(crate) enum Verdict {
     Skipped(&'static str),
 }
 
-fn tobj_triangles(bytes: &[u8]) -> Result<Vec<[[u32; 3]; 3]>, String> {
-    #[allow(
-        clippy::needless_update,
-        reason = "tobj's cargo features, which other crates may enable, add fields"
-    )]
-    let options = tobj::LoadOptions {
+/// How the tests have tobj read an OBJ file: positions with their own indices,
+/// polygons triangulated, points and lines ignored (as `parse_obj` reads them).
+#[allow(
+    clippy::needless_update,
+    reason = "tobj's cargo features, which other crates may enable, add fields"
+)]
+pub(crate) fn tobj_options() -> tobj::LoadOptions {
+    tobj::LoadOptions {
         single_index: false,
         triangulate: true,
         ignore_points: true,
         ignore_lines: true,
         ..tobj::LoadOptions::default()
-    };
+    }
+}
+
+fn tobj_triangles(bytes: &[u8]) -> Result<Vec<[[u32; 3]; 3]>, String> {
+    let options = tobj_options();
     let result = catch_unwind(AssertUnwindSafe(|| {
         tobj::load_obj_buf(&mut &bytes[..], &options, |_| {
             Ok((Vec::new(), HashMap::new()))

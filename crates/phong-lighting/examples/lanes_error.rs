@@ -6,7 +6,10 @@
 //! cargo run --release -p phong-lighting --example lanes_error
 //! ```
 
-use phong_lighting::{FLUSH_THRESHOLD, LANES, Lanes, SpecularPower, specular_power_lanes};
+#[path = "../tests/common/powf_lanes.rs"]
+mod powf_lanes;
+
+use powf_lanes::{powf_lanes_bound, unflushed_powf_lanes};
 
 fn main() {
     let eps = f64::from(f32::EPSILON);
@@ -21,21 +24,11 @@ fn main() {
     println!("|---:|---:|---:|---:|");
     for n in [1.0f32, 2.0, 10.0, 32.0, 76.8, 128.0, 500.0, 1000.0, 1e4] {
         let (mut rel, mut abs, mut share) = (0.0f64, 0.0f64, 0.0f64);
-        for chunk in xs.chunks(LANES) {
-            let mut l = Lanes::splat(0.5);
-            l.0[..chunk.len()].copy_from_slice(chunk);
-            let p = specular_power_lanes(l, n, SpecularPower::Powf);
-            for (i, &xi) in chunk.iter().enumerate() {
-                let exact = f64::from(xi).powf(f64::from(n));
-                if exact < f64::from(FLUSH_THRESHOLD) * 1.001 {
-                    continue;
-                }
-                let d = (f64::from(p.0[i]) - exact).abs();
-                let y = f64::from(n) * f64::from(xi).log2();
-                rel = rel.max(d / exact / eps);
-                abs = abs.max(d / eps);
-                share = share.max(d / (exact * (4.0 + 2.0 * y.abs()) * eps));
-            }
+        for (xi, got, exact) in unflushed_powf_lanes(&xs, n) {
+            let d = (got - exact).abs();
+            rel = rel.max(d / exact / eps);
+            abs = abs.max(d / eps);
+            share = share.max(d / powf_lanes_bound(xi, n));
         }
         println!("| {n} | {rel:.2} | {abs:.2} | {share:.2} |");
     }

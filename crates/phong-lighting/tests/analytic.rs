@@ -77,6 +77,14 @@ macro_rules! analytic_tests {
                 }
             }
 
+            /// Every channel of `got` within `tol` of `want` (`what` names the case).
+            fn assert_near(got: $V, want: $V, tol: $t, what: &str) {
+                assert!(
+                    (got - want).abs().max_element() <= tol,
+                    "{what}: {got} vs {want}"
+                );
+            }
+
             const IA: $V = $V::new(0.25, 0.5, 1.0);
             const IL: $V = $V::new(0.9, 0.8, 0.7);
 
@@ -148,10 +156,7 @@ macro_rules! analytic_tests {
                         // R·V = 2(0.8)(0.64 − 0.36 ... ) is 1 up to rounding; (1 − ε)ⁿ for n = 1e4
                         // differs from 1 by up to n·ε.
                         let tol = (1.0 + n) * 4.0 * $t::EPSILON;
-                        assert!(
-                            (i - expected).abs().max_element() <= tol,
-                            "n {n} {power:?}: {i} vs {expected}"
-                        );
+                        assert_near(i, expected, tol, &format!("n {n} {power:?}"));
                     }
                 }
             }
@@ -344,10 +349,7 @@ macro_rules! analytic_tests {
                     let ambient = shade(&m, IA, &[], &p, &options);
                     assert_eq!(ambient, m.ka * IA, "no lights: ambient");
                     let sum = only_a + only_b - ambient;
-                    assert!(
-                        (both - sum).abs().max_element() <= EPS,
-                        "{options:?}: {both} vs {sum}"
-                    );
+                    assert_near(both, sum, EPS, &format!("{options:?}"));
                 }
             }
 

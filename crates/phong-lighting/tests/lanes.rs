@@ -3,6 +3,7 @@
 
 mod common;
 
+use common::powf_lanes::{powf_lanes_bound, unflushed_powf_lanes};
 use common::{hemisphere_dvec3, rgb, shininess, to_f32, unit_dvec3};
 use glam::Vec3;
 use phong_lighting::{
@@ -19,14 +20,6 @@ const POWERS: [SpecularPower; 4] = [
     SpecularPower::Schlick,
 ];
 const MODELS: [SpecularModel; 2] = [SpecularModel::Reflection, SpecularModel::HalfVector];
-
-/// The documented bound of the lanes' `Powf`: `xⁿ·(4 + 2·|n·log₂ x|)·ε`
-/// relative to the exact power (ε = 2⁻²³).
-fn powf_lanes_bound(x: f32, n: f32) -> f64 {
-    let exact = f64::from(x).powf(f64::from(n));
-    let y = f64::from(n) * f64::from(x).log2();
-    exact * (4.0 + 2.0 * y.abs()) * f64::from(f32::EPSILON)
-}
 
 /// Whether the option evaluates `powf` (`Integer` falls back to it for an
 /// exponent that is not an integer).
@@ -299,20 +292,11 @@ fn powf_lanes_bound_on_a_grid() {
     for n in [
         0.0f32, 0.25, 1.0, 2.0, 5.0, 10.0, 27.897_436, 128.0, 500.0, 1e4,
     ] {
-        for chunk in xs.chunks(LANES) {
-            let mut x = Lanes::splat(0.5);
-            x.0[..chunk.len()].copy_from_slice(chunk);
-            let p = specular_power_lanes(x, n, SpecularPower::Powf);
-            for (i, &xi) in chunk.iter().enumerate() {
-                let exact = f64::from(xi).powf(f64::from(n));
-                if exact < f64::from(FLUSH_THRESHOLD) * 1.001 {
-                    continue;
-                }
-                let d = (f64::from(p.0[i]) - exact).abs();
-                let tol = powf_lanes_bound(xi, n);
-                assert!(d <= tol, "x {xi} n {n}: {} vs {exact}", p.0[i]);
-                worst = worst.max(d / tol);
-            }
+        for (xi, got, exact) in unflushed_powf_lanes(&xs, n) {
+            let d = (got - exact).abs();
+            let tol = powf_lanes_bound(xi, n);
+            assert!(d <= tol, "x {xi} n {n}: {got} vs {exact}");
+            worst = worst.max(d / tol);
         }
     }
     assert!(

@@ -208,6 +208,42 @@ fn near_discontinuity(
     })
 }
 
+/// The inputs of the no-NaN tests in the precision of `$lib` (`phong_lighting`
+/// or `phong_lighting::f64`, vectors `$V`), from 25 numbers `$v`, three a
+/// vector: a material of illum `$illum`, a point and a directional light, a
+/// surface point, and the ambient intensity.
+macro_rules! finite_inputs {
+    ($lib:path, $V:ident, $v:expr, $illum:expr) => {{
+        use $lib::{Light, Material, SurfacePoint};
+        let v = &$v;
+        let vec = |i: usize| $V::new(v[i], v[i + 1], v[i + 2]);
+        let m = Material {
+            ka: vec(0),
+            kd: vec(3),
+            ks: vec(6),
+            ke: vec(9),
+            shininess: v[12],
+            illum: Illum::from_mtl($illum).0,
+        };
+        let lights = [
+            Light::Point {
+                position: vec(13),
+                intensity: vec(16),
+            },
+            Light::Directional {
+                to_light: vec(19),
+                intensity: vec(16),
+            },
+        ];
+        let p = SurfacePoint {
+            position: vec(22),
+            normal: vec(19),
+            to_viewer: vec(13),
+        };
+        (m, lights, p, vec(3))
+    }};
+}
+
 proptest! {
     #[test]
     fn f32_matches_the_f64_reference(
@@ -343,46 +379,28 @@ proptest! {
         prop_assert!((a - b).abs().max_element() <= tol, "{a} vs {b}");
     }
 
+    /// Any finite f32 input (`v32`) and any finite f64 input (`v64`), each
+    /// with the same illum, model and power: no NaN from `shade` in either
+    /// precision, and `shade_clamped` (f32) in [0, 1].
     #[test]
-    fn no_nan_for_any_finite_input_f32(
-        v in prop::collection::vec(
+    fn no_nan_for_any_finite_input(
+        v32 in prop::collection::vec(
             proptest::num::f32::NORMAL | proptest::num::f32::SUBNORMAL | proptest::num::f32::ZERO, 25),
-        illum in 0u32..3,
-        model in 0usize..2,
-        power in 0usize..4,
-    ) {
-        let vec = |i: usize| Vec3::new(v[i], v[i + 1], v[i + 2]);
-        let m = Material { ka: vec(0), kd: vec(3), ks: vec(6), ke: vec(9), shininess: v[12], illum: Illum::from_mtl(illum).0 };
-        let lights = [
-            Light::Point { position: vec(13), intensity: vec(16) },
-            Light::Directional { to_light: vec(19), intensity: vec(16) },
-        ];
-        let p = SurfacePoint { position: vec(22), normal: vec(19), to_viewer: vec(13) };
-        let options = ShadeOptions { specular: MODELS[model], power: POWERS[power] };
-        let i = shade(&m, vec(3), &lights, &p, &options);
-        prop_assert!(!i.is_nan(), "{i}");
-        let c = phong_lighting::shade_clamped(&m, vec(3), &lights, &p, &options);
-        prop_assert!(c.cmpge(Vec3::ZERO).all() && c.cmple(Vec3::ONE).all(), "{c}");
-    }
-
-    #[test]
-    fn no_nan_for_any_finite_input_f64(
-        v in prop::collection::vec(
+        v64 in prop::collection::vec(
             proptest::num::f64::NORMAL | proptest::num::f64::SUBNORMAL | proptest::num::f64::ZERO, 25),
         illum in 0u32..3,
         model in 0usize..2,
         power in 0usize..4,
     ) {
-        let vec = |i: usize| DVec3::new(v[i], v[i + 1], v[i + 2]);
-        let m = p64::Material { ka: vec(0), kd: vec(3), ks: vec(6), ke: vec(9), shininess: v[12], illum: Illum::from_mtl(illum).0 };
-        let lights = [
-            p64::Light::Point { position: vec(13), intensity: vec(16) },
-            p64::Light::Directional { to_light: vec(19), intensity: vec(16) },
-        ];
-        let p = p64::SurfacePoint { position: vec(22), normal: vec(19), to_viewer: vec(13) };
         let options = ShadeOptions { specular: MODELS[model], power: POWERS[power] };
-        let i = p64::shade(&m, vec(3), &lights, &p, &options);
-        prop_assert!(!i.is_nan(), "{i}");
+        let (m, lights, p, ia) = finite_inputs!(phong_lighting, Vec3, v32, illum);
+        let i = shade(&m, ia, &lights, &p, &options);
+        prop_assert!(!i.is_nan(), "f32: {i}");
+        let c = phong_lighting::shade_clamped(&m, ia, &lights, &p, &options);
+        prop_assert!(c.cmpge(Vec3::ZERO).all() && c.cmple(Vec3::ONE).all(), "f32 clamped: {c}");
+        let (m, lights, p, ia) = finite_inputs!(phong_lighting::f64, DVec3, v64, illum);
+        let i = p64::shade(&m, ia, &lights, &p, &options);
+        prop_assert!(!i.is_nan(), "f64: {i}");
     }
 
     #[test]

@@ -13,16 +13,22 @@
 //! emulates no AVX-512: `auto` runs the AVX2 path there); one render thread.
 //! Instructions per frame are `(Ir(k frames) − Ir(1 frame)) / (k − 1)`,
 //! which removes start-up and loading. The scene is the llvmpipe peer's
-//! `bunny_phong_blinn.json`: camera at (0, 0.25, 2.3), two point lights and a
-//! directional one, the `clay` material (`Ns 16`), half-vector specular; the
-//! model is scaled into the unit sphere.
+//! `bunny_phong_blinn.json` (`tests/data/peer/`, built into the example): its
+//! camera at (0, 0.25, 2.3), background, ambient light, two point lights and
+//! a directional one and half-vector specular, with the `clay` material
+//! (`Ns 16`); the model is scaled into the unit sphere.
 
+use std::path::Path;
 use std::process::ExitCode;
 
 use glam::Vec3;
-use phong_lighting::{Light, Material, SpecularModel};
+use phong_lighting::Material;
 use phong_mtl::{ObjOptions, load_obj};
 use phong_raster::{Mesh, RenderOptions, Renderer, Scene, Shading, SimdPath, icosphere};
+use phong_scene::SceneFile;
+
+/// The llvmpipe peer's scene file that this example renders.
+const PEER_SCENE: &str = include_str!("../tests/data/peer/bunny_phong_blinn.json");
 
 fn mesh(model: &str) -> Result<Mesh, String> {
     if let Some(level) = model.strip_prefix("ico").and_then(|l| l.parse().ok()) {
@@ -93,24 +99,18 @@ fn main() -> ExitCode {
         eprintln!("{model}: {e}");
         return ExitCode::from(1);
     }
+    let peer = match SceneFile::parse(PEER_SCENE, "bunny_phong_blinn.json", Path::new("")) {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("{e}");
+            return ExitCode::from(1);
+        }
+    };
     let scene = Scene {
-        camera: phong_testkit::harness_camera(Vec3::new(0.0, 0.25, 2.3), Vec3::ZERO),
-        background: Vec3::ZERO,
-        ambient: Vec3::splat(0.2),
-        lights: vec![
-            Light::Point {
-                position: Vec3::new(2.0, 3.0, 3.0),
-                intensity: Vec3::splat(0.8),
-            },
-            Light::Point {
-                position: Vec3::new(-3.0, 1.0, 1.0),
-                intensity: Vec3::new(0.3, 0.3, 0.45),
-            },
-            Light::Directional {
-                to_light: Vec3::new(0.0, 1.0, 0.5),
-                intensity: Vec3::splat(0.1),
-            },
-        ],
+        camera: peer.camera.to_camera(),
+        background: peer.background.as_vec3(),
+        ambient: peer.ambient.as_vec3(),
+        lights: peer.lights.iter().map(|l| l.to_f32()).collect(),
         materials: vec![Material {
             ka: Vec3::new(0.25, 0.22, 0.20),
             kd: Vec3::new(0.75, 0.68, 0.60),
@@ -124,7 +124,7 @@ fn main() -> ExitCode {
         width,
         height,
         shading,
-        specular: SpecularModel::HalfVector,
+        specular: peer.specular,
         threads: Some(1),
         simd,
         ..RenderOptions::default()

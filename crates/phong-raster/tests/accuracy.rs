@@ -10,7 +10,7 @@
 mod common;
 
 use glam::{DVec3, Vec3};
-use phong_lighting::{Light, Material, SpecularModel};
+use phong_lighting::{Material, SpecularModel};
 use phong_raster::{
     AnalyticSphere, ReferenceDifference, ReferenceOptions, RenderOptions, Scene, Shading,
     raycast_sphere, render, uv_sphere,
@@ -25,17 +25,7 @@ const MARGIN: u32 = 3;
 const SIZE: u32 = 256;
 
 fn scene(rings: u32) -> Scene {
-    Scene {
-        camera: common::camera(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO),
-        background: Vec3::ZERO,
-        ambient: Vec3::splat(0.1),
-        lights: vec![Light::Point {
-            position: Vec3::new(3.0, 3.0, 4.0),
-            intensity: Vec3::ONE,
-        }],
-        materials: vec![material()],
-        meshes: vec![uv_sphere(rings, 2 * rings)],
-    }
+    common::point_lit_scene(0.1, material(), uv_sphere(rings, 2 * rings))
 }
 
 fn material() -> Material {

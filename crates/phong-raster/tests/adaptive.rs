@@ -6,6 +6,8 @@
 //! `round(255·I)` within `⌊B⌋ + 1` steps (the rounding step: two values
 //! less than one step apart can round to neighbouring bytes).
 
+mod common;
+
 use glam::Vec3;
 use phong_lighting::{Light, Material, SpecularModel};
 use phong_raster::{
@@ -84,20 +86,8 @@ impl Case {
 /// The largest difference between two frames in 8-bit steps of the linear
 /// value, and in bytes after rounding.
 fn difference(a: &Frame, b: &Frame) -> (f64, u8) {
-    let linear = a
-        .color
-        .iter()
-        .zip(&b.color)
-        .map(|(x, y)| f64::from((*x - *y).abs().max_element()) * 255.0)
-        .fold(0.0, f64::max);
-    let bytes = a
-        .to_rgba8()
-        .iter()
-        .zip(b.to_rgba8())
-        .map(|(x, y)| x.abs_diff(y))
-        .max()
-        .unwrap_or(0);
-    (linear, bytes)
+    let linear = f64::from(common::max_difference(a, b)) * 255.0;
+    (linear, common::max_byte_difference(a, b))
 }
 
 /// Checks the claim for `case` with the bound loosened by `scale` (the
@@ -626,30 +616,14 @@ fn sphere_scene(n: f32) -> Scene {
     let mut mesh = icosphere(3);
     mesh.compute_normals(phong_math::NormalWeighting::Uniform)
         .expect("indices in range");
-    Scene {
-        camera: Camera {
-            eye: Vec3::new(0.0, 0.0, 3.0),
-            target: Vec3::ZERO,
-            up: Vec3::Y,
-            fovy_deg: 45.0,
-            near: 0.1,
-            far: 100.0,
-        },
-        background: Vec3::ZERO,
-        ambient: Vec3::splat(0.2),
-        lights: vec![Light::Point {
-            position: Vec3::new(3.0, 3.0, 4.0),
-            intensity: Vec3::ONE,
-        }],
-        materials: vec![Material {
-            ka: Vec3::splat(0.2),
-            kd: Vec3::new(0.6, 0.45, 0.3),
-            ks: Vec3::splat(0.4),
-            shininess: n,
-            ..Material::default()
-        }],
-        meshes: vec![mesh],
-    }
+    let material = Material {
+        ka: Vec3::splat(0.2),
+        kd: Vec3::new(0.6, 0.45, 0.3),
+        ks: Vec3::splat(0.4),
+        shininess: n,
+        ..Material::default()
+    };
+    common::point_lit_scene(0.2, material, mesh)
 }
 
 fn sphere_options(shading: Shading) -> RenderOptions {
@@ -661,15 +635,24 @@ fn sphere_options(shading: Shading) -> RenderOptions {
     }
 }
 
+/// `scene` rendered with [`sphere_options`] and `shading`.
+fn sphere_frame(scene: &Scene, shading: Shading) -> Frame {
+    render(scene, &sphere_options(shading)).expect("renders")
+}
+
+/// Adaptive shading at a budget of `b` steps.
+fn adaptive(b: f64) -> Shading {
+    Shading::Adaptive(Budget::new(b).expect("in range"))
+}
+
 /// The 1,280-triangle sphere at n = 500 (the study's case): within budget
 /// at every budget of the study; at 2 steps most of it is not lit per pixel.
 #[test]
 fn sphere_at_n_500_is_within_budget_and_mostly_not_per_pixel_at_2() {
     let scene = sphere_scene(500.0);
     for b in [0.25, 0.5, 1.0, 2.0] {
-        let budget = Budget::new(b).expect("in range");
-        let a = render(&scene, &sphere_options(Shading::Adaptive(budget))).expect("renders");
-        let p = render(&scene, &sphere_options(Shading::Phong)).expect("renders");
+        let a = sphere_frame(&scene, adaptive(b));
+        let p = sphere_frame(&scene, Shading::Phong);
         let (linear, bytes) = difference(&a, &p);
         let s = a.stats;
         println!(
@@ -685,8 +668,7 @@ fn sphere_at_n_500_is_within_budget_and_mostly_not_per_pixel_at_2() {
             s.pixels_shaded
         );
         assert!(s.phong.triangles > 0, "the highlight is lit per pixel");
-        let choices =
-            adaptive_choices(&scene, &sphere_options(Shading::Adaptive(budget))).expect("valid");
+        let choices = adaptive_choices(&scene, &sphere_options(adaptive(b))).expect("valid");
         assert_eq!(choices[0].len(), 1280);
         let phong = choices[0]
             .iter()
@@ -710,19 +692,15 @@ fn sphere_at_n_500_is_within_budget_and_mostly_not_per_pixel_at_2() {
 #[test]
 fn budget_zero_is_phong_bit_for_bit() {
     let scene = sphere_scene(50.0);
-    let a = render(
-        &scene,
-        &sphere_options(Shading::Adaptive(Budget::new(0.0).expect("in range"))),
-    )
-    .expect("renders");
-    let p = render(&scene, &sphere_options(Shading::Phong)).expect("renders");
+    let a = sphere_frame(&scene, adaptive(0.0));
+    let p = sphere_frame(&scene, Shading::Phong);
     assert!(a.color == p.color, "bit for bit");
     assert_eq!(a.stats.phong.pixels, a.stats.pixels_shaded);
     assert_eq!(p.stats.phong, a.stats.phong, "Phong counts as Phong");
-    let g = render(&scene, &sphere_options(Shading::Gouraud)).expect("renders");
+    let g = sphere_frame(&scene, Shading::Gouraud);
     assert_eq!(g.stats.gouraud.pixels, g.stats.pixels_shaded);
     assert_eq!(g.stats.phong.pixels + g.stats.flat.pixels, 0);
-    let f = render(&scene, &sphere_options(Shading::Flat)).expect("renders");
+    let f = sphere_frame(&scene, Shading::Flat);
     assert_eq!(f.stats.flat.pixels, f.stats.pixels_shaded);
     assert!(
         f.stats.flat.triangles > 600,
@@ -737,12 +715,8 @@ fn budget_zero_is_phong_bit_for_bit() {
 fn diffuse_at_a_large_budget_is_the_flat_frame() {
     let mut scene = sphere_scene(10.0);
     scene.materials[0].ks = Vec3::ZERO;
-    let a = render(
-        &scene,
-        &sphere_options(Shading::Adaptive(Budget::new(255.0).expect("in range"))),
-    )
-    .expect("renders");
-    let f = render(&scene, &sphere_options(Shading::Flat)).expect("renders");
+    let a = sphere_frame(&scene, adaptive(255.0));
+    let f = sphere_frame(&scene, Shading::Flat);
     assert!(a.color == f.color, "bit for bit");
     assert_eq!(a.stats.flat.pixels, a.stats.pixels_shaded);
 }

@@ -8,8 +8,7 @@ mod common;
 use glam::{DVec3, Vec3};
 use phong_lighting::{Light, Material, SpecularModel};
 use phong_raster::{
-    Camera, MaterialRun, Mesh, RenderOptions, Scene, Shading, Transform, icosphere, render,
-    uv_sphere,
+    Camera, Mesh, RenderOptions, Scene, Shading, Transform, icosphere, render, uv_sphere,
 };
 
 /// Per-channel tolerance in 1/255 units: one step of 8-bit rounding, which a
@@ -62,42 +61,36 @@ fn golden(name: &str, scene: &Scene, options: &RenderOptions) {
     common::check_golden(name, &frame, TOLERANCE, MAX_PIXELS);
 }
 
+/// `mesh` in the plastic material, shaded with `shading` and the reflection
+/// model, against `tests/golden/<name>.png`.
+fn golden_plastic(name: &str, mesh: Mesh, shading: Shading) {
+    golden(
+        name,
+        &sphere_scene(mesh, plastic()),
+        &opts(shading, SpecularModel::Reflection),
+    );
+}
+
 #[test]
 fn golden_icosphere_flat() {
-    golden(
-        "icosphere2_flat",
-        &sphere_scene(icosphere(2), plastic()),
-        &opts(Shading::Flat, SpecularModel::Reflection),
-    );
+    golden_plastic("icosphere2_flat", icosphere(2), Shading::Flat);
 }
 
 #[test]
 fn golden_icosphere_gouraud() {
     let mut m = icosphere(2);
     m.normals = None; // computed, as the scene format's default
-    golden(
-        "icosphere2_gouraud",
-        &sphere_scene(m, plastic()),
-        &opts(Shading::Gouraud, SpecularModel::Reflection),
-    );
+    golden_plastic("icosphere2_gouraud", m, Shading::Gouraud);
 }
 
 #[test]
 fn golden_icosphere_phong() {
-    golden(
-        "icosphere2_phong",
-        &sphere_scene(icosphere(2), plastic()),
-        &opts(Shading::Phong, SpecularModel::Reflection),
-    );
+    golden_plastic("icosphere2_phong", icosphere(2), Shading::Phong);
 }
 
 #[test]
 fn golden_icosphere_phong_slerp() {
-    golden(
-        "icosphere2_phong_slerp",
-        &sphere_scene(icosphere(2), plastic()),
-        &opts(Shading::PhongSlerp, SpecularModel::Reflection),
-    );
+    golden_plastic("icosphere2_phong_slerp", icosphere(2), Shading::PhongSlerp);
 }
 
 #[test]
@@ -129,18 +122,7 @@ fn golden_multi_object_with_clipped_floor() {
     }
     .apply(&mut cube_like);
     cube_like.normals = None;
-    cube_like.runs = vec![
-        MaterialRun {
-            first: 0,
-            count: 4,
-            material: 1,
-        },
-        MaterialRun {
-            first: 4,
-            count: 4,
-            material: 2,
-        },
-    ];
+    cube_like.runs = vec![common::run(0, 4, 1), common::run(4, 4, 2)];
     let floor = Mesh {
         positions: vec![
             Vec3::new(-4.0, -0.6, 4.0),
@@ -150,11 +132,7 @@ fn golden_multi_object_with_clipped_floor() {
         ],
         normals: None,
         triangles: vec![[0, 1, 2], [0, 2, 3]],
-        runs: vec![MaterialRun {
-            first: 0,
-            count: 2,
-            material: 3,
-        }],
+        runs: vec![common::run(0, 2, 3)],
     };
     let scene = Scene {
         camera: Camera {

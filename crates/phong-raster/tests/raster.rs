@@ -79,6 +79,11 @@ fn options(w: u32, h: u32, shading: Shading) -> RenderOptions {
     }
 }
 
+/// The colour of pixel (`x`, `y`), row 0 at the top.
+fn pixel(frame: &Frame, x: u32, y: u32) -> Vec3 {
+    frame.color[(y * frame.width + x) as usize]
+}
+
 fn covered(frame: &Frame) -> Vec<bool> {
     frame.color.iter().map(|c| c.x > 0.5).collect()
 }
@@ -378,16 +383,21 @@ fn assert_coverage_matches(cam: Camera, t: [Vec3; 3], w: u32, h: u32, what: &str
     );
 }
 
-#[test]
-fn a_triangle_through_the_eye_plane_renders_its_visible_part() {
-    let cam = Camera {
+/// A camera at the origin looking down −z, 60° field of view, near 0.1.
+fn origin_camera() -> Camera {
+    Camera {
         eye: Vec3::ZERO,
         target: Vec3::NEG_Z,
         up: Vec3::Y,
         fovy_deg: 60.0,
         near: 0.1,
         far: 100.0,
-    };
+    }
+}
+
+#[test]
+fn a_triangle_through_the_eye_plane_renders_its_visible_part() {
+    let cam = origin_camera();
     // A floor triangle reaching from far in front of the eye to behind it
     // (one vertex at w < 0), and one with two vertices behind the eye.
     let cases = [
@@ -429,14 +439,7 @@ fn a_triangle_through_the_eye_plane_renders_its_visible_part() {
 
 #[test]
 fn a_triangle_entirely_behind_the_eye_draws_nothing() {
-    let cam = Camera {
-        eye: Vec3::ZERO,
-        target: Vec3::NEG_Z,
-        up: Vec3::Y,
-        fovy_deg: 60.0,
-        near: 0.1,
-        far: 100.0,
-    };
+    let cam = origin_camera();
     let t = [
         Vec3::new(-1.0, -1.0, 1.0),
         Vec3::new(1.0, -1.0, 1.0),
@@ -823,18 +826,7 @@ fn output_is_bit_identical_for_any_thread_count() {
         meshes: vec![
             sphere,
             Mesh {
-                runs: vec![
-                    phong_raster::MaterialRun {
-                        first: 0,
-                        count: 100,
-                        material: 1,
-                    },
-                    phong_raster::MaterialRun {
-                        first: 100,
-                        count: 124,
-                        material: 0,
-                    },
-                ],
+                runs: vec![common::run(0, 100, 1), common::run(100, 124, 0)],
                 ..small
             },
         ],
@@ -893,11 +885,7 @@ fn two_layer_scene(near_first: bool) -> Scene {
         ],
         normals: None,
         triangles: vec![[0, 1, 2], [0, 2, 3]],
-        runs: vec![phong_raster::MaterialRun {
-            first: 0,
-            count: 2,
-            material,
-        }],
+        runs: vec![common::run(0, 2, material)],
     };
     let near = square(0.2, 0.4, 0);
     let far = square(-0.2, 0.7, 1);
@@ -919,14 +907,10 @@ fn the_nearer_surface_wins_in_any_draw_order() {
     assert_eq!(a.color, b.color, "draw order must not matter");
     // The centre pixel sees the near red square; a pixel between the two
     // outlines sees the far green one.
-    assert_eq!(
-        a.color[(16 * N + 16) as usize],
-        Vec3::X,
-        "centre: near square"
-    );
+    assert_eq!(pixel(&a, 16, 16), Vec3::X, "centre: near square");
     // Pixel 7 of row 16: NDC x = 7.5/16 − 1 ≈ −0.53, inside the far square (±0.58) only.
     assert_eq!(
-        a.color[(16 * N + 7) as usize],
+        pixel(&a, 7, 16),
         Vec3::Y,
         "between the outlines: far square"
     );
@@ -970,34 +954,15 @@ fn material_runs_colour_their_triangles() {
         normals: None,
         // Upper-right triangle, then lower-left (image space).
         triangles: vec![[0, 2, 1], [0, 3, 2]],
-        runs: vec![
-            phong_raster::MaterialRun {
-                first: 0,
-                count: 1,
-                material: 1,
-            },
-            phong_raster::MaterialRun {
-                first: 1,
-                count: 1,
-                material: 0,
-            },
-        ],
+        runs: vec![common::run(0, 1, 1), common::run(1, 1, 0)],
     };
     let scene = Scene {
         materials: vec![colour_material(Vec3::X), colour_material(Vec3::Z)],
         ..coverage_scene(screen_camera(), vec![m])
     };
     let f = render(&scene, &options(N, N, Shading::Phong)).expect("renders");
-    assert_eq!(
-        f.color[(2 * N + 28) as usize],
-        Vec3::Z,
-        "upper right: run 0 → material 1"
-    );
-    assert_eq!(
-        f.color[(28 * N + 2) as usize],
-        Vec3::X,
-        "lower left: run 1 → material 0"
-    );
+    assert_eq!(pixel(&f, 28, 2), Vec3::Z, "upper right: run 0 → material 1");
+    assert_eq!(pixel(&f, 2, 28), Vec3::X, "lower left: run 1 → material 0");
 }
 
 #[test]

@@ -2,7 +2,9 @@
 
 use glam::{DVec3, Vec3};
 use phong_lighting::{Illum, Light, Material, SpecularModel};
-use phong_raster::{AnalyticSphere, Camera, ReferenceOptions, Scene, raycast_sphere};
+use phong_raster::{
+    AnalyticSphere, Camera, ReferenceImage, ReferenceOptions, Scene, raycast_sphere,
+};
 use proptest::prelude::*;
 
 /// The closed forms below and the ray caster both run in f64 on coordinates
@@ -23,6 +25,61 @@ fn scene(camera: Camera, ambient: Vec3, lights: Vec<Light>) -> Scene {
         materials: Vec::new(),
         meshes: Vec::new(),
     }
+}
+
+/// A sphere of the default material.
+fn plain_sphere(center: DVec3, radius: f64) -> AnalyticSphere {
+    AnalyticSphere {
+        center,
+        radius,
+        material: Material::default(),
+    }
+}
+
+/// A `width × height` image with the default specular model.
+fn size(width: u32, height: u32) -> ReferenceOptions {
+    ReferenceOptions {
+        width,
+        height,
+        ..Default::default()
+    }
+}
+
+/// The material of the two lit cases below, with exponent `shininess`.
+fn lit_material(shininess: f32) -> Material {
+    Material {
+        ka: Vec3::new(0.3, 0.2, 0.1),
+        kd: Vec3::new(0.5, 0.25, 0.125),
+        ks: Vec3::new(0.25, 0.5, 0.375),
+        ke: Vec3::ZERO,
+        shininess,
+        illum: Illum::Specular,
+    }
+}
+
+/// The centre of the sphere of the lit cases.
+const LIT_CENTER: DVec3 = DVec3::new(0.3, 0.1, -0.2);
+/// The radius of the sphere of the lit cases.
+const LIT_RADIUS: f64 = 1.5;
+
+/// The sphere at [`LIT_CENTER`] of radius [`LIT_RADIUS`] in `material`, as the
+/// reference casts it into a `w × h` image with `specular` (the lit cases).
+fn cast_lit_sphere(
+    sc: &Scene,
+    material: Material,
+    (w, h): (u32, u32),
+    specular: SpecularModel,
+) -> ReferenceImage {
+    let sphere = AnalyticSphere {
+        center: LIT_CENTER,
+        radius: LIT_RADIUS,
+        material,
+    };
+    let options = ReferenceOptions {
+        specular,
+        ..size(w, h)
+    };
+    raycast_sphere(sc, &sphere, &options).expect("a valid camera")
 }
 
 fn oblique_camera() -> Camera {
@@ -55,16 +112,8 @@ fn pixel_ray(cam: &Camera, w: u32, h: u32, x: u32, y: u32) -> DVec3 {
 fn light_at_eye_case(specular: SpecularModel) {
     let cam = oblique_camera();
     let (w, h) = (61, 47);
-    let center = DVec3::new(0.3, 0.1, -0.2);
-    let radius = 1.5;
-    let material = Material {
-        ka: Vec3::new(0.3, 0.2, 0.1),
-        kd: Vec3::new(0.5, 0.25, 0.125),
-        ks: Vec3::new(0.25, 0.5, 0.375),
-        ke: Vec3::ZERO,
-        shininess: 7.0,
-        illum: Illum::Specular,
-    };
+    let (center, radius) = (LIT_CENTER, LIT_RADIUS);
+    let m = lit_material(7.0);
     let (ia, il) = (Vec3::new(0.5, 0.25, 1.0), Vec3::new(0.75, 1.0, 0.5));
     let sc = scene(
         cam,
@@ -74,17 +123,7 @@ fn light_at_eye_case(specular: SpecularModel) {
             intensity: il,
         }],
     );
-    let sphere = AnalyticSphere {
-        center,
-        radius,
-        material,
-    };
-    let options = ReferenceOptions {
-        width: w,
-        height: h,
-        specular,
-    };
-    let img = raycast_sphere(&sc, &sphere, &options).expect("a valid camera");
+    let img = cast_lit_sphere(&sc, m, (w, h), specular);
     let to_center = center - cam.eye.as_dvec3();
     let dist = to_center.length();
     let (mut hits, mut checked) = (0, 0);
@@ -107,7 +146,6 @@ fn light_at_eye_case(specular: SpecularModel) {
                     SpecularModel::HalfVector => cos_i,
                     other => panic!("no closed form for {other:?}"),
                 };
-                let m = &sphere.material;
                 (m.ka.as_dvec3() * ia.as_dvec3()
                     + il.as_dvec3()
                         * (m.kd.as_dvec3() * cos_i + m.ks.as_dvec3() * spec_base.powf(7.0)))
@@ -179,16 +217,8 @@ fn naive_case(specular: SpecularModel) {
     // geometry (the closed forms above need L = V).
     let cam = oblique_camera();
     let (w, h) = (53, 41);
-    let center = DVec3::new(0.3, 0.1, -0.2);
-    let radius = 1.5;
-    let material = Material {
-        ka: Vec3::new(0.3, 0.2, 0.1),
-        kd: Vec3::new(0.5, 0.25, 0.125),
-        ks: Vec3::new(0.25, 0.5, 0.375),
-        ke: Vec3::ZERO,
-        shininess: 23.0,
-        illum: Illum::Specular,
-    };
+    let (center, radius) = (LIT_CENTER, LIT_RADIUS);
+    let material = lit_material(23.0);
     let ia = Vec3::new(0.5, 0.25, 1.0);
     let lamp = Vec3::new(-3.0, 4.0, 2.5);
     let sun = Vec3::new(1.0, -0.5, 2.0);
@@ -207,17 +237,7 @@ fn naive_case(specular: SpecularModel) {
             },
         ],
     );
-    let sphere = AnalyticSphere {
-        center,
-        radius,
-        material,
-    };
-    let options = ReferenceOptions {
-        width: w,
-        height: h,
-        specular,
-    };
-    let img = raycast_sphere(&sc, &sphere, &options).expect("a valid camera");
+    let img = cast_lit_sphere(&sc, material, (w, h), specular);
     let eye = cam.eye.as_dvec3();
     let mut checked = 0;
     for y in 0..h {
@@ -282,21 +302,8 @@ fn rows_start_at_the_top_and_x_grows_to_the_right() {
         far: 100.0,
     };
     let sc = scene(cam, Vec3::ONE, Vec::new());
-    let sphere = AnalyticSphere {
-        center: DVec3::new(1.0, 1.0, 0.0),
-        radius: 0.3,
-        material: Material::default(),
-    };
-    let img = raycast_sphere(
-        &sc,
-        &sphere,
-        &ReferenceOptions {
-            width: 40,
-            height: 40,
-            ..Default::default()
-        },
-    )
-    .expect("a valid camera");
+    let sphere = plain_sphere(DVec3::new(1.0, 1.0, 0.0), 0.3);
+    let img = raycast_sphere(&sc, &sphere, &size(40, 40)).expect("a valid camera");
     let covered: Vec<(usize, usize)> = (0..40 * 40)
         .filter(|&i| img.covered[i])
         .map(|i| (i % 40, i / 40))
@@ -319,53 +326,29 @@ fn a_sphere_behind_the_near_plane_shows_its_back_side_or_nothing() {
         far: 3.0,
     };
     let sc = scene(cam, Vec3::ONE, Vec::new());
-    let opts = ReferenceOptions {
-        width: 9,
-        height: 9,
-        ..Default::default()
-    };
+    let opts = size(9, 9);
     // The eye is inside the sphere: every ray hits its far side, at depth
     // ≈ 2 in [near, far].
-    let around = AnalyticSphere {
-        center: DVec3::new(0.0, 0.0, -0.5),
-        radius: 2.0,
-        material: Material::default(),
-    };
+    let around = plain_sphere(DVec3::new(0.0, 0.0, -0.5), 2.0);
     let img = raycast_sphere(&sc, &around, &opts).expect("a valid camera");
     assert!(
         img.covered.iter().all(|&c| c),
         "the far side of an enclosing sphere covers the view"
     );
     // Entirely closer than the near plane: nothing.
-    let close = AnalyticSphere {
-        center: DVec3::new(0.0, 0.0, -0.5),
-        radius: 0.25,
-        material: Material::default(),
-    };
+    let close = plain_sphere(DVec3::new(0.0, 0.0, -0.5), 0.25);
     let img = raycast_sphere(&sc, &close, &opts).expect("a valid camera");
     assert!(img.covered.iter().all(|&c| !c), "clipped by the near plane");
     // Entirely beyond the far plane: nothing.
-    let far = AnalyticSphere {
-        center: DVec3::new(0.0, 0.0, -10.0),
-        radius: 1.0,
-        material: Material::default(),
-    };
+    let far = plain_sphere(DVec3::new(0.0, 0.0, -10.0), 1.0);
     let img = raycast_sphere(&sc, &far, &opts).expect("a valid camera");
     assert!(img.covered.iter().all(|&c| !c), "clipped by the far plane");
 }
 
 #[test]
 fn invalid_cameras_and_huge_images_give_none() {
-    let sphere = AnalyticSphere {
-        center: DVec3::ZERO,
-        radius: 1.0,
-        material: Material::default(),
-    };
-    let opts = ReferenceOptions {
-        width: 8,
-        height: 8,
-        ..Default::default()
-    };
+    let sphere = plain_sphere(DVec3::ZERO, 1.0);
+    let opts = size(8, 8);
     let good = oblique_camera();
     let bad = [
         Camera {
@@ -397,20 +380,12 @@ fn invalid_cameras_and_huge_images_give_none() {
             "{cam:?}"
         );
     }
-    let huge = ReferenceOptions {
-        width: 1 << 16,
-        height: 1 << 16,
-        ..Default::default()
-    };
+    let huge = size(1 << 16, 1 << 16);
     assert!(
         raycast_sphere(&scene(good, Vec3::ONE, Vec::new()), &sphere, &huge).is_none(),
         "2³² pixels"
     );
-    let empty = ReferenceOptions {
-        width: 0,
-        height: 5,
-        ..Default::default()
-    };
+    let empty = size(0, 5);
     let img = raycast_sphere(&scene(good, Vec3::ONE, Vec::new()), &sphere, &empty)
         .expect("an empty image");
     assert!(
@@ -432,21 +407,8 @@ fn invalid_cameras_and_huge_images_give_none() {
 #[test]
 fn compare_splits_interior_and_silhouette() {
     let sc = scene(oblique_camera(), Vec3::splat(0.5), Vec::new());
-    let sphere = AnalyticSphere {
-        center: DVec3::new(0.3, 0.1, -0.2),
-        radius: 0.7,
-        material: Material::default(),
-    };
-    let img = raycast_sphere(
-        &sc,
-        &sphere,
-        &ReferenceOptions {
-            width: 32,
-            height: 24,
-            ..Default::default()
-        },
-    )
-    .expect("a valid camera");
+    let sphere = plain_sphere(DVec3::new(0.3, 0.1, -0.2), 0.7);
+    let img = raycast_sphere(&sc, &sphere, &size(32, 24)).expect("a valid camera");
     let same: Vec<Vec3> = img.color.iter().map(|c| c.as_vec3()).collect();
     let d = img.compare(&same, 1).expect("same size");
     // f32 rounding of values in [0, 1]: ≤ 2⁻²⁵.
@@ -507,7 +469,7 @@ proptest! {
         ]);
         let material = Material { ks: Vec3::splat(0.5), shininess, ..Material::default() };
         let sphere = AnalyticSphere { center: DVec3::ZERO, radius, material };
-        let img = raycast_sphere(&sc, &sphere, &ReferenceOptions { width: 15, height: 11, ..Default::default() })
+        let img = raycast_sphere(&sc, &sphere, &size(15, 11))
             .expect("a valid camera");
         for (c, &cov) in img.color.iter().zip(&img.covered) {
             prop_assert!(c.is_finite() && c.min_element() >= 0.0 && c.max_element() <= 1.0, "{}", c);

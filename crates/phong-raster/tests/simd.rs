@@ -8,11 +8,14 @@
 //! where the lanes' polynomial power carries the bound of
 //! `phong_lighting::shade_lanes`.
 
+mod common;
+
+use common::max_difference;
 use glam::Vec3;
 use phong_lighting::{Light, Material, SpecularModel, SpecularPower};
 use phong_raster::{
-    Camera, Frame, MaterialRun, Mesh, RenderError, RenderOptions, Renderer, Scene, Shading,
-    SimdPath, icosphere, render, uv_sphere,
+    Camera, Frame, Mesh, RenderError, RenderOptions, Renderer, Scene, Shading, SimdPath, icosphere,
+    render, uv_sphere,
 };
 use proptest::prelude::*;
 
@@ -55,18 +58,7 @@ fn scene(n: f32) -> Scene {
     mesh.triangles
         .extend(b.triangles.iter().map(|t| t.map(|i| i + offset)));
     let count_b = u32::try_from(b.triangles.len()).expect("small mesh");
-    mesh.runs = vec![
-        MaterialRun {
-            first: 0,
-            count: first_b,
-            material: 0,
-        },
-        MaterialRun {
-            first: first_b,
-            count: count_b,
-            material: 1,
-        },
-    ];
+    mesh.runs = vec![common::run(0, first_b, 0), common::run(first_b, count_b, 1)];
     Scene {
         camera: camera(),
         background: Vec3::new(0.05, 0.1, 0.15),
@@ -111,6 +103,16 @@ fn options(shading: Shading, specular: SpecularModel, power: SpecularPower) -> R
         power,
         ..RenderOptions::default()
     }
+}
+
+/// Phong shading, the reflection model and `powf`: the options of the
+/// tests that need one frame.
+fn phong_options() -> RenderOptions {
+    options(
+        Shading::Phong,
+        SpecularModel::Reflection,
+        SpecularPower::Powf,
+    )
 }
 
 fn frame(scene: &Scene, o: &RenderOptions, simd: SimdPath) -> Frame {
@@ -216,12 +218,7 @@ fn lanes_match_the_scalar_reference() {
                 let scalar = frame(&s, &o, SimdPath::Scalar);
                 // Flat and Gouraud light their faces and vertices in lanes too.
                 if power == SpecularPower::Powf {
-                    let worst = lanes
-                        .color
-                        .iter()
-                        .zip(&scalar.color)
-                        .map(|(a, b)| (*a - *b).abs().max_element())
-                        .fold(0.0f32, f32::max);
+                    let worst = max_difference(&lanes, &scalar);
                     assert!(
                         worst <= POWF_LANES_TOL,
                         "{o:?}: worst {worst:e} > {POWF_LANES_TOL:e}"
@@ -248,19 +245,10 @@ fn lanes_match_the_scalar_reference() {
 /// exponent differs from the reference by far more than the tolerance.
 #[test]
 fn the_tolerance_detects_a_wrong_exponent() {
-    let o = options(
-        Shading::Phong,
-        SpecularModel::Reflection,
-        SpecularPower::Powf,
-    );
+    let o = phong_options();
     let a = frame(&scene(300.0), &o, SimdPath::Auto);
     let b = frame(&scene(301.0), &o, SimdPath::Scalar);
-    let worst = a
-        .color
-        .iter()
-        .zip(&b.color)
-        .map(|(a, b)| (*a - *b).abs().max_element())
-        .fold(0.0f32, f32::max);
+    let worst = max_difference(&a, &b);
     assert!(
         worst > 100.0 * POWF_LANES_TOL,
         "n = 300 vs 301 differ by {worst:e}"
@@ -314,11 +302,7 @@ fn renderer_reuses_buffers_and_matches_render() {
 #[test]
 fn render_rgba8_checks_the_buffer_first() {
     let s = scene(40.0);
-    let o = options(
-        Shading::Phong,
-        SpecularModel::Reflection,
-        SpecularPower::Powf,
-    );
+    let o = phong_options();
     let mut r = Renderer::new(&o).expect("a renderer");
     let mut short = vec![9u8; 10];
     let e = r.render_rgba8(&s, &o, &mut short).expect_err("wrong size");
@@ -361,7 +345,7 @@ proptest! {
         let auto = frame(&s, &o, SimdPath::Auto);
         prop_assert!(bits(&auto) == bits(&base), "auto equals baseline");
         let scalar = frame(&s, &o, SimdPath::Scalar);
-        let worst = base.color.iter().zip(&scalar.color).map(|(a, b)| (*a - *b).abs().max_element()).fold(0.0f32, f32::max);
+        let worst = max_difference(&base, &scalar);
         prop_assert!(worst <= POWF_LANES_TOL, "worst {:e}", worst);
     }
 }
@@ -370,11 +354,7 @@ proptest! {
 #[test]
 fn a_refused_frame_touches_no_buffer() {
     let good = scene(40.0);
-    let o = options(
-        Shading::Phong,
-        SpecularModel::Reflection,
-        SpecularPower::Powf,
-    );
+    let o = phong_options();
     let mut r = Renderer::new(&o).expect("a renderer");
     let mut frame = r.render(&good, &o).expect("first frame");
     let before = frame.clone();

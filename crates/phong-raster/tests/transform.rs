@@ -19,6 +19,11 @@ fn rot(deg: [f64; 3]) -> Transform {
     }
 }
 
+/// The rotation by `deg` takes `from` exactly to `to` (`what` names it).
+fn assert_rotates(deg: [f64; 3], from: DVec3, to: DVec3, what: &str) {
+    assert_eq!(rot(deg).transform_point(from), to, "{what}");
+}
+
 /// Rodrigues' rotation formula about a unit axis, written independently of
 /// the matrix product under test: v cos θ + (k × v) sin θ + k (k·v)(1 − cos θ).
 fn rodrigues(axis: DVec3, deg: f64, v: DVec3) -> DVec3 {
@@ -29,37 +34,17 @@ fn rodrigues(axis: DVec3, deg: f64, v: DVec3) -> DVec3 {
 #[test]
 fn ry_90_maps_x_to_minus_z() {
     // The harness' self-test [5]: right-hand rule about +y.
-    assert_eq!(
-        rot([0.0, 90.0, 0.0]).transform_point(DVec3::X),
-        DVec3::NEG_Z,
-        "Ry(90°)·x"
-    );
+    assert_rotates([0.0, 90.0, 0.0], DVec3::X, DVec3::NEG_Z, "Ry(90°)·x");
 }
 
 #[test]
 fn rotations_are_about_fixed_axes_x_then_y_then_z() {
     // [90, 90, 0]: Rx takes +y to +z, then Ry takes +z to +x.
-    assert_eq!(
-        rot([90.0, 90.0, 0.0]).transform_point(DVec3::Y),
-        DVec3::X,
-        "[90, 90, 0]·y"
-    );
-    assert_eq!(
-        rot([90.0, 0.0, 0.0]).transform_point(DVec3::Y),
-        DVec3::Z,
-        "Rx(90°)·y"
-    );
-    assert_eq!(
-        rot([0.0, 0.0, 90.0]).transform_point(DVec3::X),
-        DVec3::Y,
-        "Rz(90°)·x"
-    );
+    assert_rotates([90.0, 90.0, 0.0], DVec3::Y, DVec3::X, "[90, 90, 0]·y");
+    assert_rotates([90.0, 0.0, 0.0], DVec3::Y, DVec3::Z, "Rx(90°)·y");
+    assert_rotates([0.0, 0.0, 90.0], DVec3::X, DVec3::Y, "Rz(90°)·x");
     // [0, 90, 90]: Ry takes +x to −z, Rz leaves z.
-    assert_eq!(
-        rot([0.0, 90.0, 90.0]).transform_point(DVec3::X),
-        DVec3::NEG_Z,
-        "[0, 90, 90]·x"
-    );
+    assert_rotates([0.0, 90.0, 90.0], DVec3::X, DVec3::NEG_Z, "[0, 90, 90]·x");
 }
 
 #[test]

@@ -8,6 +8,8 @@
 
 use glam::{DVec3, Vec3};
 
+pub(crate) mod powf_lanes;
+
 /// The strategies every crate's tests share.
 pub(crate) use phong_testkit::{hemisphere_dvec3, rgb, shininess, unit_dvec3};
 

@@ -16,7 +16,8 @@
 use std::path::{Path, PathBuf};
 
 use glam::Vec3;
-use phong_raster::{Frame, Mesh};
+use phong_lighting::{Light, Material};
+use phong_raster::{Frame, MaterialRun, Mesh, Scene};
 
 /// `crates/phong-raster/tests/`.
 pub fn tests_dir() -> PathBuf {
@@ -88,6 +89,53 @@ pub fn obj_mesh(obj: &ObjData) -> Mesh {
         triangles: obj.triangles.clone(),
         runs: Vec::new(),
     }
+}
+
+/// The sphere view of the accuracy and adaptive tests: the harness camera at
+/// (0, 0, 3) looking at the origin, a black background, ambient `ambient`
+/// and one white point light at (3, 3, 4).
+pub fn point_lit_scene(ambient: f32, material: Material, mesh: Mesh) -> Scene {
+    Scene {
+        camera: camera(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO),
+        background: Vec3::ZERO,
+        ambient: Vec3::splat(ambient),
+        lights: vec![Light::Point {
+            position: Vec3::new(3.0, 3.0, 4.0),
+            intensity: Vec3::ONE,
+        }],
+        materials: vec![material],
+        meshes: vec![mesh],
+    }
+}
+
+/// The run of `count` triangles from `first` on, in material `material`.
+pub fn run(first: u32, count: u32, material: u32) -> MaterialRun {
+    MaterialRun {
+        first,
+        count,
+        material,
+    }
+}
+
+/// The largest channel difference between two equally sized frames (linear,
+/// f32).
+pub fn max_difference(a: &Frame, b: &Frame) -> f32 {
+    a.color
+        .iter()
+        .zip(&b.color)
+        .map(|(x, y)| (*x - *y).abs().max_element())
+        .fold(0.0, f32::max)
+}
+
+/// The largest difference between two frames' RGBA8 bytes
+/// ([`Frame::to_rgba8`]).
+pub fn max_byte_difference(a: &Frame, b: &Frame) -> u8 {
+    a.to_rgba8()
+        .iter()
+        .zip(b.to_rgba8())
+        .map(|(x, y)| x.abs_diff(y))
+        .max()
+        .unwrap_or(0)
 }
 
 /// RGB bytes (no alpha) of a frame, `round(255·clamp(I))`.

@@ -8,8 +8,9 @@
 //!     target/release/examples/frame_instructions MODEL SIZE SHADING SIMD FRAMES
 //! ```
 //!
-//! `MODEL` is an `.obj` path or `icoL`; `SIZE` `WxH`; `SHADING` `flat`,
-//! `gouraud`, `phong` or `phong-slerp`; `SIMD` a `SimdPath` name (callgrind
+//! `MODEL` is an `.obj` path or `icoL`; `SIZE` `WxH`; `SHADING` a `Shading`
+//! name (`flat`, `gouraud`, `phong`, `phong-slerp`, `adaptive` at the default
+//! budget); `SIMD` a `SimdPath` name (callgrind
 //! emulates no AVX-512: `auto` runs the AVX2 path there); one render thread.
 //! Instructions per frame are `(Ir(k frames) − Ir(1 frame)) / (k − 1)`,
 //! which removes start-up and loading. The scene is the llvmpipe peer's
@@ -69,13 +70,7 @@ fn main() -> ExitCode {
     };
     let parsed = (|| {
         let (w, h) = size.split_once('x')?;
-        let shading = match shading.as_str() {
-            "flat" => Shading::Flat,
-            "gouraud" => Shading::Gouraud,
-            "phong" => Shading::Phong,
-            "phong-slerp" => Shading::PhongSlerp,
-            _ => return None,
-        };
+        let shading = Shading::from_name(shading)?;
         Some((
             w.parse::<u32>().ok()?,
             h.parse::<u32>().ok()?,

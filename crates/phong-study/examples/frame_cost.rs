@@ -8,14 +8,15 @@
 //!     target/release/examples/frame_cost phong ico3 500 3
 //! ```
 //!
-//! Arguments: technique (`flat`, `gouraud`, `phong`, `phong-slerp`), mesh
+//! Arguments: technique (a name of the study's tables: `flat`, `gouraud`,
+//! `phong`, `phong-slerp`, `adaptive-0.25` … `adaptive-2`), mesh
 //! (`icoL` or `uvR`), exponent, number of frames. Instructions per frame are
 //! `(Ir(k frames) − Ir(1 frame)) / (k − 1)`, which removes start-up and mesh
 //! construction. The study's scene and options, one render thread.
 
 use std::process::ExitCode;
 
-use phong_raster::{RenderOptions, Shading, icosphere, render, uv_sphere};
+use phong_raster::{RenderOptions, icosphere, render, uv_sphere};
 use phong_study::{StudyConfig, shading_name, study_scene};
 
 fn main() -> ExitCode {
@@ -24,14 +25,13 @@ fn main() -> ExitCode {
         eprintln!("usage: frame_cost TECHNIQUE MESH N FRAMES   e.g. frame_cost phong ico3 500 3");
         return ExitCode::from(2);
     };
-    let Some(shading) = [
-        Shading::Flat,
-        Shading::Gouraud,
-        Shading::Phong,
-        Shading::PhongSlerp,
-    ]
-    .into_iter()
-    .find(|s| shading_name(*s) == shading) else {
+    let config = StudyConfig::full();
+    let Some(shading) = config
+        .shadings
+        .iter()
+        .copied()
+        .find(|s| shading_name(*s) == shading)
+    else {
         eprintln!("unknown technique {shading:?}");
         return ExitCode::from(2);
     };
@@ -47,7 +47,6 @@ fn main() -> ExitCode {
         eprintln!("N must be a number and FRAMES a count");
         return ExitCode::from(2);
     };
-    let config = StudyConfig::full();
     let mut scene = study_scene(n);
     scene.meshes.push(mesh);
     let options = RenderOptions {

@@ -235,10 +235,11 @@ impl StudyConfig {
     }
 }
 
-/// The four shading techniques, in the order of the lecture.
 /// The budgets (8-bit steps) at which adaptive shading is measured.
 pub const ADAPTIVE_BUDGETS: [f64; 4] = [0.25, 0.5, 1.0, 2.0];
 
+/// The techniques of the study: the lecture's four in its order, then
+/// adaptive shading at each of [`ADAPTIVE_BUDGETS`].
 fn all_shadings() -> Vec<Shading> {
     let mut s = vec![
         Shading::Flat,

@@ -253,6 +253,10 @@ fn out_of_range_values_name_the_bound_they_are_clamped_to() {
         let lib = parse_mtl(text.as_bytes(), "r.mtl", Strictness::Lenient).expect(statement);
         let warnings: Vec<String> = lib.warnings.iter().map(ToString::to_string).collect();
         assert_eq!(warnings, [format!("r.mtl:{warning}")], "{statement}");
+        assert!(
+            lib.warnings.iter().all(|w| w.severity == Severity::Warning),
+            "{statement}: a clamp in lenient mode is a warning, not an error"
+        );
         let err = parse_mtl(text.as_bytes(), "r.mtl", Strictness::Strict).expect_err(statement);
         let (problem, _) = warning.split_once(';').expect("problem; action");
         assert_eq!(err.to_string(), format!("r.mtl:{problem}"), "{statement}");

@@ -493,14 +493,12 @@ impl Check<'_> {
         key: &str,
         normals: NormalsName,
     ) -> Result<(NormalWeighting, Option<f64>), SceneError> {
-        let words: Vec<&str> = NormalWeighting::ALL.iter().map(|w| w.name()).collect();
-        let weighting = match o.get("weighting") {
-            None => NormalWeighting::default(),
-            Some(v) => {
-                let w = self.word(v, &sub(key, "weighting"), &words)?;
-                NormalWeighting::from_name(w).unwrap_or_default()
-            }
-        };
+        let weighting = self.choice(
+            o.get("weighting"),
+            &sub(key, "weighting"),
+            &NormalWeighting::ALL,
+            |w| w.name(),
+        )?;
         let Some(v) = o.get("crease_deg") else {
             return Ok((weighting, None));
         };

@@ -572,31 +572,7 @@ fn visibility(
     let mut r1 = e1.at_pixel(xa, ya);
     let mut r2 = e2.at_pixel(xa, ya);
     if xb - xa < NARROW {
-        // Few pixels per row (most triangles of a dense mesh): stepping the
-        // edge functions is cheaper than the divisions of `span`.
-        for y in ya..=yb {
-            let (mut w0, mut w1, mut w2) = (r0, r1, r2);
-            let base = usize::try_from(y - y0).unwrap_or(0) * TILE as usize;
-            #[expect(clippy::cast_precision_loss, reason = "offsets ≤ 16384 are exact")]
-            let zrow = t.z.c + t.z.dy * (y - t.bbox[1]) as f32;
-            for x in xa..=xb {
-                if (w0 | w1 | w2) >= 0 {
-                    #[expect(clippy::cast_precision_loss, reason = "offsets ≤ 16384 are exact")]
-                    let z = zrow + t.z.dx * (x - t.bbox[0]) as f32;
-                    let i = base + usize::try_from(x - x0).unwrap_or(0);
-                    if z < depth[i] {
-                        depth[i] = z;
-                        ids[i] = id;
-                    }
-                }
-                w0 += sx0;
-                w1 += sx1;
-                w2 += sx2;
-            }
-            r0 += sy0;
-            r1 += sy1;
-            r2 += sy2;
-        }
+        narrow_rows(t, id, (xa, xb, ya, yb), (x0, y0), [r0, r1, r2], depth, ids);
         return;
     }
     let last = i64::from(xb - xa);
@@ -626,6 +602,7 @@ fn visibility(
         let start = base + usize::try_from(lo - x0).unwrap_or(0);
         let end = base + usize::try_from(hi - x0).unwrap_or(0) + 1;
         let d0 = lo - t.bbox[0];
+        // Wide rows: the compiler vectorises this loop with masked stores.
         for (k, (d, i)) in depth[start..end]
             .iter_mut()
             .zip(&mut ids[start..end])
@@ -642,6 +619,144 @@ fn visibility(
                 *d = z;
                 *i = id;
             }
+        }
+    }
+}
+
+/// Pixels per block of the visibility pass' depth test.
+const BLOCK: usize = NARROW as usize;
+
+/// `0, 1, …, BLOCK − 1`.
+const LANE: [i32; BLOCK] = {
+    let mut k = [0; BLOCK];
+    let mut i = 0;
+    while i < BLOCK {
+        #[expect(
+            clippy::cast_possible_truncation,
+            clippy::cast_possible_wrap,
+            reason = "< 8"
+        )]
+        let v = i as i32;
+        k[i] = v;
+        i += 1;
+    }
+    k
+};
+
+/// The [`BLOCK`] pixels of `buf` from `at`, if they are all inside it.
+#[inline(always)]
+fn block<T>(buf: &mut [T; TILE_PIXELS], at: usize) -> Option<&mut [T; BLOCK]> {
+    buf.get_mut(at..at + BLOCK)?.try_into().ok()
+}
+
+/// The column offsets `off + k` of a block's lanes from the bounding box,
+/// as the depth plane takes them (exact: ≤ 16384).
+#[inline(always)]
+fn lane_offsets(off: i32) -> [f32; BLOCK] {
+    #[expect(clippy::cast_precision_loss, reason = "offsets ≤ 16384 are exact")]
+    LANE.map(|k| (off + k) as f32)
+}
+
+/// The depth test `z < depth` of a block of pixels at once, in the lanes
+/// whose `w` is ≥ 0: where it passes, the depth becomes `z` and the id
+/// `id`. Copied in, blended as bits and copied out, a form the compiler
+/// turns into a few vector instructions; the lanes left out keep their
+/// values (they are written back unchanged).
+#[inline(always)]
+fn depth_lanes(
+    d: &mut [f32; BLOCK],
+    i: &mut [u32; BLOCK],
+    w: &[i32; BLOCK],
+    z: &[f32; BLOCK],
+    id: u32,
+) {
+    let (dv, iv) = (*d, *i);
+    let mut take = [0u32; BLOCK];
+    for k in 0..BLOCK {
+        take[k] = u32::from((w[k] >= 0) & (z[k] < dv[k])).wrapping_neg();
+        d[k] = f32::from_bits((z[k].to_bits() & take[k]) | (dv[k].to_bits() & !take[k]));
+    }
+    for k in 0..BLOCK {
+        i[k] = (id & take[k]) | (iv[k] & !take[k]);
+    }
+}
+
+/// The rows `ya..=yb` of a bounding box narrower than [`NARROW`] pixels
+/// (`xb − xa < NARROW`) in the tile at (`x0`, `y0`), with the edge values
+/// `r` at (`xa`, `ya`).
+///
+/// When every edge value of the box fits in 32 bits (checked at its four
+/// corners: an edge function is linear, so its extremes over a rectangle
+/// are at the corners), each row's [`NARROW`] columns from `xa` are tested
+/// at once in `i32` lanes, lane `k` at `r + k·∂E/∂x`, exact since neither
+/// term nor their sum leaves the `i32` range; otherwise, and for a row whose
+/// lanes would pass the end of the tile buffer, pixel by pixel in `i64`.
+/// Both give the same pixels, depths and ids as the span loop would: the
+/// same integer tests and the same depth formula. Lanes past `xb` (and past
+/// the end of the tile row, where they read and write back the next row's
+/// values unchanged) are masked off.
+#[inline(always)]
+fn narrow_rows(
+    t: &SetupTri,
+    id: u32,
+    (xa, xb, ya, yb): (i32, i32, i32, i32),
+    (x0, y0): (i32, i32),
+    mut r: [i64; 3],
+    depth: &mut [f32; TILE_PIXELS],
+    ids: &mut [u32; TILE_PIXELS],
+) {
+    let sx = t.edges.map(|e| e.step_x());
+    let sy = t.edges.map(|e| e.step_y());
+    let last = xb - xa;
+    let fits = |v: i64| i32::try_from(v).is_ok();
+    let lanes_fit = (0..3).all(|e| {
+        let right = sx[e] * i64::from(NARROW - 1);
+        let down = sy[e] * i64::from(yb - ya);
+        fits(right)
+            && [0, right, down, right + down]
+                .iter()
+                .all(|&d| fits(r[e] + d))
+    });
+    // Lane k's step from column xa, per edge (exact when `lanes_fit`), and
+    // `last − k`, negative for the lanes past `xb`: OR-ed into the edge
+    // values, one sign test masks both.
+    let kx = sx.map(|s| {
+        #[expect(clippy::cast_possible_truncation, reason = "checked by lanes_fit")]
+        let s = s as i32;
+        LANE.map(|k| s.wrapping_mul(k))
+    });
+    let past = LANE.map(|k| last - k);
+    let col = usize::try_from(xa - x0).unwrap_or(0);
+    let offs = lane_offsets(xa - t.bbox[0]);
+    for y in ya..=yb {
+        let base = usize::try_from(y - y0).unwrap_or(0) * TILE as usize + col;
+        #[expect(clippy::cast_precision_loss, reason = "offsets ≤ 16384 are exact")]
+        let zrow = t.z.c + t.z.dy * (y - t.bbox[1]) as f32;
+        if let (true, Some(d), Some(i)) = (lanes_fit, block(depth, base), block(ids, base)) {
+            #[expect(clippy::cast_possible_truncation, reason = "checked by lanes_fit")]
+            let r32 = r.map(|v| v as i32);
+            let mut w = past;
+            for (e, kx) in kx.iter().enumerate() {
+                for k in 0..BLOCK {
+                    w[k] |= r32[e].wrapping_add(kx[k]);
+                }
+            }
+            depth_lanes(d, i, &w, &offs.map(|o| zrow + t.z.dx * o), id);
+        } else {
+            let mut w = r;
+            for k in 0..=usize::try_from(last).unwrap_or(0) {
+                let z = zrow + t.z.dx * offs[k];
+                if (w[0] | w[1] | w[2]) >= 0 && z < depth[base + k] {
+                    depth[base + k] = z;
+                    ids[base + k] = id;
+                }
+                for e in 0..3 {
+                    w[e] += sx[e];
+                }
+            }
+        }
+        for e in 0..3 {
+            r[e] += sy[e];
         }
     }
 }
@@ -934,4 +1049,163 @@ fn barycentrics_lanes(t: &SetupTri, x: i32, y: i32) -> [Lanes; 3] {
     let b1 = at(&t.qb1) * w;
     let b2 = at(&t.qb2) * w;
     [Lanes::splat(1.0) - b1 - b2, b1, b2]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::edge::{Edge, doubled_area};
+    use crate::fixed::Fixed;
+    use crate::setup::Plane;
+    use proptest::prelude::*;
+
+    /// A triangle with pixel corners `v` (any orientation) and depth plane
+    /// `z`, set up as the rasterizer needs it, or `None` if it is degenerate
+    /// or covers no pixel centre of a 16384² frame.
+    fn tri(v: [[f32; 2]; 3], z: Plane) -> Option<SetupTri> {
+        let mut f = v.map(|[x, y]| [Fixed::from_pixels(x), Fixed::from_pixels(y)]);
+        match doubled_area(&f) {
+            0 => return None,
+            a if a < 0 => f.swap(1, 2),
+            _ => {}
+        }
+        let lo = |k: usize| {
+            f.iter()
+                .map(|p| p[k])
+                .min_by_key(|p| p.0)
+                .unwrap_or(Fixed(0))
+        };
+        let hi = |k: usize| {
+            f.iter()
+                .map(|p| p[k])
+                .max_by_key(|p| p.0)
+                .unwrap_or(Fixed(0))
+        };
+        let clamp = |c: i64| i32::try_from(c.clamp(0, 16_383)).unwrap_or(0);
+        let bbox = [
+            clamp(lo(0).first_centre_at_or_after()),
+            clamp(lo(1).first_centre_at_or_after()),
+            clamp(hi(0).last_centre_at_or_before()),
+            clamp(hi(1).last_centre_at_or_before()),
+        ];
+        (bbox[0] <= bbox[2] && bbox[1] <= bbox[3]).then(|| SetupTri {
+            edges: [
+                Edge::new(f[0], f[1]),
+                Edge::new(f[1], f[2]),
+                Edge::new(f[2], f[0]),
+            ],
+            bbox,
+            z,
+            q: Plane::default(),
+            qb1: Plane::default(),
+            qb2: Plane::default(),
+            payload: Payload::Flat(Vec3::ZERO),
+        })
+    }
+
+    /// The visibility pass of one tile, pixel by pixel from the definition:
+    /// covered where the three edge functions are ≥ 0 inside the bounding
+    /// box, at depth `(c + ∂y·dy) + ∂x·dx` (the pass' order of operations),
+    /// kept where it is closer.
+    fn reference(tris: &[SetupTri], x0: i32, y0: i32) -> (Vec<f32>, Vec<u32>) {
+        let mut depth = vec![1.0f32; TILE_PIXELS];
+        let mut ids = vec![NONE; TILE_PIXELS];
+        for (id, t) in (0u32..).zip(tris) {
+            for ty in 0..TILE {
+                for tx in 0..TILE {
+                    let (x, y) = (x0 + tx, y0 + ty);
+                    let inside = (t.bbox[0]..=t.bbox[2]).contains(&x)
+                        && (t.bbox[1]..=t.bbox[3]).contains(&y)
+                        && t.edges.iter().all(|e| e.at_pixel(x, y) >= 0);
+                    #[expect(clippy::cast_precision_loss, reason = "≤ 16384")]
+                    let z =
+                        (t.z.c + t.z.dy * (y - t.bbox[1]) as f32) + t.z.dx * (x - t.bbox[0]) as f32;
+                    let i = usize::try_from(ty * TILE + tx).unwrap_or(0);
+                    if inside && z < depth[i] {
+                        depth[i] = z;
+                        ids[i] = id;
+                    }
+                }
+            }
+        }
+        (depth, ids)
+    }
+
+    /// A triangle's pixel corners and its depth plane `[c, ∂x, ∂y]`.
+    type Drawn = ([[f32; 2]; 3], [f32; 3]);
+
+    /// Tile coordinates and triangles near that tile: general ones, and thin ones
+    /// (at most 12 pixels wide, so their boxes are narrow) up to the guard
+    /// band's extent tall, whose edge values leave the 32-bit range.
+    fn triangles() -> impl Strategy<Value = (i32, i32, Vec<Drawn>)> {
+        let corner = || (-40.0f32..80.0, -40.0f32..80.0);
+        let general = [corner(), corner(), corner()].prop_map(|c| c.map(|(x, y)| [x, y]));
+        let thin = (
+            -4.0f32..36.0,
+            0.0f32..12.0,
+            0.0f32..12.0,
+            prop_oneof![-30_000.0f32..-10.0, -60.0f32..-10.0],
+            prop_oneof![40.0f32..30_000.0, 40.0f32..90.0],
+        )
+            .prop_map(|(x, w0, w1, top, bottom)| [[x, top], [x + w0, 16.0], [x + w1, bottom]]);
+        // Long and thin across, with a tip a few pixels into the tile (from
+        // the left or the right), so the box clipped to the tile is narrow
+        // while the edge values change by more than 2³¹ from row to row.
+        let across = (
+            -4.0f32..36.0,
+            0.0f32..12.0,
+            prop_oneof![-30_000.0f32..-40.0, -80.0f32..-40.0],
+            -2.0f32..7.0,
+            any::<bool>(),
+        )
+            .prop_map(|(y, h, far, tip, from_left)| {
+                let (far, tip) = if from_left {
+                    (far, tip)
+                } else {
+                    (32.0 - far, 32.0 - tip)
+                };
+                [[far, y], [tip, y + h * 0.5], [far, y + h]]
+            });
+        let plane = (0.0f32..1.0, -0.01f32..0.01, -0.01f32..0.01);
+        (
+            0i32..8,
+            0i32..8,
+            prop::collection::vec(
+                (prop_oneof![general, thin, across], plane)
+                    .prop_map(|(v, (c, dx, dy))| (v, [c, dx, dy])),
+                1..6,
+            ),
+        )
+    }
+
+    proptest! {
+        /// The visibility pass (narrow boxes in 32-bit lanes or, when their
+        /// edge values do not fit, pixel by pixel in 64 bits; wide boxes by
+        /// exact row spans) leaves the same depths and ids as the definition,
+        /// on tiles inside the frame and at its edge (the last tile row and
+        /// column, where a lane block would pass the end of the buffer).
+        #[test]
+        fn visibility_matches_the_definition((tx, ty, raw) in triangles()) {
+            let (x0, y0) = (tx * TILE, ty * TILE);
+            let shift = |v: [[f32; 2]; 3]| v.map(|[x, y]| {
+                #[expect(clippy::cast_precision_loss, reason = "small")]
+                let (fx, fy) = (x0 as f32, y0 as f32);
+                [x + fx, y + fy]
+            });
+            let tris: Vec<SetupTri> = raw
+                .iter()
+                .filter_map(|&(v, [c, dx, dy])| tri(shift(v), Plane { c, dx, dy }))
+                .collect();
+            let mut depth = [1.0f32; TILE_PIXELS];
+            let mut ids = [NONE; TILE_PIXELS];
+            for (id, t) in (0u32..).zip(&tris) {
+                visibility(t, id, x0, y0, TILE, TILE, &mut depth, &mut ids);
+            }
+            let (want_depth, want_ids) = reference(&tris, x0, y0);
+            prop_assert_eq!(&ids[..], &want_ids[..]);
+            for (got, want) in depth.iter().zip(&want_depth) {
+                prop_assert_eq!(got.to_bits(), want.to_bits());
+            }
+        }
+    }
 }

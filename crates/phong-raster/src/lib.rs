@@ -84,6 +84,7 @@ mod camera;
 mod clip;
 mod edge;
 mod error;
+mod face;
 mod fixed;
 mod frame;
 mod generators;

@@ -21,6 +21,7 @@ use phong_lighting::{Material, ShadeOptions};
 use crate::adaptive::{Budget, Technique, TriangleInput, bounds};
 use crate::camera::world_to_clip;
 use crate::error::{MAX_DIMENSION, MAX_PIXELS, RenderError};
+use crate::face::face_normal;
 use crate::frame::{Frame, RenderStats, Stopwatch, TechniqueStats};
 use crate::options::{RenderOptions, Shading};
 use crate::par::prelude::*;
@@ -516,11 +517,6 @@ fn lighting_of<'a>(scene: &'a Scene, options: &RenderOptions) -> Lighting<'a> {
     }
 }
 
-/// The face normal flat shading uses (zero for a degenerate face).
-fn face_normal([p0, p1, p2]: [Vec3; 3]) -> Vec3 {
-    phong_math::triangle_normal(p0, p1, p2).unwrap_or(Vec3::ZERO)
-}
-
 /// The technique of triangle `t` of a mesh under [`Shading::Adaptive`].
 fn choose(
     mesh: &Mesh,
@@ -745,7 +741,7 @@ fn face_colors(
             for t in tris {
                 let [p0, p1, p2] = t.map(|i| mesh.positions[i as usize]);
                 centroids.push((p0 + p1 + p2) / 3.0);
-                normals.push(phong_math::triangle_normal(p0, p1, p2).unwrap_or(Vec3::ZERO));
+                normals.push(face_normal([p0, p1, p2]));
             }
             // Runs of one material, each lit in lanes.
             let mut a = 0;

@@ -168,7 +168,8 @@ pub(crate) struct SetupTri {
     pub(crate) bbox: [i32; 4],
     /// NDC depth `z/w`.
     pub(crate) z: Plane,
-    /// `1/w`.
+    /// `1/w` (this and the two below are zero for a flat payload, which
+    /// interpolates nothing).
     pub(crate) q: Plane,
     /// `β₁/w`.
     pub(crate) qb1: Plane,
@@ -423,10 +424,6 @@ fn emit(
             dy: dy as f32,
         }
     };
-    let zf = order.map(|k| f64::from(z[k]));
-    let qf = order.map(|k| f64::from(q[k]));
-    let b1 = order.map(|k| f64::from(q[k]) * f64::from(v[k].bary.y));
-    let b2 = order.map(|k| f64::from(q[k]) * f64::from(v[k].bary.z));
     let payload = match *pay {
         Some(p) => p,
         None => {
@@ -444,13 +441,23 @@ fn emit(
             p
         }
     };
+    // Flat shading interpolates nothing: only the depth plane is needed.
+    let [q, qb1, qb2] = if matches!(payload, Payload::Flat(_)) {
+        [Plane::default(); 3]
+    } else {
+        [
+            plane(order.map(|k| f64::from(q[k]))),
+            plane(order.map(|k| f64::from(q[k]) * f64::from(v[k].bary.y))),
+            plane(order.map(|k| f64::from(q[k]) * f64::from(v[k].bary.z))),
+        ]
+    };
     let tri = SetupTri {
         edges,
         bbox,
-        z: plane(zf),
-        q: plane(qf),
-        qb1: plane(b1),
-        qb2: plane(b2),
+        z: plane(order.map(|k| f64::from(z[k]))),
+        q,
+        qb1,
+        qb2,
         payload,
     };
     let Ok(local) = u16::try_from(chunk.tris.len()) else {
@@ -538,8 +545,32 @@ mod tests {
         Vec4::new((x / 32.0 - 1.0) * w, (1.0 - y / 32.0) * w, z * w, w)
     }
 
+    /// Sets up one triangle with a Gouraud payload (a flat one gets no
+    /// interpolation planes).
     fn one(vp: &Viewport, p: [Vec4; 3]) -> Chunk {
-        setup_chunk(vp, 1, |_| p, |_| Source::Ready(Payload::Flat(Vec3::ONE)))
+        setup_chunk(
+            vp,
+            1,
+            |_| p,
+            |_| Source::Ready(Payload::Gouraud([Vec3::ONE; 3])),
+        )
+    }
+
+    /// A flat payload gets the depth plane and no interpolation planes.
+    #[test]
+    fn flat_payloads_get_only_the_depth_plane() {
+        let vp = Viewport::new(64, 64, false);
+        let p = [
+            at(4.0, 4.0, 0.1, 1.0),
+            at(60.0, 8.0, 0.5, 2.0),
+            at(10.0, 60.0, 0.9, 1.5),
+        ];
+        let flat = setup_chunk(&vp, 1, |_| p, |_| Source::Ready(Payload::Flat(Vec3::ONE)));
+        let smooth = one(&vp, p);
+        let (f, s) = (&flat.tris[0], &smooth.tris[0]);
+        assert_eq!((f.edges, f.bbox, f.z), (s.edges, s.bbox, s.z));
+        assert_eq!([f.q, f.qb1, f.qb2], [Plane::default(); 3]);
+        assert_ne!(s.q, Plane::default());
     }
 
     /// f32 plane coefficients from f64: a few ULP of values O(1).

@@ -10,16 +10,17 @@
 //!    covered pixels form one interval, solved exactly in integers from the
 //!    three edge values (`E + k·∂E/∂x ≥ 0`, a ceiling or floor division per
 //!    edge), so the pixel loop does no edge tests; bounding boxes narrower
-//!    than `NARROW` pixels (most triangles of a dense mesh) step the edge
-//!    functions pixel by pixel instead, which is cheaper than the divisions.
-//!    Both give exactly the same pixels. A covered pixel runs the
+//!    than `NARROW` (8) pixels (most triangles of a dense mesh) are
+//!    tested eight pixels of a row at once instead, the edge functions in
+//!    `i32` lanes where their values fit (checked per triangle and tile),
+//!    which is cheaper than the divisions. All give exactly the same pixels. A covered pixel runs the
 //!    depth test `z < depth` (`GL_LESS`, depth cleared to 1, the far plane) and
 //!    on success records the depth and the triangle's id.
 //! 2. **Shading.** Every pixel with an id is shaded once, with that
 //!    triangle's perspective-correct barycentrics; the others get the
-//!    background. Flat runs are filled with one colour; Gouraud runs of
-//!    eight or more pixels are interpolated sixteen at a time, shorter ones
-//!    four at a time; Phong pixels are interpolated run by run into a
+//!    background. Flat runs are filled with one colour; Gouraud runs are
+//!    interpolated sixteen pixels at a time (the last block of a run
+//!    masked); Phong pixels are interpolated run by run into a
 //!    per-tile queue ([`PhongQueue`], structure of arrays) and lit sixteen at
 //!    a time by `phong_lighting::shade_lanes`, so the lanes stay full however
 //!    small the triangles are. Every lane performs the scalar path's
@@ -370,8 +371,9 @@ fn band_tiles<const LANES_PATH: bool>(
             shaded[kind(&t.payload)] += r.len();
             match t.payload {
                 Payload::Flat(c) => band.fill_color(r.at, r.len(), c),
-                // Short runs (dense meshes) are cheaper four at a time.
-                Payload::Gouraud(c) if LANES_PATH && r.len() >= LANES / 2 => {
+                // Sixteen at a time, however short the run: measured
+                // cheaper than four at a time even on a dense mesh.
+                Payload::Gouraud(c) if LANES_PATH => {
                     gouraud_run(&mut band, t, c, (r.px, r.py), r.at, r.len());
                 }
                 _ => shade_pixels(&mut band, shader, chunk, t, &r),

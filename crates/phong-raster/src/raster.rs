@@ -78,6 +78,14 @@ pub(crate) trait Sink {
             self.set(i, c.lane(k));
         }
     }
+    /// Pixels `i..i + count` (one run) get lanes `0..count` of the clamped
+    /// colours `c`.
+    #[inline(always)]
+    fn set_run(&mut self, i: usize, count: usize, c: &Vec3Lanes) {
+        for k in 0..count {
+            self.set(i + k, c.lane(k));
+        }
+    }
     /// Pixels `i..i + n` get the background.
     fn fill_background(&mut self, i: usize, n: usize);
     /// Pixels `i..i + n` get the clamped colour `c`.
@@ -146,16 +154,19 @@ impl Sink for Rgba8<'_> {
     }
     #[inline(always)]
     fn fill_background(&mut self, i: usize, n: usize) {
-        for px in self.bytes[4 * i..4 * (i + n)].chunks_exact_mut(4) {
-            px.copy_from_slice(&self.background);
-        }
+        // Whole pixels as `[u8; 4]`: `fill` compiles to vector stores.
+        self.bytes[4 * i..4 * (i + n)]
+            .as_chunks_mut::<4>()
+            .0
+            .fill(self.background);
     }
     #[inline(always)]
     fn fill_color(&mut self, i: usize, n: usize, c: Vec3) {
         let word = [quantize(c.x), quantize(c.y), quantize(c.z), 255];
-        for px in self.bytes[4 * i..4 * (i + n)].chunks_exact_mut(4) {
-            px.copy_from_slice(&word);
-        }
+        self.bytes[4 * i..4 * (i + n)]
+            .as_chunks_mut::<4>()
+            .0
+            .fill(word);
     }
     #[inline(always)]
     fn set(&mut self, i: usize, c: Vec3) {
@@ -169,19 +180,40 @@ impl Sink for Rgba8<'_> {
     fn set_lanes(&mut self, at: &[usize; LANES], count: usize, c: &Vec3Lanes) {
         // Quantised in lanes (the same exact rounding as `quantize`), then
         // stored as one little-endian RGBA word per pixel.
-        let (r, g, b) = (
-            quantize_lanes(c.x),
-            quantize_lanes(c.y),
-            quantize_lanes(c.z),
-        );
-        let mut word = [0u32; LANES];
-        for (k, w) in word.iter_mut().enumerate() {
-            *w = r[k] | (g[k] << 8) | (b[k] << 16) | (255 << 24);
-        }
+        let word = rgba_words(c);
         for (k, &i) in at.iter().enumerate().take(count) {
             self.bytes[4 * i..4 * i + 4].copy_from_slice(&word[k].to_le_bytes());
         }
     }
+    #[inline(always)]
+    fn set_run(&mut self, i: usize, count: usize, c: &Vec3Lanes) {
+        let words = rgba_words(c);
+        // One bounds check and one contiguous copy for the whole run.
+        for (px, w) in self.bytes[4 * i..4 * (i + count)]
+            .as_chunks_mut::<4>()
+            .0
+            .iter_mut()
+            .zip(words)
+        {
+            *px = w.to_le_bytes();
+        }
+    }
+}
+
+/// The little-endian RGBA words (alpha 255) of lanes of clamped colours,
+/// quantised as [`quantize`] does.
+#[inline(always)]
+fn rgba_words(c: &Vec3Lanes) -> [u32; LANES] {
+    let (r, g, b) = (
+        quantize_lanes(c.x),
+        quantize_lanes(c.y),
+        quantize_lanes(c.z),
+    );
+    let mut word = [0u32; LANES];
+    for (k, w) in word.iter_mut().enumerate() {
+        *w = r[k] | (g[k] << 8) | (b[k] << 16) | (255 << 24);
+    }
+    word
 }
 
 /// [`quantize`] of every lane, as integers in [0, 255] (a branch-free
@@ -1024,11 +1056,7 @@ fn gouraud_run(
             y: b0 * c[0].y + b1 * c[1].y + b2 * c[2].y,
             z: b0 * c[0].z + b1 * c[1].z + b2 * c[2].z,
         };
-        let mut idx = [0usize; LANES];
-        for (i, k) in idx.iter_mut().enumerate() {
-            *k = at + s + i;
-        }
-        band.set_lanes(&idx, count, &clamp01_lanes(color));
+        band.set_run(at + s, count, &clamp01_lanes(color));
         s += count;
     }
 }

@@ -154,11 +154,19 @@ impl Sink for Rgba8<'_> {
     }
     #[inline(always)]
     fn fill_background(&mut self, i: usize, n: usize) {
-        // Whole pixels as `[u8; 4]`: `fill` compiles to vector stores.
-        self.bytes[4 * i..4 * (i + n)]
-            .as_chunks_mut::<4>()
-            .0
-            .fill(self.background);
+        let out = &mut self.bytes[4 * i..4 * (i + n)];
+        // Whole pixels as `[u8; 4]`: `fill` compiles to vector stores. A
+        // long span is filled for its first 64 pixels and then doubled by
+        // block copies (`memmove`, whose string instructions write whole
+        // cache lines without reading them first).
+        let first = out.len().min(BLOCK_FILL);
+        out[..first].as_chunks_mut::<4>().0.fill(self.background);
+        let mut done = first;
+        while done < out.len() {
+            let len = done.min(out.len() - done);
+            out.copy_within(..len, done);
+            done += len;
+        }
     }
     #[inline(always)]
     fn fill_color(&mut self, i: usize, n: usize, c: Vec3) {
@@ -226,6 +234,10 @@ fn quantize_lanes(v: Lanes) -> [u32; LANES] {
     }
     out
 }
+
+/// Bytes of a background span written pixel by pixel before the block
+/// copies (64 pixels).
+const BLOCK_FILL: usize = 256;
 
 /// Id of "no triangle".
 const NONE: u32 = u32::MAX;
@@ -354,17 +366,29 @@ fn band_tiles<const LANES_PATH: bool>(
         reason = "≤ 16384"
     )]
     let y0 = (ty * tile) as i32;
-    for tx in 0..tiles_x {
+    // The first of the empty tiles just before `tx` (their background is
+    // written row by row once the run of empty tiles ends: long rows go
+    // through block copies).
+    let mut empty_from = None;
+    for tx in 0..=tiles_x {
         let bin = ty * tiles_x + tx;
-        let cols = tile.min(w - tx * tile);
-        if chunks.iter().all(|c| c.bins[bin].is_empty()) {
-            if !skip_empty {
-                for y in 0..rows {
-                    band.fill_background(y * w + tx * tile, cols);
-                }
-            }
+        let empty = tx < tiles_x && chunks.iter().all(|c| c.bins[bin].is_empty());
+        if empty {
+            empty_from.get_or_insert(tx);
             continue;
         }
+        if let Some(from) = empty_from.take()
+            && !skip_empty
+        {
+            let n = (tx * tile).min(w) - from * tile;
+            for y in 0..rows {
+                band.fill_background(y * w + from * tile, n);
+            }
+        }
+        if tx == tiles_x {
+            break;
+        }
+        let cols = tile.min(w - tx * tile);
         #[expect(
             clippy::cast_possible_truncation,
             clippy::cast_possible_wrap,

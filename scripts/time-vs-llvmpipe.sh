@@ -14,7 +14,11 @@
 # and Phong shading, each scaled into the unit sphere in front of the same
 # camera and lights (generated under target/timing/scenes/).
 #
-# Usage: scripts/time-vs-llvmpipe.sh [FRAMES] > table.md
+# Usage: scripts/time-vs-llvmpipe.sh [FRAMES [ROUNDS]] > table.md
+# Each scene is timed ROUNDS times (default 3), ours then llvmpipe in each
+# round; the table gives the median over the rounds of each side's median
+# and the range of the per-round ratios, since one round on this shared
+# 2-vCPU machine can be off by 2x when something else wakes up.
 # Time only on an idle machine: the load average is printed with the table,
 # and the script warns above 1.
 set -euo pipefail
@@ -24,6 +28,7 @@ cd "$ROOT"
 PEERS="${PEERS_DIR:-$ROOT/../shared/peers}"
 GLREF="$PEERS/glref"
 FRAMES="${1:-15}"
+ROUNDS="${2:-3}"
 OUT="${CARGO_TARGET_DIR:-$ROOT/target}/timing"
 mkdir -p "$OUT/scenes"
 
@@ -96,27 +101,38 @@ LOAD="$(cut -d' ' -f1-3 /proc/loadavg)"
 if awk -v l="${LOAD%% *}" 'BEGIN { exit !(l >= 1.0) }'; then
   echo "time-vs-llvmpipe: warning: load average $LOAD (time only below 1)" >&2
 fi
-echo "Measured $(date -u '+%Y-%m-%d %H:%M UTC'), load average at the start $LOAD, $(nproc) vCPUs ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')), instruction-set path auto (the widest the CPU has), $FRAMES frames each, medians."
+echo "Measured $(date -u '+%Y-%m-%d %H:%M UTC'), load average at the start $LOAD, $(nproc) vCPUs ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')), instruction-set path auto (the widest the CPU has), $FRAMES frames each, $ROUNDS rounds, medians."
 echo
-echo "| scene | size | llvmpipe ms | phong ms | phong ÷ llvmpipe |"
-echo "|---|---|---:|---:|---:|"
+echo "| scene | size | llvmpipe ms | phong ms | phong ÷ llvmpipe | per-round ratios |"
+echo "|---|---|---:|---:|---:|---|"
 scenes=( scenes/*.json "$PEERS"/scenes/project/*.json "$OUT"/scenes/*.json )
+median() { python3 -c "import statistics,sys; print(f'{statistics.median(map(float, sys.argv[1:])):.2f}')" "$@"; }
 for s in "${scenes[@]}"; do
   name="$(basename "$s" .json)"
   json="$OUT/$name.stats.json"
-  if ! "$PHONG" render "$s" -o "$OUT/$name.png" --repeat "$FRAMES" --stats-json "$json" -q \
-       >"$OUT/$name.ours.log" 2>&1; then
-    echo "| $name | | | failed (see $OUT/$name.ours.log) | |"
-    continue
-  fi
-  ours="$(python3 -c "import json,sys; t=json.load(open(sys.argv[1]))['times_ms']; print(f\"{t['setup']+t['raster']:.2f}\")" "$json")"
   size="$(python3 -c "import json,sys; print('x'.join(map(str, json.load(open(sys.argv[1])).get('resolution', [640, 480]))))" "$s")"
-  if ! ref="$("$GLREF" scene "$s" --out "$OUT/$name.llvmpipe.png" --frames "$FRAMES" 2>"$OUT/$name.ref.log" | tail -n 1)"; then
-    echo "| $name | $size | failed | $ours | |"
+  ours_all=() ref_all=() ratios=() failed=""
+  for _ in $(seq "$ROUNDS"); do
+    if ! "$PHONG" render "$s" -o "$OUT/$name.png" --repeat "$FRAMES" --stats-json "$json" -q \
+         >"$OUT/$name.ours.log" 2>&1; then
+      failed="ours (see $OUT/$name.ours.log)"
+      break
+    fi
+    ours="$(python3 -c "import json,sys; t=json.load(open(sys.argv[1]))['times_ms']; print(f\"{t['setup']+t['raster']:.3f}\")" "$json")"
+    if ! ref="$("$GLREF" scene "$s" --out "$OUT/$name.llvmpipe.png" --frames "$FRAMES" 2>"$OUT/$name.ref.log" | tail -n 1)"; then
+      failed="llvmpipe (see $OUT/$name.ref.log)"
+      break
+    fi
+    ours_all+=("$ours") ref_all+=("$ref")
+    ratios+=("$(python3 -c "import sys; print(f'{float(sys.argv[1]) / float(sys.argv[2]):.2f}')" "$ours" "$ref")")
+  done
+  if [ -n "$failed" ]; then
+    echo "| $name | $size | | | failed: $failed | |"
     continue
   fi
+  ours="$(median "${ours_all[@]}")" ref="$(median "${ref_all[@]}")"
   ratio="$(python3 -c "import sys; print(f'{float(sys.argv[1]) / float(sys.argv[2]):.2f}')" "$ours" "$ref")"
-  echo "| $name | $size | $ref | $ours | $ratio |"
+  echo "| $name | $size | $ref | $ours | $ratio | ${ratios[*]} |"
 done
 echo
 echo "Load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)."

@@ -13,9 +13,10 @@
 //!    than `NARROW` (8) pixels (most triangles of a dense mesh) are
 //!    tested eight pixels of a row at once instead, the edge functions in
 //!    `i32` lanes where their values fit (checked per triangle and tile),
-//!    which is cheaper than the divisions. All give exactly the same pixels. A covered pixel runs the
-//!    depth test `z < depth` (`GL_LESS`, depth cleared to 1, the far plane) and
-//!    on success records the depth and the triangle's id.
+//!    which is cheaper than the divisions. All give exactly the same
+//!    pixels. A covered pixel runs the depth test `z < depth` (`GL_LESS`,
+//!    depth cleared to 1, the far plane) and on success records the depth
+//!    and the triangle's id.
 //! 2. **Shading.** Every pixel with an id is shaded once, with that
 //!    triangle's perspective-correct barycentrics; the others get the
 //!    background. Flat runs are filled with one colour; Gouraud runs are
@@ -157,8 +158,8 @@ impl Sink for Rgba8<'_> {
         let out = &mut self.bytes[4 * i..4 * (i + n)];
         // Whole pixels as `[u8; 4]`: `fill` compiles to vector stores. A
         // long span is filled for its first 64 pixels and then doubled by
-        // block copies (`memmove`, whose string instructions write whole
-        // cache lines without reading them first).
+        // block copies (`memmove`): 3-5 % off the raster time of frames
+        // with much background (`docs/raster-performance.md`).
         let first = out.len().min(BLOCK_FILL);
         out[..first].as_chunks_mut::<4>().0.fill(self.background);
         let mut done = first;

@@ -20,15 +20,16 @@
 //! **Error bound.** A difference of two `f32` values is exact in `f64` unless
 //! their magnitudes differ by more than 2²⁹, and then its relative error is
 //! at most 2⁻⁵³; so each edge is within 2⁻⁵³ relative. Each cross component
-//! `a·b − c·d` is then within about 3·2⁻⁵³·(|a·b| + |c·d|) ≤ 2⁻⁵⁰·|e₁||e₂|
-//! of the exact one, and the direction of `N` within 2⁻⁵⁰/sin θ radians,
+//! `a·b − c·d` is then within 4·2⁻⁵³·(|a·b| + |c·d|) ≤ 2⁻⁵⁰·|e₁||e₂|
+//! of the exact one, and the direction of `N` within √3·2⁻⁵⁰/sin θ radians,
 //! θ the angle at `p₀`. The fast route is taken only when
-//! `|N|² ≥ 2⁻⁴⁰·|e₁|²|e₂|²` (sin θ ≥ 2⁻²⁰), so the direction is within 2⁻³⁰
-//! radians before the final rounding: each component of the result is within
+//! `|N|² ≥ 2⁻⁴⁰·|e₁|²|e₂|²` (sin θ ≥ 2⁻²⁰), so the direction is within
+//! √3·2⁻³⁰ < 2⁻²⁹ radians before the final rounding (the f64 normalisation
+//! adds a few 2⁻⁵³): each component of the result is within
 //! half an `f32` ulp of the exact unit normal plus 2⁻²⁹ (absolute). Slivers,
 //! degenerate and non-finite triangles go to `phong_math::triangle_normal`.
-//! For lighting the absolute error is what counts: 2⁻²⁹ in `N·L` is a
-//! millionth of one 8-bit step.
+//! For lighting the absolute error is what counts: 2⁻²⁹ in `N·L` is less
+//! than a millionth of one 8-bit step.
 
 use glam::Vec3;
 

@@ -378,3 +378,38 @@ fn a_refused_frame_touches_no_buffer() {
     assert!(r.render_rgba8(&bad, &o, &mut rgba).is_err(), "refused");
     assert!(rgba.iter().all(|&b| b == 3), "the RGBA buffer is untouched");
 }
+
+/// Frames much wider than the spheres, and one with no mesh at all: rows of
+/// empty tiles hundreds of pixels long, whose background the RGBA8 sink
+/// writes as one span per row (block copies past the first 64 pixels),
+/// into a buffer full of other bytes; the result must be the float frame's
+/// `to_rgba8`, pixel for pixel (widths that are and are not multiples of a
+/// tile and of the 64-pixel first block).
+#[test]
+fn long_background_spans_are_written_whole() {
+    let spheres = scene(40.0);
+    let empty = Scene {
+        meshes: vec![],
+        ..scene(40.0)
+    };
+    for s in [&spheres, &empty] {
+        for (width, height) in [(1000, 70), (997, 33), (130, 40)] {
+            let o = RenderOptions {
+                width,
+                height,
+                ..phong_options()
+            };
+            let want = render(s, &o).expect("renders").to_rgba8();
+            let mut rgba = vec![7u8; want.len()];
+            Renderer::new(&o)
+                .expect("a renderer")
+                .render_rgba8(s, &o, &mut rgba)
+                .expect("rgba8");
+            assert!(
+                rgba == want,
+                "{width}x{height}, {} meshes: render_rgba8 = to_rgba8",
+                s.meshes.len()
+            );
+        }
+    }
+}

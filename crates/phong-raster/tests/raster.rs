@@ -321,9 +321,86 @@ fn ray_hits(cam: &Camera, w: u32, h: u32, sx: f64, sy: f64, t: &[Vec3; 3]) -> bo
         && depth <= f64::from(cam.far)
 }
 
-/// Expected coverage of one triangle: `Some(hit)` where the answer is the
-/// same for the pixel centre moved by ±`margin` pixels in x and y, `None`
-/// (not checked) within `margin` of an edge.
+/// The triangle clipped to `near ≤ depth ≤ far` in eye space and projected
+/// to pixel space, all in f64: the outline whose edges the rasterizer must
+/// reproduce to within its snapping error.
+fn projected_outline(cam: &Camera, w: u32, h: u32, t: &[Vec3; 3]) -> Vec<(f64, f64)> {
+    let eye = cam.eye.as_dvec3();
+    let f = (cam.target.as_dvec3() - eye).normalize();
+    let s = f.cross(cam.up.as_dvec3()).normalize();
+    let u = s.cross(f);
+    let th = (f64::from(cam.fovy_deg).to_radians() / 2.0).tan();
+    let aspect = f64::from(w) / f64::from(h);
+    // Eye coordinates (right, up, depth).
+    let mut poly: Vec<DVec3> = t
+        .iter()
+        .map(|v| {
+            let d = v.as_dvec3() - eye;
+            DVec3::new(d.dot(s), d.dot(u), d.dot(f))
+        })
+        .collect();
+    // Sutherland–Hodgman against depth ≥ near, then −depth ≥ −far.
+    for (sign, bound) in [(1.0, f64::from(cam.near)), (-1.0, -f64::from(cam.far))] {
+        let inside = |p: &DVec3| sign * p.z - bound;
+        let mut out = Vec::with_capacity(poly.len() + 1);
+        for (k, p) in poly.iter().enumerate() {
+            let q = &poly[(k + 1) % poly.len()];
+            let (dp, dq) = (inside(p), inside(q));
+            if dp >= 0.0 {
+                out.push(*p);
+            }
+            if (dp >= 0.0) != (dq >= 0.0) {
+                out.push(*p + (*q - *p) * (dp / (dp - dq)));
+            }
+        }
+        poly = out;
+        if poly.is_empty() {
+            break;
+        }
+    }
+    poly.iter()
+        .map(|p| {
+            let (nx, ny) = (p.x / (p.z * th * aspect), p.y / (p.z * th));
+            (
+                (nx + 1.0) / 2.0 * f64::from(w),
+                (1.0 - ny) / 2.0 * f64::from(h),
+            )
+        })
+        .collect()
+}
+
+/// Distance in pixels from (px, py) to the segment from `a` to `b`.
+fn segment_distance((px, py): (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let len2 = dx * dx + dy * dy;
+    let k = if len2 > 0.0 {
+        (((px - a.0) * dx + (py - a.1) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (px - a.0 - k * dx).hypot(py - a.1 - k * dy)
+}
+
+/// Whether `p` is inside the convex polygon `poly` (either orientation).
+fn inside_convex(poly: &[(f64, f64)], p: (f64, f64)) -> bool {
+    let sides: Vec<f64> = (0..poly.len())
+        .map(|k| {
+            let (a, b) = (poly[k], poly[(k + 1) % poly.len()]);
+            (b.0 - a.0) * (p.1 - a.1) - (b.1 - a.1) * (p.0 - a.0)
+        })
+        .collect();
+    poly.len() >= 3 && (sides.iter().all(|&c| c >= 0.0) || sides.iter().all(|&c| c <= 0.0))
+}
+
+/// Expected coverage of one triangle: `Some(hit)` from the ray test at the
+/// pixel centre, `None` (not checked) where the centre lies within `margin`
+/// pixels of an edge of the clipped, projected outline, or where the ray
+/// test itself changes within ±`margin` (a ray grazing the triangle's plane).
+///
+/// The outline test matters for slivers thinner than the margin, which the
+/// eight probes can straddle without touching: a triangle whose plane passes
+/// 0.015 from the eye projects to a band 0.04 px wide, and a centre 0.0017 px
+/// outside it (inside the snapping error) was once wrongly demanded empty.
 fn expected_coverage(
     cam: &Camera,
     w: u32,
@@ -331,23 +408,38 @@ fn expected_coverage(
     t: &[Vec3; 3],
     margin: f64,
 ) -> Vec<Option<bool>> {
+    let outline = projected_outline(cam, w, h, t);
     let mut out = Vec::with_capacity((w * h) as usize);
     for y in 0..h {
         for x in 0..w {
             let (cx, cy) = (f64::from(x) + 0.5, f64::from(y) + 0.5);
+            let near_edge = (0..outline.len()).any(|k| {
+                segment_distance((cx, cy), outline[k], outline[(k + 1) % outline.len()]) < margin
+            });
             let centre = ray_hits(cam, w, h, cx, cy, t);
-            let stable = [
-                (-1.0, 0.0),
-                (1.0, 0.0),
-                (0.0, -1.0),
-                (0.0, 1.0),
-                (-1.0, -1.0),
-                (1.0, 1.0),
-                (-1.0, 1.0),
-                (1.0, -1.0),
-            ]
-            .iter()
-            .all(|(dx, dy)| ray_hits(cam, w, h, cx + dx * margin, cy + dy * margin, t) == centre);
+            // The two oracles agree away from the outline's edges.
+            if !near_edge {
+                assert_eq!(
+                    centre,
+                    inside_convex(&outline, (cx, cy)),
+                    "ray test and outline disagree at ({cx}, {cy}) for {t:?}"
+                );
+            }
+            let stable = !near_edge
+                && [
+                    (-1.0, 0.0),
+                    (1.0, 0.0),
+                    (0.0, -1.0),
+                    (0.0, 1.0),
+                    (-1.0, -1.0),
+                    (1.0, 1.0),
+                    (-1.0, 1.0),
+                    (1.0, -1.0),
+                ]
+                .iter()
+                .all(|(dx, dy)| {
+                    ray_hits(cam, w, h, cx + dx * margin, cy + dy * margin, t) == centre
+                });
             out.push(stable.then_some(centre));
         }
     }
@@ -520,6 +612,35 @@ proptest! {
         let t = [0, 1, 2].map(|k| Vec3::new(pts[k].0, pts[k].1, pts[k].2));
         assert_coverage_matches(cam, t, 24, 20, &format!("{t:?}"));
     }
+}
+
+/// A triangle whose plane passes 0.015 from the eye, found by the property
+/// test above: clipped at the near plane it projects to a band about 0.04 px
+/// wide, and the centre of pixel (19, 9) lies 0.0017 px outside it, within
+/// the 1/512 px snapping error. The expectation must leave that pixel
+/// unchecked (it once demanded it empty); the rest must still match.
+#[test]
+fn a_triangle_seen_almost_edge_on_matches_away_from_its_outline() {
+    let cam = Camera {
+        eye: Vec3::ZERO,
+        target: Vec3::NEG_Z,
+        up: Vec3::Y,
+        fovy_deg: 70.0,
+        near: 0.1,
+        far: 100.0,
+    };
+    let t = [
+        Vec3::new(3.126_216_7, 3.466_083_8, 1.959_916),
+        Vec3::new(3.702_016_8, 2.712_750_7, -1.069_411),
+        Vec3::new(2.510_218_1, -1.129_861_4, -7.922_394_8),
+    ];
+    let want = expected_coverage(&cam, 24, 20, &t, EDGE_MARGIN);
+    assert_eq!(
+        want[9 * 24 + 19],
+        None,
+        "pixel (19, 9) is within the margin of the outline"
+    );
+    assert_coverage_matches(cam, t, 24, 20, "almost edge-on");
 }
 
 // ---------------------------------------------------------------------------

@@ -80,17 +80,22 @@ pub(crate) trait Sink {
         }
     }
     /// Pixels `i..i + count` (one run) get lanes `0..count` of the clamped
-    /// colours `c`.
+    /// colours `c`. `room ≥ count` pixels from `i` on are the run and the
+    /// rest of its frame row, which the caller writes again afterwards (runs
+    /// go left to right and tiles in order): a sink may store all
+    /// [`LANES`] lanes at once where they fit in `room`.
     #[inline(always)]
-    fn set_run(&mut self, i: usize, count: usize, c: &Vec3Lanes) {
+    fn set_run(&mut self, i: usize, count: usize, room: usize, c: &Vec3Lanes) {
+        let _ = room;
         for k in 0..count {
             self.set(i + k, c.lane(k));
         }
     }
     /// Pixels `i..i + n` get the background.
     fn fill_background(&mut self, i: usize, n: usize);
-    /// Pixels `i..i + n` get the clamped colour `c`.
-    fn fill_color(&mut self, i: usize, n: usize, c: Vec3);
+    /// Pixels `i..i + n` get the clamped colour `c`; `room ≥ n` as for
+    /// [`Sink::set_run`].
+    fn fill_color(&mut self, i: usize, n: usize, room: usize, c: Vec3);
 }
 
 /// A band of a float frame; `fresh` when it was allocated zeroed.
@@ -139,7 +144,7 @@ impl Sink for Floats<'_> {
         self.pixels[i..i + n].fill(self.background);
     }
     #[inline(always)]
-    fn fill_color(&mut self, i: usize, n: usize, c: Vec3) {
+    fn fill_color(&mut self, i: usize, n: usize, _room: usize, c: Vec3) {
         self.pixels[i..i + n].fill(c);
     }
 }
@@ -170,8 +175,17 @@ impl Sink for Rgba8<'_> {
         }
     }
     #[inline(always)]
-    fn fill_color(&mut self, i: usize, n: usize, c: Vec3) {
+    fn fill_color(&mut self, i: usize, n: usize, room: usize, c: Vec3) {
         let word = [quantize(c.x), quantize(c.y), quantize(c.z), 255];
+        // A short run as one block of sixteen words (one vector store),
+        // the pixels past it to be written again.
+        if n <= LANES
+            && room >= LANES
+            && let Some(block) = self.bytes.get_mut(4 * i..4 * (i + LANES))
+        {
+            block.as_chunks_mut::<4>().0.fill(word);
+            return;
+        }
         self.bytes[4 * i..4 * (i + n)]
             .as_chunks_mut::<4>()
             .0
@@ -195,8 +209,18 @@ impl Sink for Rgba8<'_> {
         }
     }
     #[inline(always)]
-    fn set_run(&mut self, i: usize, count: usize, c: &Vec3Lanes) {
+    fn set_run(&mut self, i: usize, count: usize, room: usize, c: &Vec3Lanes) {
         let words = rgba_words(c);
+        // All sixteen words at once where they fit (one vector store), the
+        // pixels past the run to be written again.
+        if room >= LANES
+            && let Some(block) = self.bytes.get_mut(4 * i..4 * (i + LANES))
+        {
+            for (px, w) in block.as_chunks_mut::<4>().0.iter_mut().zip(words) {
+                *px = w.to_le_bytes();
+            }
+            return;
+        }
         // One bounds check and one contiguous copy for the whole run.
         for (px, w) in self.bytes[4 * i..4 * (i + count)]
             .as_chunks_mut::<4>()
@@ -427,11 +451,11 @@ fn band_tiles<const LANES_PATH: bool>(
             };
             shaded[kind(&t.payload)] += r.len();
             match t.payload {
-                Payload::Flat(c) => band.fill_color(r.at, r.len(), c),
+                Payload::Flat(c) => band.fill_color(r.at, r.len(), r.room, c),
                 // Sixteen at a time, however short the run: measured
                 // cheaper than four at a time even on a dense mesh.
                 Payload::Gouraud(c) if LANES_PATH => {
-                    gouraud_run(&mut band, t, c, (r.px, r.py), r.at, r.len());
+                    gouraud_run(&mut band, t, c, &r);
                 }
                 _ => shade_pixels(&mut band, shader, chunk, t, &r),
             }
@@ -467,6 +491,9 @@ struct Run<'a> {
     py: i32,
     /// The index of its first pixel in the sink.
     at: usize,
+    /// The pixels from `at` to the end of the frame row (≥ the run's
+    /// length): the rest of the row is written after this run.
+    room: usize,
     /// The triangle and its chunk; `None` for background.
     hit: Option<(&'a Chunk, &'a SetupTri)>,
 }
@@ -556,6 +583,7 @@ impl<'a> Iterator for TileRuns<'a, '_> {
             px,
             py,
             at: self.origin + y * self.stride + x,
+            room: self.stride - self.origin - x,
             hit,
         })
     }
@@ -912,9 +940,9 @@ impl PhongQueue {
                 ),
                 // Adaptive frames only: the runs of the cheaper
                 // techniques, as their own frames shade them.
-                Payload::Flat(c) => out.fill_color(r.at, r.len(), c),
+                Payload::Flat(c) => out.fill_color(r.at, r.len(), r.room, c),
                 Payload::Gouraud(c) if r.len() >= LANES / 2 => {
-                    gouraud_run(out, t, c, (r.px, r.py), r.at, r.len());
+                    gouraud_run(out, t, c, &r);
                 }
                 Payload::Gouraud(_) => shade_pixels(out, shader, chunk, t, &r),
             }
@@ -1055,18 +1083,12 @@ impl PhongQueue {
     }
 }
 
-/// Gouraud shading of the `n` pixels from (`x`, `y`) (band index `at`) of
-/// triangle `t` with corner colours `c`, sixteen at a time:
-/// `clamp(Σ βᵢcᵢ)` with the scalar path's operations in its order.
+/// Gouraud shading of run `r` of triangle `t` with corner colours `c`,
+/// sixteen pixels at a time: `clamp(Σ βᵢcᵢ)` with the scalar path's
+/// operations in its order.
 #[inline(always)]
-fn gouraud_run(
-    band: &mut impl Sink,
-    t: &SetupTri,
-    c: [Vec3; 3],
-    (x, y): (i32, i32),
-    at: usize,
-    n: usize,
-) {
+fn gouraud_run(band: &mut impl Sink, t: &SetupTri, c: [Vec3; 3], r: &Run<'_>) {
+    let n = r.len();
     let mut s = 0;
     while s < n {
         let count = (n - s).min(LANES);
@@ -1075,13 +1097,13 @@ fn gouraud_run(
             clippy::cast_possible_wrap,
             reason = "< TILE"
         )]
-        let [b0, b1, b2] = barycentrics_lanes(t, x + s as i32, y);
+        let [b0, b1, b2] = barycentrics_lanes(t, r.px + s as i32, r.py);
         let color = Vec3Lanes {
             x: b0 * c[0].x + b1 * c[1].x + b2 * c[2].x,
             y: b0 * c[0].y + b1 * c[1].y + b2 * c[2].y,
             z: b0 * c[0].z + b1 * c[1].z + b2 * c[2].z,
         };
-        band.set_run(at + s, count, &clamp01_lanes(color));
+        band.set_run(r.at + s, count, r.room - s, &clamp01_lanes(color));
         s += count;
     }
 }

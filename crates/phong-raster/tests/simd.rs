@@ -413,3 +413,49 @@ fn long_background_spans_are_written_whole() {
         }
     }
 }
+
+/// The RGBA8 sink stores a short flat or Gouraud run as a whole block of
+/// sixteen pixels, past the run's end, where the rest of its frame row is
+/// written afterwards; never past the row's end. Spheres cut by the right
+/// and bottom edges of frames whose width is not a multiple of sixteen or
+/// of a tile, into a buffer full of other bytes: the result must be the
+/// float frame's `to_rgba8`, pixel for pixel.
+#[test]
+fn runs_at_the_right_edge_of_the_frame_are_written_exactly() {
+    let mut s = scene(40.0);
+    s.camera.target = Vec3::new(-1.8, 0.6, 0.0);
+    s.camera.eye = Vec3::new(-1.5, 1.0, 2.6);
+    let adaptive = Shading::Adaptive(phong_raster::Budget::new(1.0).expect("in range"));
+    for shading in [Shading::Flat, Shading::Gouraud, adaptive] {
+        for (width, height) in [(101, 37), (160, 120), (77, 64), (17, 9)] {
+            let o = RenderOptions {
+                width,
+                height,
+                ..options(shading, SpecularModel::Reflection, SpecularPower::Powf)
+            };
+            let want = render(&s, &o).expect("renders").to_rgba8();
+            let empty = Scene {
+                meshes: vec![],
+                ..s.clone()
+            };
+            let background = render(&empty, &o).expect("renders").to_rgba8()[..4].to_vec();
+            let last_column = (0..height as usize)
+                .map(|y| &want[4 * (y * width as usize + width as usize - 1)..][..4])
+                .filter(|px| *px != background)
+                .count();
+            assert!(
+                last_column > 0,
+                "{shading:?} {width}x{height}: the spheres reach the right edge"
+            );
+            let mut rgba = vec![7u8; want.len()];
+            Renderer::new(&o)
+                .expect("a renderer")
+                .render_rgba8(&s, &o, &mut rgba)
+                .expect("rgba8");
+            assert!(
+                rgba == want,
+                "{shading:?} {width}x{height}: render_rgba8 = to_rgba8"
+            );
+        }
+    }
+}

@@ -30,6 +30,25 @@ impl ThreadPool {
     }
 }
 
+/// Runs `f` on a thread of rayon's global pool (on the calling thread
+/// without `parallel`), so that the frame's serial steps and its parallel
+/// ones run on the pool's threads alone. Run on the caller's thread
+/// instead, the serial steps shared the two vCPUs of the machine the
+/// timings were taken on with the pool's two workers, still looking for
+/// work after the last parallel step: setup of the 81,920-triangle
+/// icosphere took 11.9 ms with rayon's global pool against 6.2 ms in a
+/// local pool of two threads, and takes 6.2 ms both ways like this.
+pub(crate) fn in_global_pool<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    #[cfg(feature = "parallel")]
+    {
+        rayon::scope(|_| f())
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        f()
+    }
+}
+
 /// A pool of `threads ≥ 1` threads.
 ///
 /// # Errors

@@ -293,7 +293,7 @@ fn reuse_or_zero(buf: &mut Vec<Vec3>, n: usize) -> bool {
 /// Runs `f` in `pool`, or on rayon's global pool for `None`.
 fn install<R: Send>(pool: Option<&ThreadPool>, f: impl FnOnce() -> R + Send) -> R {
     match pool {
-        None => f(),
+        None => crate::par::in_global_pool(f),
         Some(pool) => pool.install(f),
     }
 }

@@ -689,24 +689,52 @@ fn visibility(
         let start = base + usize::try_from(lo - x0).unwrap_or(0);
         let end = base + usize::try_from(hi - x0).unwrap_or(0) + 1;
         let d0 = lo - t.bbox[0];
-        // Wide rows: the compiler vectorises this loop with masked stores.
-        for (k, (d, i)) in depth[start..end]
-            .iter_mut()
-            .zip(&mut ids[start..end])
-            .enumerate()
-        {
-            #[expect(
-                clippy::cast_precision_loss,
-                clippy::cast_possible_truncation,
-                clippy::cast_possible_wrap,
-                reason = "offsets ≤ 16384 are exact"
-            )]
-            let z = zrow + t.z.dx * (d0 + k as i32) as f32;
-            if z < *d {
-                *d = z;
-                *i = id;
+        wide_row(t, id, (start, end), (zrow, d0), depth, ids);
+    }
+}
+
+/// The depth test of the covered pixels `start..end` of one row of the tile
+/// buffers (the row's depths at `zrow + ∂z/∂x·(d0 + k)`, `k` from 0), a
+/// [`BLOCK`] of pixels at a time with [`depth_lanes`]: lanes past `end`
+/// (past the end of the tile row, they hold the next row's values) are
+/// masked off and written back unchanged. The same depths and ids as one
+/// pixel at a time, which is what the last pixels of the buffer take.
+#[inline(always)]
+fn wide_row(
+    t: &SetupTri,
+    id: u32,
+    (start, end): (usize, usize),
+    (zrow, d0): (f32, i32),
+    depth: &mut [f32; TILE_PIXELS],
+    ids: &mut [u32; TILE_PIXELS],
+) {
+    // end − start ≤ TILE: every count below is exact in i32.
+    #[expect(
+        clippy::cast_possible_truncation,
+        clippy::cast_possible_wrap,
+        reason = "≤ TILE"
+    )]
+    let n = (end - start) as i32;
+    let mut k = 0;
+    while k < n {
+        let at = start + k.unsigned_abs() as usize;
+        let (Some(d), Some(i)) = (block(depth, at), block(ids, at)) else {
+            for j in k..n {
+                let at = start + j.unsigned_abs() as usize;
+                #[expect(clippy::cast_precision_loss, reason = "offsets ≤ 16384 are exact")]
+                let z = zrow + t.z.dx * (d0 + j) as f32;
+                if z < depth[at] {
+                    depth[at] = z;
+                    ids[at] = id;
+                }
             }
-        }
+            return;
+        };
+        // n − 1 − k − lane: negative for the lanes past the span.
+        let w = LANE.map(|l| n - 1 - k - l);
+        let offs = lane_offsets(d0 + k);
+        depth_lanes(d, i, &w, &offs.map(|o| zrow + t.z.dx * o), id);
+        k += NARROW;
     }
 }
 

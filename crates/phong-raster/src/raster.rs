@@ -464,16 +464,23 @@ fn band_tiles<const LANES_PATH: bool>(
     shaded
 }
 
-/// The run of equal ids that starts at `x` in a row of the visibility
-/// pass: its end (exclusive) and its triangle id, `None` for background.
+/// Row `y` of a tile's ids.
 #[inline(always)]
-fn next_run(row_ids: &[u32], x: usize) -> (usize, Option<u32>) {
-    let id = row_ids[x];
-    let mut end = x + 1;
-    while end < row_ids.len() && row_ids[end] == id {
-        end += 1;
-    }
-    (end, (id != NONE).then_some(id))
+fn row_of(ids: &[u32; TILE_PIXELS], y: usize) -> &[u32; TILE as usize] {
+    let (rows, _) = ids.as_chunks::<{ TILE as usize }>();
+    &rows[y]
+}
+
+/// The columns where a run of equal ids starts in a row of the visibility
+/// pass, as bits: bit 0 and every bit `k` with `row[k] ≠ row[k − 1]`. One
+/// pass of vector compares per row; a run's end is then a bit scan, where a
+/// loop of one compare and branch per pixel mispredicts at every end.
+#[inline(always)]
+fn run_starts(row: &[u32; TILE as usize]) -> u64 {
+    row.iter()
+        .zip(&row[1..])
+        .enumerate()
+        .fold(1, |m, (k, (a, b))| m | (u64::from(a != b) << (k + 1)))
 }
 
 /// A run of pixels of one triangle (or of background) in one row of a tile,
@@ -521,8 +528,8 @@ struct TileRuns<'a, 'i> {
     /// The next run's row and column.
     y: usize,
     x: usize,
-    /// The ids of row `y`.
-    row: &'i [u32],
+    /// [`run_starts`] of row `y`.
+    starts: u64,
 }
 
 impl<'a, 'i> TileRuns<'a, 'i> {
@@ -544,7 +551,7 @@ impl<'a, 'i> TileRuns<'a, 'i> {
             stride,
             y: 0,
             x: 0,
-            row: &ids[..cols.min(TILE as usize)],
+            starts: run_starts(row_of(ids, 0)),
         }
     }
 }
@@ -557,14 +564,26 @@ impl<'a> Iterator for TileRuns<'a, '_> {
         if self.x == self.cols {
             self.x = 0;
             self.y += 1;
-            let start = self.y * TILE as usize;
-            self.row = self.ids.get(start..start + self.cols).unwrap_or(&[]);
+            if self.y < self.rows {
+                self.starts = run_starts(row_of(self.ids, self.y));
+            }
         }
         if self.y >= self.rows {
             return None;
         }
         let (y, x) = (self.y, self.x);
-        let (end, id) = next_run(self.row, x);
+        // The next start after x, or the tile's last column: the ids past
+        // `cols` are never written (they stay NONE), so a run of triangle
+        // ids ends at `cols` at the latest, and a background run reaching
+        // `cols` has no later start.
+        let later = self.starts >> (x + 1) << (x + 1);
+        let end = if later == 0 {
+            self.cols
+        } else {
+            later.trailing_zeros() as usize
+        };
+        let id = self.ids[self.y * TILE as usize + x];
+        let id = (id != NONE).then_some(id);
         self.x = end;
         let hit = id.map(|id| {
             let chunk = &self.chunks[(id >> 16) as usize];
@@ -1311,6 +1330,54 @@ mod tests {
             for (got, want) in depth.iter().zip(&want_depth) {
                 prop_assert_eq!(got.to_bits(), want.to_bits());
             }
+        }
+
+        /// The runs of a tile of `cols`×`rows` pixels (ids past `cols` and
+        /// `rows` left NONE, as the visibility pass leaves them) are its rows
+        /// split where the id changes, in order, each with its triangle (or
+        /// none for background) and its place in the sink.
+        #[test]
+        fn tile_runs_split_the_rows_where_the_id_changes(
+            cols in 1usize..=32,
+            rows in 1usize..=32,
+            picks in prop::collection::vec(prop_oneof![Just(None), (0u32..4).prop_map(Some)], TILE_PIXELS),
+            runs_of in 1usize..12,
+        ) {
+            let one = tri([[0.0, 0.0], [8.0, 0.0], [0.0, 8.0]], Plane::default()).expect("a triangle");
+            let chunks = [Chunk { tris: vec![one; 4], bins: vec![], phong: vec![] }];
+            const T: usize = TILE as usize;
+            let mut ids = [NONE; TILE_PIXELS];
+            for y in 0..rows {
+                for x in 0..cols {
+                    // Runs of `runs_of` equal picks, so that runs are long and short.
+                    ids[y * T + x] = picks[y * T + x / runs_of * runs_of].unwrap_or(NONE);
+                }
+            }
+            let (origin, stride) = (96, 200);
+            let mut want = Vec::new();
+            for y in 0..rows {
+                let mut x = 0;
+                while x < cols {
+                    let mut end = x + 1;
+                    while end < cols && ids[y * T + end] == ids[y * T + x] {
+                        end += 1;
+                    }
+                    want.push((y, x, end, ids[y * T + x]));
+                    x = end;
+                }
+            }
+            let mut got = Vec::new();
+            for r in TileRuns::new(&chunks, &ids, (64, 32, cols, rows), (origin, stride)) {
+                prop_assert_eq!(r.at, origin + r.y * stride + r.x);
+                prop_assert_eq!(r.room, stride - origin - r.x);
+                prop_assert_eq!((r.px, r.py), (64 + column_offset(r.x), 32 + column_offset(r.y)));
+                let id = r.hit.map_or(NONE, |(_, t)| {
+                    let k = chunks[0].tris.iter().position(|c| std::ptr::eq(c, t)).expect("a triangle of the chunk");
+                    u32::try_from(k).unwrap_or(NONE)
+                });
+                got.push((r.y, r.x, r.end, id));
+            }
+            prop_assert_eq!(got, want);
         }
     }
 }

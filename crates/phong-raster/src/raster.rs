@@ -319,7 +319,7 @@ impl Tiles<'_, '_> {
     /// `Scalar` the per-pixel reference, the others the lanes.
     fn band(&self, ty: usize, band: impl Sink) -> Shaded {
         match self.simd {
-            SimdPath::Scalar => band_tiles::<false>(self, ty, band),
+            SimdPath::Scalar => band_tiles::<false, _>(pulp::Scalar::new(), self, ty, band),
             path => dispatch(
                 path,
                 BandOp {
@@ -342,8 +342,8 @@ struct BandOp<'a, 'b, 'c, T> {
 impl<T: Sink> WithSimd for BandOp<'_, '_, '_, T> {
     type Output = Shaded;
     #[inline(always)]
-    fn with_simd<S: Simd>(self, _simd: S) -> Shaded {
-        band_tiles::<true>(self.tiles, self.ty, self.band)
+    fn with_simd<S: Simd>(self, simd: S) -> Shaded {
+        band_tiles::<true, S>(simd, self.tiles, self.ty, self.band)
     }
 }
 
@@ -364,7 +364,8 @@ fn kind(p: &Payload) -> usize {
 /// The tiles of one band; `LANES_PATH` shades Phong pixels through
 /// [`PhongQueue`] and `shade_lanes`, otherwise one `shade` per pixel.
 #[inline(always)]
-fn band_tiles<const LANES_PATH: bool>(
+fn band_tiles<const LANES_PATH: bool, S: Simd>(
+    simd: S,
     tiles: &Tiles<'_, '_>,
     ty: usize,
     mut band: impl Sink,
@@ -431,6 +432,7 @@ fn band_tiles<const LANES_PATH: bool>(
         }
         if let Some(q) = queue.as_deref_mut() {
             let s = q.shade_tile(
+                simd,
                 chunks,
                 shader,
                 &ids,
@@ -455,7 +457,7 @@ fn band_tiles<const LANES_PATH: bool>(
                 // Sixteen at a time, however short the run: measured
                 // cheaper than four at a time even on a dense mesh.
                 Payload::Gouraud(c) if LANES_PATH => {
-                    gouraud_run(&mut band, t, c, &r);
+                    gouraud_run(simd, &mut band, t, c, &r);
                 }
                 _ => shade_pixels(&mut band, shader, chunk, t, &r),
             }
@@ -955,8 +957,9 @@ impl PhongQueue {
     /// of pixels shaded.
     #[expect(clippy::too_many_arguments, reason = "hot inner function, kept flat")]
     #[inline(always)]
-    fn shade_tile(
+    fn shade_tile<S: Simd>(
         &mut self,
+        simd: S,
         chunks: &[Chunk],
         shader: &PixelShader<'_>,
         ids: &[u32; TILE_PIXELS],
@@ -989,7 +992,7 @@ impl PhongQueue {
                 // techniques, as their own frames shade them.
                 Payload::Flat(c) => out.fill_color(r.at, r.len(), r.room, c),
                 Payload::Gouraud(c) if r.len() >= LANES / 2 => {
-                    gouraud_run(out, t, c, &r);
+                    gouraud_run(simd, out, t, c, &r);
                 }
                 Payload::Gouraud(_) => shade_pixels(out, shader, chunk, t, &r),
             }
@@ -1134,7 +1137,7 @@ impl PhongQueue {
 /// sixteen pixels at a time: `clamp(Σ βᵢcᵢ)` with the scalar path's
 /// operations in its order.
 #[inline(always)]
-fn gouraud_run(band: &mut impl Sink, t: &SetupTri, c: [Vec3; 3], r: &Run<'_>) {
+fn gouraud_run<S: Simd>(simd: S, band: &mut impl Sink, t: &SetupTri, c: [Vec3; 3], r: &Run<'_>) {
     let n = r.len();
     let mut s = 0;
     while s < n {
@@ -1144,15 +1147,77 @@ fn gouraud_run(band: &mut impl Sink, t: &SetupTri, c: [Vec3; 3], r: &Run<'_>) {
             clippy::cast_possible_wrap,
             reason = "< TILE"
         )]
-        let [b0, b1, b2] = barycentrics_lanes(t, r.px + s as i32, r.py);
-        let color = Vec3Lanes {
+        let color = gouraud_lanes(simd, t, c, r.px + s as i32, r.py);
+        band.set_run(r.at + s, count, r.room - s, &clamp01_lanes(color));
+        s += count;
+    }
+}
+
+/// `Σ βᵢcᵢ` per channel at the sixteen pixels (`x`..`x + 15`, `y`) of
+/// triangle `t` with corner colours `c`: [`barycentrics_lanes`] and the
+/// weighted sum, in the scalar path's order (so bit-identical to it),
+/// written with `simd`'s vector operations. Written as plain loops over
+/// the lanes (`Lanes` arithmetic, as [`barycentrics_lanes`] is), the
+/// optimiser packed pieces of the three planes into the same vectors and
+/// took them apart again with shuffles, about 300 instructions for a block
+/// of sixteen pixels: Gouraud's raster stage is 16-22 % faster this way
+/// (`docs/raster-performance.md`).
+#[inline(always)]
+fn gouraud_lanes<S: Simd>(simd: S, t: &SetupTri, c: [Vec3; 3], x: i32, y: i32) -> Vec3Lanes {
+    let (dx, dy) = t.offset(x, y);
+    let mut d = Lanes::ZERO;
+    for (i, d) in d.0.iter_mut().enumerate() {
+        // dx + i: small integers, exact.
+        #[expect(clippy::cast_precision_loss, reason = "i < 16")]
+        let i = i as f32;
+        *d = dx + i;
+    }
+    let one = simd.splat_f32s(1.0);
+    // Plane::at: (c + ∂x·dx) + ∂y·dy.
+    let at = |p: &crate::setup::Plane, d: S::f32s| {
+        simd.add_f32s(
+            simd.add_f32s(
+                simd.splat_f32s(p.c),
+                simd.mul_f32s(d, simd.splat_f32s(p.dx)),
+            ),
+            simd.splat_f32s(p.dy * dy),
+        )
+    };
+    // (b₀·c₀ + b₁·c₁) + b₂·c₂ of one channel.
+    let weigh = |b: [S::f32s; 3], k: fn(Vec3) -> f32| {
+        simd.add_f32s(
+            simd.add_f32s(
+                simd.mul_f32s(b[0], simd.splat_f32s(k(c[0]))),
+                simd.mul_f32s(b[1], simd.splat_f32s(k(c[1]))),
+            ),
+            simd.mul_f32s(b[2], simd.splat_f32s(k(c[2]))),
+        )
+    };
+    let mut out = Vec3Lanes::splat(Vec3::ZERO);
+    let (dv, rest) = S::as_simd_f32s(&d.0);
+    let (ox, _) = S::as_mut_simd_f32s(&mut out.x.0);
+    let (oy, _) = S::as_mut_simd_f32s(&mut out.y.0);
+    let (oz, _) = S::as_mut_simd_f32s(&mut out.z.0);
+    for (k, &d) in dv.iter().enumerate() {
+        let w = simd.div_f32s(one, at(&t.q, d));
+        let b1 = simd.mul_f32s(at(&t.qb1, d), w);
+        let b2 = simd.mul_f32s(at(&t.qb2, d), w);
+        let b = [simd.sub_f32s(simd.sub_f32s(one, b1), b2), b1, b2];
+        ox[k] = weigh(b, |v| v.x);
+        oy[k] = weigh(b, |v| v.y);
+        oz[k] = weigh(b, |v| v.z);
+    }
+    if !rest.is_empty() {
+        // Sixteen is a multiple of every vector width, so this is never
+        // taken; kept total all the same, with the plain-loop lanes.
+        let [b0, b1, b2] = barycentrics_lanes(t, x, y);
+        out = Vec3Lanes {
             x: b0 * c[0].x + b1 * c[1].x + b2 * c[2].x,
             y: b0 * c[0].y + b1 * c[1].y + b2 * c[2].y,
             z: b0 * c[0].z + b1 * c[1].z + b2 * c[2].z,
         };
-        band.set_run(r.at + s, count, r.room - s, &clamp01_lanes(color));
-        s += count;
     }
+    out
 }
 
 /// [`SetupTri::barycentrics`] of the sixteen pixels (`x`..`x + 15`, `y`),

@@ -980,6 +980,7 @@ impl PhongQueue {
             shaded[kind(&t.payload)] += r.len();
             match t.payload {
                 Payload::Phong { attr, material } => self.push_run(
+                    simd,
                     chunk,
                     t,
                     attr,
@@ -1006,8 +1007,9 @@ impl PhongQueue {
     /// path's operations in its order (`PixelShader::shade`).
     #[expect(clippy::too_many_arguments, reason = "hot inner function, kept flat")]
     #[inline(always)]
-    fn push_run(
+    fn push_run<S: Simd>(
         &mut self,
+        simd: S,
         chunk: &Chunk,
         t: &SetupTri,
         attr: u32,
@@ -1026,29 +1028,16 @@ impl PhongQueue {
                 reason = "< TILE"
             )]
             let px = x0 + s as i32;
-            let [b0, b1, b2] = barycentrics_lanes(t, px, py);
             let at = self.len;
-            let pos = [
-                Lanes::splat(a.p0.x) + b1 * a.e1.x + b2 * a.e2.x,
-                Lanes::splat(a.p0.y) + b1 * a.e1.y + b2 * a.e2.y,
-                Lanes::splat(a.p0.z) + b1 * a.e1.z + b2 * a.e2.z,
-            ];
-            let nrm = if slerp {
-                let mut n = [Lanes::ZERO; 3];
+            let (pos, mut nrm, [b0, b1, b2]) = phong_lanes(simd, t, a, px, py);
+            if slerp {
                 for i in 0..count {
                     let v = phong_math::barycentric_slerp(a.n, [b0.0[i], b1.0[i], b2.0[i]]);
-                    n[0].0[i] = v.x;
-                    n[1].0[i] = v.y;
-                    n[2].0[i] = v.z;
+                    nrm[0].0[i] = v.x;
+                    nrm[1].0[i] = v.y;
+                    nrm[2].0[i] = v.z;
                 }
-                n
-            } else {
-                [
-                    b0 * a.n[0].x + b1 * a.n[1].x + b2 * a.n[2].x,
-                    b0 * a.n[0].y + b1 * a.n[1].y + b2 * a.n[2].y,
-                    b0 * a.n[0].z + b1 * a.n[1].z + b2 * a.n[2].z,
-                ]
-            };
+            }
             for c in 0..3 {
                 self.p[c][at..at + LANES].copy_from_slice(&pos[c].0);
                 self.n[c][at..at + LANES].copy_from_slice(&nrm[c].0);
@@ -1218,6 +1207,82 @@ fn gouraud_lanes<S: Simd>(simd: S, t: &SetupTri, c: [Vec3; 3], x: i32, y: i32) -
         };
     }
     out
+}
+
+/// The interpolated positions `p₀ + β₁e₁ + β₂e₂` and normals `Σ βᵢnᵢ` of
+/// Phong attributes `a` at the sixteen pixels (`x`..`x + 15`, `y`) of
+/// triangle `t`, and the barycentrics, per channel, in the scalar path's
+/// order (so bit-identical to it), with `simd`'s vector operations, as
+/// [`gouraud_lanes`] does.
+#[inline(always)]
+fn phong_lanes<S: Simd>(
+    simd: S,
+    t: &SetupTri,
+    a: &crate::setup::PhongAttrs,
+    x: i32,
+    y: i32,
+) -> ([Lanes; 3], [Lanes; 3], [Lanes; 3]) {
+    let (dx, dy) = t.offset(x, y);
+    let mut d = Lanes::ZERO;
+    for (i, d) in d.0.iter_mut().enumerate() {
+        // dx + i: small integers, exact.
+        #[expect(clippy::cast_precision_loss, reason = "i < 16")]
+        let i = i as f32;
+        *d = dx + i;
+    }
+    let one = simd.splat_f32s(1.0);
+    // Plane::at: (c + ∂x·dx) + ∂y·dy.
+    let at = |p: &crate::setup::Plane, d: S::f32s| {
+        simd.add_f32s(
+            simd.add_f32s(
+                simd.splat_f32s(p.c),
+                simd.mul_f32s(d, simd.splat_f32s(p.dx)),
+            ),
+            simd.splat_f32s(p.dy * dy),
+        )
+    };
+    let (p0, e1, e2) = (a.p0.to_array(), a.e1.to_array(), a.e2.to_array());
+    let n = a.n.map(|v| v.to_array());
+    let mut pos = [Lanes::ZERO; 3];
+    let mut nrm = [Lanes::ZERO; 3];
+    let mut bary = [Lanes::ZERO; 3];
+    let (dv, rest) = S::as_simd_f32s(&d.0);
+    if !rest.is_empty() {
+        // Sixteen is a multiple of every vector width, so this is never
+        // taken; kept total all the same, with the plain-loop lanes.
+        let [b0, b1, b2] = barycentrics_lanes(t, x, y);
+        for c in 0..3 {
+            pos[c] = Lanes::splat(p0[c]) + b1 * e1[c] + b2 * e2[c];
+            nrm[c] = b0 * n[0][c] + b1 * n[1][c] + b2 * n[2][c];
+        }
+        return (pos, nrm, [b0, b1, b2]);
+    }
+    for (k, &d) in dv.iter().enumerate() {
+        let w = simd.div_f32s(one, at(&t.q, d));
+        let b1 = simd.mul_f32s(at(&t.qb1, d), w);
+        let b2 = simd.mul_f32s(at(&t.qb2, d), w);
+        let b0 = simd.sub_f32s(simd.sub_f32s(one, b1), b2);
+        for c in 0..3 {
+            S::as_mut_simd_f32s(&mut pos[c].0).0[k] = simd.add_f32s(
+                simd.add_f32s(
+                    simd.splat_f32s(p0[c]),
+                    simd.mul_f32s(b1, simd.splat_f32s(e1[c])),
+                ),
+                simd.mul_f32s(b2, simd.splat_f32s(e2[c])),
+            );
+            S::as_mut_simd_f32s(&mut nrm[c].0).0[k] = simd.add_f32s(
+                simd.add_f32s(
+                    simd.mul_f32s(b0, simd.splat_f32s(n[0][c])),
+                    simd.mul_f32s(b1, simd.splat_f32s(n[1][c])),
+                ),
+                simd.mul_f32s(b2, simd.splat_f32s(n[2][c])),
+            );
+        }
+        for (b, v) in bary.iter_mut().zip([b0, b1, b2]) {
+            S::as_mut_simd_f32s(&mut b.0).0[k] = v;
+        }
+    }
+    (pos, nrm, bary)
 }
 
 /// [`SetupTri::barycentrics`] of the sixteen pixels (`x`..`x + 15`, `y`),

@@ -1153,25 +1153,7 @@ fn gouraud_run<S: Simd>(simd: S, band: &mut impl Sink, t: &SetupTri, c: [Vec3; 3
 /// (`docs/raster-performance.md`).
 #[inline(always)]
 fn gouraud_lanes<S: Simd>(simd: S, t: &SetupTri, c: [Vec3; 3], x: i32, y: i32) -> Vec3Lanes {
-    let (dx, dy) = t.offset(x, y);
-    let mut d = Lanes::ZERO;
-    for (i, d) in d.0.iter_mut().enumerate() {
-        // dx + i: small integers, exact.
-        #[expect(clippy::cast_precision_loss, reason = "i < 16")]
-        let i = i as f32;
-        *d = dx + i;
-    }
-    let one = simd.splat_f32s(1.0);
-    // Plane::at: (c + ∂x·dx) + ∂y·dy.
-    let at = |p: &crate::setup::Plane, d: S::f32s| {
-        simd.add_f32s(
-            simd.add_f32s(
-                simd.splat_f32s(p.c),
-                simd.mul_f32s(d, simd.splat_f32s(p.dx)),
-            ),
-            simd.splat_f32s(p.dy * dy),
-        )
-    };
+    let (d, dy) = lane_columns(t, x, y);
     // (b₀·c₀ + b₁·c₁) + b₂·c₂ of one channel.
     let weigh = |b: [S::f32s; 3], k: fn(Vec3) -> f32| {
         simd.add_f32s(
@@ -1188,10 +1170,7 @@ fn gouraud_lanes<S: Simd>(simd: S, t: &SetupTri, c: [Vec3; 3], x: i32, y: i32) -
     let (oy, _) = S::as_mut_simd_f32s(&mut out.y.0);
     let (oz, _) = S::as_mut_simd_f32s(&mut out.z.0);
     for (k, &d) in dv.iter().enumerate() {
-        let w = simd.div_f32s(one, at(&t.q, d));
-        let b1 = simd.mul_f32s(at(&t.qb1, d), w);
-        let b2 = simd.mul_f32s(at(&t.qb2, d), w);
-        let b = [simd.sub_f32s(simd.sub_f32s(one, b1), b2), b1, b2];
+        let b = barycentric_vector(simd, t, d, dy);
         ox[k] = weigh(b, |v| v.x);
         oy[k] = weigh(b, |v| v.y);
         oz[k] = weigh(b, |v| v.z);
@@ -1209,6 +1188,43 @@ fn gouraud_lanes<S: Simd>(simd: S, t: &SetupTri, c: [Vec3; 3], x: i32, y: i32) -
     out
 }
 
+/// The column offsets `dx + i` of the sixteen pixels (`x`..`x + 15`, `y`)
+/// from triangle `t`'s origin pixel (small integers, exact), and the row
+/// offset `dy`.
+#[inline(always)]
+fn lane_columns(t: &SetupTri, x: i32, y: i32) -> (Lanes, f32) {
+    let (dx, dy) = t.offset(x, y);
+    let mut d = Lanes::ZERO;
+    for (i, d) in d.0.iter_mut().enumerate() {
+        #[expect(clippy::cast_precision_loss, reason = "i < 16")]
+        let i = i as f32;
+        *d = dx + i;
+    }
+    (d, dy)
+}
+
+/// [`SetupTri::barycentrics`] `[β₀, β₁, β₂]` of one of `simd`'s vectors of
+/// pixels in a row, at column offsets `d` and row offset `dy`: the same
+/// operations per lane, so bit-identical.
+#[inline(always)]
+fn barycentric_vector<S: Simd>(simd: S, t: &SetupTri, d: S::f32s, dy: f32) -> [S::f32s; 3] {
+    // Plane::at: (c + ∂x·dx) + ∂y·dy.
+    let at = |p: &crate::setup::Plane| {
+        simd.add_f32s(
+            simd.add_f32s(
+                simd.splat_f32s(p.c),
+                simd.mul_f32s(d, simd.splat_f32s(p.dx)),
+            ),
+            simd.splat_f32s(p.dy * dy),
+        )
+    };
+    let one = simd.splat_f32s(1.0);
+    let w = simd.div_f32s(one, at(&t.q));
+    let b1 = simd.mul_f32s(at(&t.qb1), w);
+    let b2 = simd.mul_f32s(at(&t.qb2), w);
+    [simd.sub_f32s(simd.sub_f32s(one, b1), b2), b1, b2]
+}
+
 /// The interpolated positions `p₀ + β₁e₁ + β₂e₂` and normals `Σ βᵢnᵢ` of
 /// Phong attributes `a` at the sixteen pixels (`x`..`x + 15`, `y`) of
 /// triangle `t`, and the barycentrics, per channel, in the scalar path's
@@ -1222,25 +1238,7 @@ fn phong_lanes<S: Simd>(
     x: i32,
     y: i32,
 ) -> ([Lanes; 3], [Lanes; 3], [Lanes; 3]) {
-    let (dx, dy) = t.offset(x, y);
-    let mut d = Lanes::ZERO;
-    for (i, d) in d.0.iter_mut().enumerate() {
-        // dx + i: small integers, exact.
-        #[expect(clippy::cast_precision_loss, reason = "i < 16")]
-        let i = i as f32;
-        *d = dx + i;
-    }
-    let one = simd.splat_f32s(1.0);
-    // Plane::at: (c + ∂x·dx) + ∂y·dy.
-    let at = |p: &crate::setup::Plane, d: S::f32s| {
-        simd.add_f32s(
-            simd.add_f32s(
-                simd.splat_f32s(p.c),
-                simd.mul_f32s(d, simd.splat_f32s(p.dx)),
-            ),
-            simd.splat_f32s(p.dy * dy),
-        )
-    };
+    let (d, dy) = lane_columns(t, x, y);
     let (p0, e1, e2) = (a.p0.to_array(), a.e1.to_array(), a.e2.to_array());
     let n = a.n.map(|v| v.to_array());
     let mut pos = [Lanes::ZERO; 3];
@@ -1258,10 +1256,7 @@ fn phong_lanes<S: Simd>(
         return (pos, nrm, [b0, b1, b2]);
     }
     for (k, &d) in dv.iter().enumerate() {
-        let w = simd.div_f32s(one, at(&t.q, d));
-        let b1 = simd.mul_f32s(at(&t.qb1, d), w);
-        let b2 = simd.mul_f32s(at(&t.qb2, d), w);
-        let b0 = simd.sub_f32s(simd.sub_f32s(one, b1), b2);
+        let [b0, b1, b2] = barycentric_vector(simd, t, d, dy);
         for c in 0..3 {
             S::as_mut_simd_f32s(&mut pos[c].0).0[k] = simd.add_f32s(
                 simd.add_f32s(

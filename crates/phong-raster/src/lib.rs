@@ -80,6 +80,7 @@
 pub use glam;
 
 mod adaptive;
+mod bins;
 mod camera;
 mod clip;
 mod edge;

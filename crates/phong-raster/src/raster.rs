@@ -398,7 +398,7 @@ fn band_tiles<const LANES_PATH: bool, S: Simd>(
     let mut empty_from = None;
     for tx in 0..=tiles_x {
         let bin = ty * tiles_x + tx;
-        let empty = tx < tiles_x && chunks.iter().all(|c| c.bins[bin].is_empty());
+        let empty = tx < tiles_x && chunks.iter().all(|c| c.bins.get(bin).is_empty());
         if empty {
             empty_from.get_or_insert(tx);
             continue;
@@ -425,7 +425,7 @@ fn band_tiles<const LANES_PATH: bool, S: Simd>(
         ids.fill(NONE);
         for (ci, chunk) in chunks.iter().enumerate() {
             let base = u32::try_from(ci).unwrap_or(0) << 16;
-            for &l in &chunk.bins[bin] {
+            for &l in chunk.bins.get(bin) {
                 let t = &chunk.tris[usize::from(l)];
                 visibility(t, base | u32::from(l), x0, y0, nx, ny, &mut depth, &mut ids);
             }
@@ -1469,7 +1469,7 @@ mod tests {
             runs_of in 1usize..12,
         ) {
             let one = tri([[0.0, 0.0], [8.0, 0.0], [0.0, 8.0]], Plane::default()).expect("a triangle");
-            let chunks = [Chunk { tris: vec![one; 4], bins: vec![], phong: vec![] }];
+            let chunks = [Chunk { tris: vec![one; 4], bins: crate::bins::Bins::default(), phong: vec![] }];
             const T: usize = TILE as usize;
             let mut ids = [NONE; TILE_PIXELS];
             for y in 0..rows {

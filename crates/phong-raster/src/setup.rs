@@ -41,6 +41,7 @@
 
 use glam::{Vec3, Vec4};
 
+use crate::bins::Bins;
 use crate::clip::{ClipVertex, GuardBand, MAX_POLY};
 use crate::edge::{Edge, doubled_area};
 use crate::fixed::{Fixed, GUARD_PIXELS};
@@ -218,7 +219,7 @@ pub(crate) struct Chunk {
     /// Set-up triangles, in submission order.
     pub(crate) tris: Vec<SetupTri>,
     /// For each tile (row-major), the local indices of the triangles touching it.
-    pub(crate) bins: Vec<Vec<u16>>,
+    pub(crate) bins: Bins,
     /// Attributes of the Phong payloads.
     pub(crate) phong: Vec<PhongAttrs>,
 }
@@ -266,7 +267,7 @@ pub(crate) fn setup_chunk(
 ) -> Chunk {
     let mut chunk = Chunk {
         tris: Vec::with_capacity(count),
-        bins: vec![Vec::new(); vp.tiles_x * vp.tiles_y],
+        bins: Bins::default(),
         phong: Vec::new(),
     };
     let mut poly = [ClipVertex {
@@ -313,6 +314,7 @@ pub(crate) fn setup_chunk(
             }
         }
     }
+    chunk.bins = Bins::of(&chunk.tris, vp.tiles_x, vp.tiles_y);
     chunk
 }
 
@@ -460,17 +462,11 @@ fn emit(
         qb2,
         payload,
     };
-    let Ok(local) = u16::try_from(chunk.tris.len()) else {
+    // A pixel's id keeps the local index in 16 bits (chunks are smaller).
+    if u16::try_from(chunk.tris.len()).is_err() {
         return;
-    };
-    chunk.tris.push(tri);
-    let t = TILE;
-    for ty in (bbox[1] / t)..=(bbox[3] / t) {
-        for tx in (bbox[0] / t)..=(bbox[2] / t) {
-            let idx = ty.unsigned_abs() as usize * vp.tiles_x + tx.unsigned_abs() as usize;
-            chunk.bins[idx].push(local);
-        }
     }
+    chunk.tris.push(tri);
 }
 
 #[cfg(test)]
@@ -704,7 +700,7 @@ mod tests {
                 "z ≥ −1 after the near clip"
             );
         }
-        let binned: usize = c.bins.iter().map(Vec::len).sum();
+        let binned = c.bins.len();
         assert!(binned >= c.tris.len(), "every triangle is in a bin");
     }
 }

@@ -15,7 +15,7 @@
 
 use std::borrow::Cow;
 
-use glam::{Mat4, Vec3, Vec4};
+use glam::{Mat4, Vec3};
 use phong_lighting::{Material, ShadeOptions};
 
 use crate::adaptive::{Budget, Technique, TriangleInput, bounds};
@@ -28,7 +28,9 @@ use crate::par::prelude::*;
 use crate::par::{ThreadPool, build_pool};
 use crate::raster::{Floats, Rgba8, Tiles};
 use crate::scene::{Mesh, Scene};
-use crate::setup::{Chunk, Payload, PhongAttrs, Source, TILE, Viewport, setup_chunk, setup_jobs};
+use crate::setup::{
+    Chunk, Corner, Payload, PhongAttrs, Source, TILE, Viewport, setup_chunk, setup_jobs,
+};
 use crate::shader::{Lighting, PixelShader, clamp01, light_points};
 use crate::simd::SimdPath;
 
@@ -348,7 +350,8 @@ impl TriMaterials {
 /// Everything set up for one mesh.
 #[derive(Debug)]
 struct Prepared<'a> {
-    clip: Vec<Vec4>,
+    /// Every vertex's clip position and projection.
+    corners: Vec<Corner>,
     normals: Cow<'a, [Vec3]>,
     materials: TriMaterials,
     /// Gouraud: (material, clamped colour per vertex) for each material used.
@@ -386,14 +389,14 @@ fn render_sized(
     let lighting = lighting_of(scene, options);
     let shading = options.shading;
     let simd = options.simd.resolve();
+    let vp = Viewport::new(iw, ih, options.cull_backfaces);
     let prepared = scene
         .meshes
         .iter()
         .enumerate()
-        .map(|(mi, mesh)| prepare(mi, mesh, &to_clip, shading, &lighting, simd))
+        .map(|(mi, mesh)| prepare(mi, mesh, (&to_clip, &vp), shading, &lighting, simd))
         .collect::<Result<Vec<_>, _>>()?;
 
-    let vp = Viewport::new(iw, ih, options.cull_backfaces);
     let counts: Vec<usize> = scene.meshes.iter().map(|m| m.triangles.len()).collect();
     let jobs = setup_jobs(&counts).ok_or(RenderError::TooManyTriangles)?;
     let (chunks, triangle_counts): (Vec<Chunk>, Vec<[usize; 3]>) = jobs
@@ -406,7 +409,7 @@ fn render_sized(
             let chunk = setup_chunk(
                 &vp,
                 e - s,
-                |i| tris[i].map(|k| prep.clip[k as usize]),
+                |i| tris[i].map(|k| prep.corners[k as usize]),
                 |i| {
                     let source = payload(mesh, prep, s + i, shading, &lighting);
                     counts[match source {
@@ -486,7 +489,15 @@ pub fn adaptive_choices(
             .iter()
             .enumerate()
             .map(|(mi, mesh)| {
-                let prep = prepare(mi, mesh, &checked.to_clip, options.shading, &lighting, simd)?;
+                let vp = Viewport::new(options.width, options.height, options.cull_backfaces);
+                let prep = prepare(
+                    mi,
+                    mesh,
+                    (&checked.to_clip, &vp),
+                    options.shading,
+                    &lighting,
+                    simd,
+                )?;
                 Ok((0..mesh.triangles.len())
                     .into_par_iter()
                     .map(|t| match options.shading {
@@ -605,16 +616,16 @@ fn payload(
 fn prepare<'a>(
     mi: usize,
     mesh: &'a Mesh,
-    to_clip: &Mat4,
+    (to_clip, vp): (&Mat4, &Viewport),
     shading: Shading,
     lighting: &Lighting<'_>,
     simd: SimdPath,
 ) -> Result<Prepared<'a>, RenderError> {
-    let clip: Vec<Vec4> = mesh
+    let corners: Vec<Corner> = mesh
         .positions
         .par_iter()
         .with_min_len(4096)
-        .map(|p| *to_clip * p.extend(1.0))
+        .map(|p| Corner::new(vp, *to_clip * p.extend(1.0)))
         .collect();
     let normals: Cow<'a, [Vec3]> = match (shading, &mesh.normals) {
         (Shading::Flat, _) => Cow::Borrowed(&[]),
@@ -709,7 +720,7 @@ fn prepare<'a>(
         Vec::new()
     };
     Ok(Prepared {
-        clip,
+        corners,
         normals,
         materials,
         vertex_colors,

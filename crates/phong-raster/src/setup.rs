@@ -256,13 +256,78 @@ impl Viewport {
     }
 }
 
-/// Sets up and bins `count` source triangles; `corners(i)` gives the clip
-/// positions of triangle `i`, `payload(i)` its shading payload (called at
+/// A mesh vertex as setup takes it: its clip position, and what setup
+/// computes from it alone, once per vertex and frame instead of once per
+/// triangle using it (about six on a closed mesh).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Corner {
+    /// Clip coordinates.
+    pub(crate) pos: Vec4,
+    /// Every coordinate finite.
+    finite: bool,
+    /// The guard band's outcode.
+    code: u8,
+    /// The projection, for a vertex inside the guard band (`code == 0`).
+    screen: Screen,
+}
+
+impl Corner {
+    /// The corner at clip position `pos` in viewport `vp`.
+    #[inline]
+    pub(crate) fn new(vp: &Viewport, pos: Vec4) -> Corner {
+        let finite = pos.is_finite();
+        let code = vp.guard.outcode(pos);
+        let screen = if finite && code == 0 {
+            Screen::of(vp, pos)
+        } else {
+            Screen::default()
+        };
+        Corner {
+            pos,
+            finite,
+            code,
+            screen,
+        }
+    }
+}
+
+/// A vertex projected to the framebuffer: snapped pixel position, NDC depth
+/// `z/w` and `1/w`; `None` in `snapped` where `w ≤ 0`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Screen {
+    snapped: Option<[Fixed; 2]>,
+    z: f32,
+    q: f32,
+}
+
+impl Screen {
+    /// The projection of clip position `p`.
+    #[inline]
+    fn of(vp: &Viewport, p: Vec4) -> Screen {
+        if p.w <= 0.0 {
+            // Unreachable after the near clip in exact arithmetic; never divide by it.
+            return Screen::default();
+        }
+        #[expect(clippy::cast_precision_loss, reason = "dimensions ≤ 16384 are exact")]
+        let (w, h) = (vp.width as f32, vp.height as f32);
+        let inv_w = 1.0 / p.w;
+        let xw = (p.x * inv_w + 1.0) * 0.5 * w;
+        let yw = (1.0 - p.y * inv_w) * 0.5 * h;
+        Screen {
+            snapped: Some([Fixed::from_pixels(xw), Fixed::from_pixels(yw)]),
+            z: p.z * inv_w,
+            q: inv_w,
+        }
+    }
+}
+
+/// Sets up and bins `count` source triangles; `corners(i)` gives the
+/// corners of triangle `i`, `payload(i)` its shading payload (called at
 /// most once per triangle, only for triangles that produce pixels).
 pub(crate) fn setup_chunk(
     vp: &Viewport,
     count: usize,
-    corners: impl Fn(usize) -> [Vec4; 3],
+    corners: impl Fn(usize) -> [Corner; 3],
     mut payload: impl FnMut(usize) -> Source,
 ) -> Chunk {
     let mut chunk = Chunk {
@@ -275,15 +340,24 @@ pub(crate) fn setup_chunk(
         bary: Vec3::ZERO,
     }; MAX_POLY];
     for i in 0..count {
-        let p = corners(i);
-        if !(p[0].is_finite() && p[1].is_finite() && p[2].is_finite()) {
+        let c = corners(i);
+        if !(c[0].finite && c[1].finite && c[2].finite) {
             continue;
         }
-        let codes = p.map(|p| vp.guard.outcode(p));
+        let codes = c.map(|c| c.code);
         if codes[0] & codes[1] & codes[2] != 0 {
             continue;
         }
         let mut pay = None;
+        let planes = codes[0] | codes[1] | codes[2];
+        if planes == 0 {
+            let screen = c.map(|c| c.screen);
+            emit(vp, &mut chunk, screen, IDENTITY, &mut pay, &mut || {
+                payload(i)
+            });
+            continue;
+        }
+        let p = c.map(|c| c.pos);
         let v = [
             ClipVertex {
                 pos: p[0],
@@ -298,52 +372,43 @@ pub(crate) fn setup_chunk(
                 bary: Vec3::Z,
             },
         ];
-        let planes = codes[0] | codes[1] | codes[2];
-        if planes == 0 {
-            emit(vp, &mut chunk, v, &mut pay, &mut || payload(i));
-        } else {
-            let n = vp.guard.clip(v, planes, &mut poly);
-            for k in 1..n.saturating_sub(1) {
-                emit(
-                    vp,
-                    &mut chunk,
-                    [poly[0], poly[k], poly[k + 1]],
-                    &mut pay,
-                    &mut || payload(i),
-                );
-            }
+        let n = vp.guard.clip(v, planes, &mut poly);
+        for k in 1..n.saturating_sub(1) {
+            let v = [poly[0], poly[k], poly[k + 1]];
+            emit(
+                vp,
+                &mut chunk,
+                v.map(|v| Screen::of(vp, v.pos)),
+                v.map(|v| v.bary),
+                &mut pay,
+                &mut || payload(i),
+            );
         }
     }
     chunk.bins = Bins::of(&chunk.tris, vp.tiles_x, vp.tiles_y);
     chunk
 }
 
-/// Projects, snaps, culls, sets up and bins one (sub-)triangle.
+/// The barycentric coordinates of a source triangle's own corners.
+const IDENTITY: [Vec3; 3] = [Vec3::X, Vec3::Y, Vec3::Z];
+
+/// Culls, sets up and bins one (sub-)triangle with projected corners
+/// `screen` at source-triangle barycentrics `bary`.
 fn emit(
     vp: &Viewport,
     chunk: &mut Chunk,
-    v: [ClipVertex; 3],
+    screen: [Screen; 3],
+    bary: [Vec3; 3],
     pay: &mut Option<Payload>,
     payload: &mut dyn FnMut() -> Source,
 ) {
-    #[expect(clippy::cast_precision_loss, reason = "dimensions ≤ 16384 are exact")]
-    let (w, h) = (vp.width as f32, vp.height as f32);
-    let mut snapped = [[Fixed(0); 2]; 3];
-    let mut z = [0.0f32; 3];
-    let mut q = [0.0f32; 3];
-    for k in 0..3 {
-        let p = v[k].pos;
-        if p.w <= 0.0 {
-            // Unreachable after the near clip in exact arithmetic; never divide by it.
-            return;
-        }
-        let inv_w = 1.0 / p.w;
-        let xw = (p.x * inv_w + 1.0) * 0.5 * w;
-        let yw = (1.0 - p.y * inv_w) * 0.5 * h;
-        snapped[k] = [Fixed::from_pixels(xw), Fixed::from_pixels(yw)];
-        z[k] = p.z * inv_w;
-        q[k] = inv_w;
-    }
+    let (Some(s0), Some(s1), Some(s2)) = (screen[0].snapped, screen[1].snapped, screen[2].snapped)
+    else {
+        return;
+    };
+    let snapped = [s0, s1, s2];
+    let z = screen.map(|s| s.z);
+    let q = screen.map(|s| s.q);
     let area = doubled_area(&snapped);
     // OpenGL front faces are counter-clockwise with y up: negative area here.
     if area == 0 || (vp.cull && area > 0) {
@@ -449,8 +514,8 @@ fn emit(
     } else {
         [
             plane(order.map(|k| f64::from(q[k]))),
-            plane(order.map(|k| f64::from(q[k]) * f64::from(v[k].bary.y))),
-            plane(order.map(|k| f64::from(q[k]) * f64::from(v[k].bary.z))),
+            plane(order.map(|k| f64::from(q[k]) * f64::from(bary[k].y))),
+            plane(order.map(|k| f64::from(q[k]) * f64::from(bary[k].z))),
         ]
     };
     let tri = SetupTri {
@@ -547,7 +612,7 @@ mod tests {
         setup_chunk(
             vp,
             1,
-            |_| p,
+            |_| p.map(|p| Corner::new(vp, p)),
             |_| Source::Ready(Payload::Gouraud([Vec3::ONE; 3])),
         )
     }
@@ -561,7 +626,12 @@ mod tests {
             at(60.0, 8.0, 0.5, 2.0),
             at(10.0, 60.0, 0.9, 1.5),
         ];
-        let flat = setup_chunk(&vp, 1, |_| p, |_| Source::Ready(Payload::Flat(Vec3::ONE)));
+        let flat = setup_chunk(
+            &vp,
+            1,
+            |_| p.map(|p| Corner::new(&vp, p)),
+            |_| Source::Ready(Payload::Flat(Vec3::ONE)),
+        );
         let smooth = one(&vp, p);
         let (f, s) = (&flat.tris[0], &smooth.tris[0]);
         assert_eq!((f.edges, f.bbox, f.z), (s.edges, s.bbox, s.z));

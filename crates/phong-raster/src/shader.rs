@@ -393,7 +393,7 @@ mod tests {
     use glam::Vec4;
     use phong_lighting::Material;
 
-    use crate::setup::{PhongAttrs, Source, Viewport, setup_chunk};
+    use crate::setup::{Corner, PhongAttrs, Source, Viewport, setup_chunk};
 
     /// `shade4` must equal four calls of `shade` bit for bit (the image may
     /// not depend on how a row is split into runs), for every payload,
@@ -443,7 +443,7 @@ mod tests {
         }));
         let mut checked = 0;
         for source in sources {
-            let chunk = setup_chunk(&vp, 1, |_| corners, |_| source);
+            let chunk = setup_chunk(&vp, 1, |_| corners.map(|p| Corner::new(&vp, p)), |_| source);
             let t = &chunk.tris[0];
             for shading in [Shading::Gouraud, Shading::Phong, Shading::PhongSlerp] {
                 let shader = PixelShader { shading, lighting };

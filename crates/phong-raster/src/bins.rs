@@ -18,12 +18,14 @@ pub(crate) struct Bins {
 
 impl Bins {
     /// The bins of `tris` (local index = position, < 2¹⁶) over a grid of
-    /// `tiles_x`×`tiles_y` tiles; every bounding box lies inside the grid.
+    /// `tiles_x`×`tiles_y` tiles; every bounding box must lie inside the
+    /// frame the grid covers.
     pub(crate) fn of(tris: &[SetupTri], tiles_x: usize, tiles_y: usize) -> Bins {
         let tiles = tiles_x * tiles_y;
+        // Setup clamps every box to the frame, so its tiles are in the grid.
         let rect = |t: &SetupTri| {
             let [x0, y0, x1, y1] = t.bbox.map(|c| c.unsigned_abs() as usize / TILE as usize);
-            (x0..=x1.min(tiles_x - 1), y0..=y1.min(tiles_y - 1))
+            (x0..=x1, y0..=y1)
         };
         let mut start = vec![0u32; tiles + 1];
         for t in tris {

@@ -418,13 +418,28 @@ fn long_background_spans_are_written_whole() {
 /// sixteen pixels, past the run's end, where the rest of its frame row is
 /// written afterwards; never past the row's end. Spheres cut by the right
 /// and bottom edges of frames whose width is not a multiple of sixteen or
-/// of a tile, into a buffer full of other bytes: the result must be the
-/// float frame's `to_rgba8`, pixel for pixel.
+/// of a tile, in front of a wall that reaches the left edge (long runs,
+/// runs at the start of a band), into a buffer full of other bytes: the
+/// result must be the float frame's `to_rgba8`, pixel for pixel.
 #[test]
 fn runs_at_the_right_edge_of_the_frame_are_written_exactly() {
     let mut s = scene(40.0);
     s.camera.target = Vec3::new(-1.8, 0.6, 0.0);
     s.camera.eye = Vec3::new(-1.5, 1.0, 2.6);
+    // And a wall of two large triangles behind them reaching the frame's
+    // left edge: runs as wide as a tile, starting at the first pixel of
+    // each band.
+    s.meshes.push(Mesh {
+        positions: vec![
+            Vec3::new(-6.0, -3.0, -1.5),
+            Vec3::new(-0.5, -3.0, -1.5),
+            Vec3::new(-0.5, 4.0, -1.5),
+            Vec3::new(-6.0, 4.0, -1.5),
+        ],
+        normals: None,
+        triangles: vec![[0, 1, 2], [0, 2, 3]],
+        runs: vec![],
+    });
     let adaptive = Shading::Adaptive(phong_raster::Budget::new(1.0).expect("in range"));
     for shading in [Shading::Flat, Shading::Gouraud, adaptive] {
         for (width, height) in [(101, 37), (160, 120), (77, 64), (17, 9)] {

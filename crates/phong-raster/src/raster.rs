@@ -85,8 +85,7 @@ pub(crate) trait Sink {
     /// go left to right and tiles in order): a sink may store all
     /// [`LANES`] lanes at once where they fit in `room`.
     #[inline(always)]
-    fn set_run(&mut self, i: usize, count: usize, room: usize, c: &Vec3Lanes) {
-        let _ = room;
+    fn set_run(&mut self, i: usize, count: usize, _room: usize, c: &Vec3Lanes) {
         for k in 0..count {
             self.set(i + k, c.lane(k));
         }
@@ -1143,14 +1142,13 @@ fn gouraud_run<S: Simd>(simd: S, band: &mut impl Sink, t: &SetupTri, c: [Vec3; 3
 }
 
 /// `Σ βᵢcᵢ` per channel at the sixteen pixels (`x`..`x + 15`, `y`) of
-/// triangle `t` with corner colours `c`: [`barycentrics_lanes`] and the
+/// triangle `t` with corner colours `c`: [`barycentric_vector`] and the
 /// weighted sum, in the scalar path's order (so bit-identical to it),
 /// written with `simd`'s vector operations. Written as plain loops over
-/// the lanes (`Lanes` arithmetic, as [`barycentrics_lanes`] is), the
-/// optimiser packed pieces of the three planes into the same vectors and
-/// took them apart again with shuffles, about 300 instructions for a block
-/// of sixteen pixels: Gouraud's raster stage is 16-22 % faster this way
-/// (`docs/raster-performance.md`).
+/// the lanes (`Lanes` arithmetic), the optimiser packed pieces of the three
+/// planes into the same vectors and took them apart again with shuffles,
+/// about 300 instructions for a block of sixteen pixels: Gouraud's raster
+/// stage is 16-22 % faster this way (`docs/raster-performance.md`).
 #[inline(always)]
 fn gouraud_lanes<S: Simd>(simd: S, t: &SetupTri, c: [Vec3; 3], x: i32, y: i32) -> Vec3Lanes {
     let (d, dy) = lane_columns(t, x, y);
@@ -1165,27 +1163,42 @@ fn gouraud_lanes<S: Simd>(simd: S, t: &SetupTri, c: [Vec3; 3], x: i32, y: i32) -
         )
     };
     let mut out = Vec3Lanes::splat(Vec3::ZERO);
-    let (dv, rest) = S::as_simd_f32s(&d.0);
-    let (ox, _) = S::as_mut_simd_f32s(&mut out.x.0);
-    let (oy, _) = S::as_mut_simd_f32s(&mut out.y.0);
-    let (oz, _) = S::as_mut_simd_f32s(&mut out.z.0);
-    for (k, &d) in dv.iter().enumerate() {
+    let ox = vectors_mut::<S>(&mut out.x);
+    let oy = vectors_mut::<S>(&mut out.y);
+    let oz = vectors_mut::<S>(&mut out.z);
+    for (k, &d) in vectors::<S>(&d).iter().enumerate() {
         let b = barycentric_vector(simd, t, d, dy);
         ox[k] = weigh(b, |v| v.x);
         oy[k] = weigh(b, |v| v.y);
         oz[k] = weigh(b, |v| v.z);
     }
-    if !rest.is_empty() {
-        // Sixteen is a multiple of every vector width, so this is never
-        // taken; kept total all the same, with the plain-loop lanes.
-        let [b0, b1, b2] = barycentrics_lanes(t, x, y);
-        out = Vec3Lanes {
-            x: b0 * c[0].x + b1 * c[1].x + b2 * c[2].x,
-            y: b0 * c[0].y + b1 * c[1].y + b2 * c[2].y,
-            z: b0 * c[0].z + b1 * c[1].z + b2 * c[2].z,
-        };
-    }
     out
+}
+
+/// The lanes of `l` as whole vectors of `S`. Sixteen lanes are a whole
+/// number of vectors of every width `pulp` has (1, 4, 8 or 16 `f32`s),
+/// checked when the function is compiled for `S`, so no lane is left over.
+#[inline(always)]
+fn vectors<S: Simd>(l: &Lanes) -> &[S::f32s] {
+    const {
+        assert!(
+            LANES.is_multiple_of(size_of::<S::f32s>() / size_of::<f32>()),
+            "sixteen lanes make whole vectors"
+        );
+    };
+    S::as_simd_f32s(&l.0).0
+}
+
+/// [`vectors`], mutable.
+#[inline(always)]
+fn vectors_mut<S: Simd>(l: &mut Lanes) -> &mut [S::f32s] {
+    const {
+        assert!(
+            LANES.is_multiple_of(size_of::<S::f32s>() / size_of::<f32>()),
+            "sixteen lanes make whole vectors"
+        );
+    };
+    S::as_mut_simd_f32s(&mut l.0).0
 }
 
 /// The column offsets `dx + i` of the sixteen pixels (`x`..`x + 15`, `y`)
@@ -1244,28 +1257,17 @@ fn phong_lanes<S: Simd>(
     let mut pos = [Lanes::ZERO; 3];
     let mut nrm = [Lanes::ZERO; 3];
     let mut bary = [Lanes::ZERO; 3];
-    let (dv, rest) = S::as_simd_f32s(&d.0);
-    if !rest.is_empty() {
-        // Sixteen is a multiple of every vector width, so this is never
-        // taken; kept total all the same, with the plain-loop lanes.
-        let [b0, b1, b2] = barycentrics_lanes(t, x, y);
-        for c in 0..3 {
-            pos[c] = Lanes::splat(p0[c]) + b1 * e1[c] + b2 * e2[c];
-            nrm[c] = b0 * n[0][c] + b1 * n[1][c] + b2 * n[2][c];
-        }
-        return (pos, nrm, [b0, b1, b2]);
-    }
-    for (k, &d) in dv.iter().enumerate() {
+    for (k, &d) in vectors::<S>(&d).iter().enumerate() {
         let [b0, b1, b2] = barycentric_vector(simd, t, d, dy);
         for c in 0..3 {
-            S::as_mut_simd_f32s(&mut pos[c].0).0[k] = simd.add_f32s(
+            vectors_mut::<S>(&mut pos[c])[k] = simd.add_f32s(
                 simd.add_f32s(
                     simd.splat_f32s(p0[c]),
                     simd.mul_f32s(b1, simd.splat_f32s(e1[c])),
                 ),
                 simd.mul_f32s(b2, simd.splat_f32s(e2[c])),
             );
-            S::as_mut_simd_f32s(&mut nrm[c].0).0[k] = simd.add_f32s(
+            vectors_mut::<S>(&mut nrm[c])[k] = simd.add_f32s(
                 simd.add_f32s(
                     simd.mul_f32s(b0, simd.splat_f32s(n[0][c])),
                     simd.mul_f32s(b1, simd.splat_f32s(n[1][c])),
@@ -1274,30 +1276,10 @@ fn phong_lanes<S: Simd>(
             );
         }
         for (b, v) in bary.iter_mut().zip([b0, b1, b2]) {
-            S::as_mut_simd_f32s(&mut b.0).0[k] = v;
+            vectors_mut::<S>(b)[k] = v;
         }
     }
     (pos, nrm, bary)
-}
-
-/// [`SetupTri::barycentrics`] of the sixteen pixels (`x`..`x + 15`, `y`),
-/// one lane each: the same operations per lane, so bit-identical.
-#[inline(always)]
-fn barycentrics_lanes(t: &SetupTri, x: i32, y: i32) -> [Lanes; 3] {
-    let (dx, dy) = t.offset(x, y);
-    let mut d = Lanes::ZERO;
-    for (i, d) in d.0.iter_mut().enumerate() {
-        // dx + i: small integers, exact.
-        #[expect(clippy::cast_precision_loss, reason = "i < 16")]
-        let i = i as f32;
-        *d = dx + i;
-    }
-    // Plane::at: (c + ∂x·dx) + ∂y·dy.
-    let at = |p: &crate::setup::Plane| Lanes::splat(p.c) + d * p.dx + p.dy * dy;
-    let w = Lanes::splat(1.0) / at(&t.q);
-    let b1 = at(&t.qb1) * w;
-    let b2 = at(&t.qb2) * w;
-    [Lanes::splat(1.0) - b1 - b2, b1, b2]
 }
 
 #[cfg(test)]

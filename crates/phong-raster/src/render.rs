@@ -484,12 +484,12 @@ pub fn adaptive_choices(
     let run = || {
         let lighting = lighting_of(scene, options);
         let simd = options.simd.resolve();
+        let vp = Viewport::new(options.width, options.height, options.cull_backfaces);
         scene
             .meshes
             .iter()
             .enumerate()
             .map(|(mi, mesh)| {
-                let vp = Viewport::new(options.width, options.height, options.cull_backfaces);
                 let prep = prepare(
                     mi,
                     mesh,

@@ -357,21 +357,10 @@ pub(crate) fn setup_chunk(
             });
             continue;
         }
-        let p = c.map(|c| c.pos);
-        let v = [
-            ClipVertex {
-                pos: p[0],
-                bary: Vec3::X,
-            },
-            ClipVertex {
-                pos: p[1],
-                bary: Vec3::Y,
-            },
-            ClipVertex {
-                pos: p[2],
-                bary: Vec3::Z,
-            },
-        ];
+        let v = [0, 1, 2].map(|k| ClipVertex {
+            pos: c[k].pos,
+            bary: IDENTITY[k],
+        });
         let n = vp.guard.clip(v, planes, &mut poly);
         for k in 1..n.saturating_sub(1) {
             let v = [poly[0], poly[k], poly[k + 1]];

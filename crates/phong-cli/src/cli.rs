@@ -242,7 +242,8 @@ pub struct RenderArgs {
         help = "Write {\"triangles\", \"pixels_shaded\", \"techniques\": {\"flat\", \"gouraud\", \"phong\": {\"triangles\", \"pixels\"}}, \"times_ms\": {\"load\", \"setup\", \"raster\", \"encode\"}} as JSON (- for standard output)"
     )]
     pub stats_json: Option<Destination>,
-    /// Run every stage N times after one warm-up run and report the medians.
+    /// Run every stage N times after one warm-up run and report the medians (the frames
+    /// back to back, after the loads and before the encodings).
     #[arg(long, default_value_t = 1, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=10_000))]
     pub repeat: u32,
     /// Also write the scene that was rendered as a scene file, with every option of this

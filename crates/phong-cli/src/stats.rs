@@ -19,7 +19,9 @@
 //!
 //! With `--repeat N` every stage runs once untimed (warm-up) and then `N` times; each
 //! reported time is the median of its `N` samples (the mean of the two middle ones for even
-//! `N`), so one slow run caused by another process does not move it.
+//! `N`), so one slow run caused by another process does not move it. The stages run one
+//! after another (all loads, then all frames back to back, then all encodings), so each
+//! frame is timed as an animation's next frame, not after a pause.
 
 use std::time::Duration;
 

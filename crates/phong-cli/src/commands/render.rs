@@ -35,38 +35,53 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
     } else {
         Progress::spinner("rendering", show)
     };
-    let mut times = Vec::new();
+    // Each stage runs `runs` times before the next starts (the first run of
+    // each is the untimed warm-up), so the frames are rendered back to back,
+    // as an animation renders them and as the llvmpipe harness times its
+    // frames: between two frames nothing else runs, the render threads stay
+    // awake and the frame's data stays in the caches. (A frame after a pause
+    // of a few milliseconds costs up to twice as much here:
+    // `docs/raster-performance.md`.)
+    let timed = |run: u32| run > 0 || runs == 1;
+    let mut load_times = Vec::new();
     let mut last = None;
-    // One renderer and one RGBA8 buffer for every run: repeats allocate no image memory.
-    let mut renderer = None;
-    let mut rgba = Vec::new();
     for run in 0..runs {
         let t0 = Instant::now();
         let loaded = load_with(&input, &a.frame, &a.edges, model_size)?;
-        let load_time = t0.elapsed();
-        let size = a.frame.size.unwrap_or(frame_size(loaded.file.resolution));
-        let shading_name = frame_shading(&a.frame, loaded.file.shading)?;
-        if a.show_choice && !matches!(shading_name, Shading::Adaptive(_)) {
-            bail!(
-                "--show-choice: only with --shading adaptive (the shading is {})",
-                shading_name.name()
-            );
+        if timed(run) {
+            load_times.push(t0.elapsed());
         }
-        let opts = options(
-            size,
-            shading_name,
-            a.frame.specular.unwrap_or(loaded.file.specular),
-            &a.frame,
-        )?;
-        let choice_view;
-        let (world, render_opts) = if a.show_choice {
-            let (w, o) = choice_scene(&loaded, &opts)?;
-            choice_view = (w, o);
-            (&choice_view.0, &choice_view.1)
-        } else {
-            (&loaded, &opts)
-        };
-        let mut stats = render_rgba(
+        last = Some(loaded);
+    }
+    let loaded = last.ok_or_else(|| anyhow!("nothing loaded"))?;
+    let size = a.frame.size.unwrap_or(frame_size(loaded.file.resolution));
+    let shading_name = frame_shading(&a.frame, loaded.file.shading)?;
+    if a.show_choice && !matches!(shading_name, Shading::Adaptive(_)) {
+        bail!(
+            "--show-choice: only with --shading adaptive (the shading is {})",
+            shading_name.name()
+        );
+    }
+    let opts = options(
+        size,
+        shading_name,
+        a.frame.specular.unwrap_or(loaded.file.specular),
+        &a.frame,
+    )?;
+    let choice_view;
+    let (world, render_opts) = if a.show_choice {
+        choice_view = choice_scene(&loaded, &opts)?;
+        (&choice_view.0, &choice_view.1)
+    } else {
+        (&loaded, &opts)
+    };
+    // One renderer and one RGBA8 buffer for every run: repeats allocate no image memory.
+    let mut renderer = None;
+    let mut rgba = Vec::new();
+    let mut frame_times = Vec::new();
+    let mut last = None;
+    for run in 0..runs {
+        let stats = render_rgba(
             &mut renderer,
             world,
             render_opts,
@@ -74,31 +89,45 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
             &mut rgba,
             &loaded.file.file,
         )?;
-        if a.show_choice {
-            // The counts of the adaptive frame, not of its debug view.
-            let mut frame = Renderer::new(&opts)
-                .and_then(|mut r| r.render(&loaded.scene, &opts))
-                .map_err(|e| anyhow!("{}: {e}", loaded.file.file))?;
-            std::mem::swap(&mut frame.stats, &mut stats);
-            stats.setup = frame.stats.setup;
-            stats.raster = frame.stats.raster;
-        }
-        let t1 = Instant::now();
-        let png = encode_png(opts.width, opts.height, &rgba, a.frame.png)?;
-        let encode = t1.elapsed();
-        if run > 0 || runs == 1 {
-            times.push(StageTimes {
-                load: load_time,
-                setup: stats.setup,
-                raster: stats.raster,
-                encode,
-            });
+        if timed(run) {
+            frame_times.push((stats.setup, stats.raster));
         }
         bar.inc();
-        last = Some((loaded, stats, png, opts));
+        last = Some(stats);
     }
     bar.finish();
-    let (loaded, stats, png, opts) = last.ok_or_else(|| anyhow!("nothing rendered"))?;
+    let mut stats = last.ok_or_else(|| anyhow!("nothing rendered"))?;
+    if a.show_choice {
+        // The counts of the adaptive frame, not of its debug view.
+        let mut frame = Renderer::new(&opts)
+            .and_then(|mut r| r.render(&loaded.scene, &opts))
+            .map_err(|e| anyhow!("{}: {e}", loaded.file.file))?;
+        std::mem::swap(&mut frame.stats, &mut stats);
+        stats.setup = frame.stats.setup;
+        stats.raster = frame.stats.raster;
+    }
+    let mut encode_times = Vec::new();
+    let mut last = None;
+    for run in 0..runs {
+        let t1 = Instant::now();
+        let png = encode_png(opts.width, opts.height, &rgba, a.frame.png)?;
+        if timed(run) {
+            encode_times.push(t1.elapsed());
+        }
+        last = Some(png);
+    }
+    let png = last.ok_or_else(|| anyhow!("nothing encoded"))?;
+    let times: Vec<StageTimes> = load_times
+        .iter()
+        .zip(&frame_times)
+        .zip(&encode_times)
+        .map(|((&load, &(setup, raster)), &encode)| StageTimes {
+            load,
+            setup,
+            raster,
+            encode,
+        })
+        .collect();
     warn_all(&loaded.warnings);
     a.output.write(&png)?;
     let report = StatsReport::from_runs(stats.triangles as u64, stats.pixels_shaded as u64, &times)

@@ -390,11 +390,15 @@ fn render_sized(
     let shading = options.shading;
     let simd = options.simd.resolve();
     let vp = Viewport::new(iw, ih, options.cull_backfaces);
+    // The meshes in parallel (a scene of several small meshes gains most), then
+    // the first error in mesh order, whatever the thread count.
     let prepared = scene
         .meshes
-        .iter()
+        .par_iter()
         .enumerate()
         .map(|(mi, mesh)| prepare(mi, mesh, (&to_clip, &vp), shading, &lighting, simd))
+        .collect::<Vec<_>>()
+        .into_iter()
         .collect::<Result<Vec<_>, _>>()?;
 
     let counts: Vec<usize> = scene.meshes.iter().map(|m| m.triangles.len()).collect();

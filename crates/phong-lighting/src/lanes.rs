@@ -93,8 +93,10 @@ impl Lanes {
     #[must_use]
     pub fn select(mask: LaneMask, if_true: Self, if_false: Self) -> Self {
         let mut r = [0.0; LANES];
+        // A mask lane is all ones or all zeros, so choosing by `m != 0` takes
+        // the same bits as `(a & m) | (b & !m)`, in one blend instruction.
         for (((r, m), a), b) in r.iter_mut().zip(mask.0).zip(if_true.0).zip(if_false.0) {
-            *r = f32::from_bits((a.to_bits() & m) | (b.to_bits() & !m));
+            *r = if m != 0 { a } else { b };
         }
         Self(r)
     }

@@ -74,9 +74,9 @@ pub(crate) trait Sink {
     fn set(&mut self, i: usize, c: Vec3);
     /// Pixel `at[k]` gets lane `k` of the clamped colours `c`, for `k < count`.
     #[inline(always)]
-    fn set_lanes(&mut self, at: &[usize; LANES], count: usize, c: &Vec3Lanes) {
+    fn set_lanes<S: Simd>(&mut self, _simd: S, at: &[u32; LANES], count: usize, c: &Vec3Lanes) {
         for (k, &i) in at.iter().enumerate().take(count) {
-            self.set(i, c.lane(k));
+            self.set(i as usize, c.lane(k));
         }
     }
     /// Pixels `i..i + count` (one run) get lanes `0..count` of the clamped
@@ -85,7 +85,7 @@ pub(crate) trait Sink {
     /// go left to right and tiles in order): a sink may store all
     /// [`LANES`] lanes at once where they fit in `room`.
     #[inline(always)]
-    fn set_run(&mut self, i: usize, count: usize, _room: usize, c: &Vec3Lanes) {
+    fn set_run<S: Simd>(&mut self, _simd: S, i: usize, count: usize, _room: usize, c: &Vec3Lanes) {
         for k in 0..count {
             self.set(i + k, c.lane(k));
         }
@@ -199,17 +199,18 @@ impl Sink for Rgba8<'_> {
         px[3] = 255;
     }
     #[inline(always)]
-    fn set_lanes(&mut self, at: &[usize; LANES], count: usize, c: &Vec3Lanes) {
+    fn set_lanes<S: Simd>(&mut self, simd: S, at: &[u32; LANES], count: usize, c: &Vec3Lanes) {
         // Quantised in lanes (the same exact rounding as `quantize`), then
         // stored as one little-endian RGBA word per pixel.
-        let word = rgba_words(c);
+        let word = rgba_words(simd, c);
         for (k, &i) in at.iter().enumerate().take(count) {
+            let i = i as usize;
             self.bytes[4 * i..4 * i + 4].copy_from_slice(&word[k].to_le_bytes());
         }
     }
     #[inline(always)]
-    fn set_run(&mut self, i: usize, count: usize, room: usize, c: &Vec3Lanes) {
-        let words = rgba_words(c);
+    fn set_run<S: Simd>(&mut self, simd: S, i: usize, count: usize, room: usize, c: &Vec3Lanes) {
+        let words = rgba_words(simd, c);
         // All sixteen words at once where they fit (one vector store), the
         // pixels past the run to be written again.
         if room >= LANES
@@ -232,31 +233,52 @@ impl Sink for Rgba8<'_> {
     }
 }
 
-/// The little-endian RGBA words (alpha 255) of lanes of clamped colours,
-/// quantised as [`quantize`] does.
+/// The little-endian RGBA words (alpha 255) of lanes of clamped colours
+/// (each lane in [0, 1], no NaN), quantised as [`quantize`] does, with
+/// `simd`'s vector operations: `quantize`'s steps per lane (its clamp
+/// leaves these lanes unchanged), so the same bytes. Written as plain loops,
+/// the optimiser took the three channels apart lane by lane to pack them,
+/// about 40 scalar instructions per block of sixteen pixels more.
 #[inline(always)]
-fn rgba_words(c: &Vec3Lanes) -> [u32; LANES] {
-    let (r, g, b) = (
-        quantize_lanes(c.x),
-        quantize_lanes(c.y),
-        quantize_lanes(c.z),
-    );
+fn rgba_words<S: Simd>(simd: S, c: &Vec3Lanes) -> [u32; LANES] {
+    let alpha = simd.splat_u32s(255 << 24);
+    let (eight, sixteen) = (simd.splat_u32s(8), simd.splat_u32s(16));
     let mut word = [0u32; LANES];
-    for (k, w) in word.iter_mut().enumerate() {
-        *w = r[k] | (g[k] << 8) | (b[k] << 16) | (255 << 24);
+    let (r, g, b) = (vectors::<S>(&c.x), vectors::<S>(&c.y), vectors::<S>(&c.z));
+    let (out, _) = S::as_mut_simd_u32s(&mut word);
+    for (k, w) in out.iter_mut().enumerate() {
+        let g = simd.wrapping_dyn_shl_u32s(quantize_vector(simd, g[k]), eight);
+        let b = simd.wrapping_dyn_shl_u32s(quantize_vector(simd, b[k]), sixteen);
+        *w = simd.or_u32s(
+            simd.or_u32s(quantize_vector(simd, r[k]), g),
+            simd.or_u32s(b, alpha),
+        );
     }
     word
 }
 
-/// [`quantize`] of every lane, as integers in [0, 255] (a branch-free
-/// loop: the compiler vectorises it).
+/// [`quantize`] of one of `simd`'s vectors of values in [0, 1] (no NaN; its
+/// clamp leaves them unchanged), as integers: `round(255·v)` as the nearest
+/// integer (ties to even), moved up where a tie went down (ties away from
+/// zero). (A function, not a closure: a closure would be compiled without
+/// the caller's instruction set.)
 #[inline(always)]
-fn quantize_lanes(v: Lanes) -> [u32; LANES] {
-    let mut out = [0u32; LANES];
-    for (o, v) in out.iter_mut().zip(v.0) {
-        *o = u32::from(quantize(v));
-    }
-    out
+fn quantize_vector<S: Simd>(simd: S, v: S::f32s) -> S::u32s {
+    // 2²³: adding it rounds [0, 255] to an integer.
+    const MAGIC: f32 = 8_388_608.0;
+    let x = simd.mul_f32s(v, simd.splat_f32s(255.0));
+    let y = simd.add_f32s(x, simd.splat_f32s(MAGIC));
+    let nearest = simd.sub_u32s(
+        simd.transmute_u32s_f32s(y),
+        simd.splat_u32s(MAGIC.to_bits()),
+    );
+    let rest = simd.sub_f32s(x, simd.sub_f32s(y, simd.splat_f32s(MAGIC)));
+    let tie_down = simd.greater_than_or_equal_f32s(rest, simd.splat_f32s(0.5));
+    simd.select_u32s(
+        tie_down,
+        simd.add_u32s(nearest, simd.splat_u32s(1)),
+        nearest,
+    )
 }
 
 /// Bytes of a background span written pixel by pixel before the block
@@ -487,7 +509,8 @@ fn run_starts(row: &[u32; TILE as usize]) -> u64 {
 /// A run of pixels of one triangle (or of background) in one row of a tile,
 /// as the visibility pass left it.
 struct Run<'a> {
-    /// The row in the tile.
+    /// The row in the tile (the tests check the other fields against it).
+    #[cfg(test)]
     y: usize,
     /// The run's first column in the tile.
     x: usize,
@@ -597,6 +620,7 @@ impl<'a> Iterator for TileRuns<'a, '_> {
         )]
         let (px, py) = (self.x0 + x as i32, self.y0 + y as i32);
         Some(Run {
+            #[cfg(test)]
             y,
             x,
             end,
@@ -932,8 +956,8 @@ struct PhongQueue {
     p: [[f32; QUEUE]; 3],
     /// Interpolated normals (not yet normalised for Phong, unit for Phong-SLERP).
     n: [[f32; QUEUE]; 3],
-    /// Tile-local pixel index `y·TILE + x`.
-    pixel: [u16; QUEUE],
+    /// The pixel's index in the band (`y·width + x`), where its colour goes.
+    at: [u32; QUEUE],
     /// Material of each pixel.
     material: [u32; QUEUE],
     /// Queued pixels.
@@ -945,7 +969,7 @@ impl PhongQueue {
         Box::new(PhongQueue {
             p: [[0.0; QUEUE]; 3],
             n: [[0.0; QUEUE]; 3],
-            pixel: [0; QUEUE],
+            at: [0; QUEUE],
             material: [0; QUEUE],
             len: 0,
         })
@@ -967,7 +991,6 @@ impl PhongQueue {
         origin: usize,
         stride: usize,
     ) -> Shaded {
-        let tile = TILE as usize;
         let slerp = shader.shading == Shading::PhongSlerp;
         self.len = 0;
         let mut shaded = [0; 3];
@@ -985,7 +1008,7 @@ impl PhongQueue {
                     attr,
                     material,
                     (x0, r.py),
-                    (r.y * tile, r.x, r.end),
+                    (r.at, r.x, r.end),
                     slerp,
                 ),
                 // Adaptive frames only: the runs of the cheaper
@@ -997,13 +1020,13 @@ impl PhongQueue {
                 Payload::Gouraud(_) => shade_pixels(out, shader, chunk, t, &r),
             }
         }
-        self.light(shader, slerp, out, origin, stride);
+        self.light(simd, shader, slerp, out);
         shaded
     }
 
-    /// Interpolates the pixels `x..end` of tile row `row` (`row = y·TILE`)
-    /// of triangle `t` into the queue, sixteen at a time, with the scalar
-    /// path's operations in its order (`PixelShader::shade`).
+    /// Interpolates the pixels `x..end` of a tile row of triangle `t` into
+    /// the queue, sixteen at a time, with the scalar path's operations in
+    /// its order (`PixelShader::shade`); pixel `x` is pixel `at` of the band.
     #[expect(clippy::too_many_arguments, reason = "hot inner function, kept flat")]
     #[inline(always)]
     fn push_run<S: Simd>(
@@ -1014,7 +1037,7 @@ impl PhongQueue {
         attr: u32,
         material: u32,
         (x0, py): (i32, i32),
-        (row, x, end): (usize, usize, usize),
+        (band_at, x, end): (usize, usize, usize),
         slerp: bool,
     ) {
         let a = &chunk.phong[attr as usize];
@@ -1041,13 +1064,14 @@ impl PhongQueue {
                 self.p[c][at..at + LANES].copy_from_slice(&pos[c].0);
                 self.n[c][at..at + LANES].copy_from_slice(&nrm[c].0);
             }
-            for (i, (p, m)) in self.pixel[at..at + LANES]
+            for (i, (p, m)) in self.at[at..at + LANES]
                 .iter_mut()
                 .zip(&mut self.material[at..at + LANES])
                 .enumerate()
             {
-                #[expect(clippy::cast_possible_truncation, reason = "< TILE_PIXELS + LANES")]
-                let k = (row + s + i) as u16;
+                // A band has at most 16384 · TILE pixels.
+                #[expect(clippy::cast_possible_truncation, reason = "< 2³²")]
+                let k = (band_at + (s - x) + i) as u32;
                 *p = k;
                 *m = material;
             }
@@ -1059,15 +1083,7 @@ impl PhongQueue {
     /// Lights the queue in blocks of up to sixteen pixels of one material
     /// and writes the clamped colours.
     #[inline(always)]
-    fn light(
-        &self,
-        shader: &PixelShader<'_>,
-        slerp: bool,
-        out: &mut impl Sink,
-        origin: usize,
-        stride: usize,
-    ) {
-        let tile = TILE as usize;
+    fn light<S: Simd>(&self, simd: S, shader: &PixelShader<'_>, slerp: bool, out: &mut impl Sink) {
         let l = &shader.lighting;
         let eye = Vec3Lanes::splat(l.eye);
         let load = |c: &[f32; QUEUE], k: usize| {
@@ -1110,12 +1126,9 @@ impl PhongQueue {
                 &l.options,
             );
             let c = clamp01_lanes(c);
-            let mut at = [0usize; LANES];
-            for (i, a) in at.iter_mut().enumerate() {
-                let p = usize::from(self.pixel[k + i]);
-                *a = origin + (p / tile) * stride + p % tile;
-            }
-            out.set_lanes(&at, count, &c);
+            let mut at = [0u32; LANES];
+            at.copy_from_slice(&self.at[k..k + LANES]);
+            out.set_lanes(simd, &at, count, &c);
             k = end;
         }
     }
@@ -1136,7 +1149,7 @@ fn gouraud_run<S: Simd>(simd: S, band: &mut impl Sink, t: &SetupTri, c: [Vec3; 3
             reason = "< TILE"
         )]
         let color = gouraud_lanes(simd, t, c, r.px + s as i32, r.py);
-        band.set_run(r.at + s, count, r.room - s, &clamp01_lanes(color));
+        band.set_run(simd, r.at + s, count, r.room - s, &clamp01_lanes(color));
         s += count;
     }
 }
@@ -1485,6 +1498,71 @@ mod tests {
                 got.push((r.y, r.x, r.end, id));
             }
             prop_assert_eq!(got, want);
+        }
+
+        /// `rgba_words` on every lane path the machine has packs each lane
+        /// as `quantize` does, for any clamped colours.
+        #[test]
+        fn rgba_words_quantize_every_lane_as_quantize(c in proptest::array::uniform3(proptest::array::uniform16(0.0f32..=1.0))) {
+            let lanes = Vec3Lanes { x: Lanes(c[0]), y: Lanes(c[1]), z: Lanes(c[2]) };
+            check_rgba_words(&lanes)?;
+        }
+    }
+
+    /// [`rgba_words`] compiled for one path.
+    struct Words<'a>(&'a Vec3Lanes);
+
+    impl WithSimd for Words<'_> {
+        type Output = [u32; LANES];
+        #[inline(always)]
+        fn with_simd<S: Simd>(self, simd: S) -> [u32; LANES] {
+            rgba_words(simd, self.0)
+        }
+    }
+
+    /// Every available path's words against `quantize` lane by lane.
+    fn check_rgba_words(c: &Vec3Lanes) -> Result<(), TestCaseError> {
+        for path in SimdPath::ALL.into_iter().filter(|p| p.is_available()) {
+            let words = dispatch(path, Words(c));
+            for (k, &w) in words.iter().enumerate() {
+                let v = c.lane(k);
+                let want = u32::from_le_bytes([quantize(v.x), quantize(v.y), quantize(v.z), 255]);
+                prop_assert_eq!(w, want, "{:?} lane {} of {:?}", path, k, v);
+            }
+        }
+        Ok(())
+    }
+
+    /// The hard cases of the rounding: 0, 1, every tie `(k + ½)/255` and
+    /// the floats on either side of it, in every lane position.
+    #[test]
+    fn rgba_words_round_ties_and_ends_as_quantize() {
+        let mut values = vec![0.0f32, 1.0, f32::MIN_POSITIVE, 1e-30, 0.5 / 255.0];
+        for k in 0..255u16 {
+            let tie = (f32::from(k) + 0.5) / 255.0;
+            values.extend([
+                tie,
+                f32::from_bits(tie.to_bits() - 1),
+                f32::from_bits(tie.to_bits() + 1),
+            ]);
+        }
+        values.push(f32::from_bits(1.0f32.to_bits() - 1));
+        for (i, block) in values.chunks(LANES).enumerate() {
+            let mut l = [Lanes::ZERO; 3];
+            for (k, &v) in block.iter().enumerate() {
+                // A different lane for each channel, so every position sees every value.
+                l[0].0[k] = v;
+                l[1].0[(k + 5) % LANES] = v;
+                l[2].0[(k + 11 + i) % LANES] = v;
+            }
+            let c = Vec3Lanes {
+                x: l[0],
+                y: l[1],
+                z: l[2],
+            };
+            if let Err(e) = check_rgba_words(&c) {
+                panic!("{e}");
+            }
         }
     }
 }

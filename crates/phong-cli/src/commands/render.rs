@@ -39,9 +39,8 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
     // each is the untimed warm-up), so the frames are rendered back to back,
     // as an animation renders them and as the llvmpipe harness times its
     // frames: between two frames nothing else runs, the render threads stay
-    // awake and the frame's data stays in the caches. (A frame after a pause
-    // of a few milliseconds costs up to twice as much here:
-    // `docs/raster-performance.md`.)
+    // awake. (A frame of about a millisecond costs 1.4–3.4× as much after a
+    // pause of a few milliseconds here: `docs/raster-performance.md`.)
     let timed = |run: u32| run > 0 || runs == 1;
     let mut load_times = Vec::new();
     let mut last = None;

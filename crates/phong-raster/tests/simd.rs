@@ -419,8 +419,10 @@ fn long_background_spans_are_written_whole() {
 /// written afterwards; never past the row's end. Spheres cut by the right
 /// and bottom edges of frames whose width is not a multiple of sixteen or
 /// of a tile, in front of a wall that reaches the left edge (long runs,
-/// runs at the start of a band), into a buffer full of other bytes: the
-/// result must be the float frame's `to_rgba8`, pixel for pixel.
+/// runs at the start of a band), with a triangle whose edge crosses the
+/// last tile diagonally (runs of every length ending at the row's end),
+/// into a buffer full of other bytes: the result must be the float frame's
+/// `to_rgba8`, pixel for pixel.
 #[test]
 fn runs_at_the_right_edge_of_the_frame_are_written_exactly() {
     let mut s = scene(40.0);
@@ -440,9 +442,23 @@ fn runs_at_the_right_edge_of_the_frame_are_written_exactly() {
         triangles: vec![[0, 1, 2], [0, 2, 3]],
         runs: vec![],
     });
+    // And a triangle on the right whose left edge crosses the frame's right
+    // edge diagonally: runs of every length up to a tile's width that end at
+    // the row's end, so the second block of a run longer than sixteen pixels
+    // is where the rest of the row is too short for a whole block.
+    s.meshes.push(Mesh {
+        positions: vec![
+            Vec3::new(-1.2, -1.0, -1.4),
+            Vec3::new(6.0, -1.0, -1.4),
+            Vec3::new(-0.4, 2.5, -1.4),
+        ],
+        normals: None,
+        triangles: vec![[0, 1, 2]],
+        runs: vec![],
+    });
     let adaptive = Shading::Adaptive(phong_raster::Budget::new(1.0).expect("in range"));
     for shading in [Shading::Flat, Shading::Gouraud, adaptive] {
-        for (width, height) in [(101, 37), (160, 120), (77, 64), (17, 9)] {
+        for (width, height) in [(101, 37), (160, 120), (77, 64), (17, 9), (81, 50)] {
             let o = RenderOptions {
                 width,
                 height,

@@ -260,8 +260,10 @@ fn rgba_words<S: Simd>(simd: S, c: &Vec3Lanes) -> [u32; LANES] {
 /// [`quantize`] of one of `simd`'s vectors of values in [0, 1] (no NaN; its
 /// clamp leaves them unchanged), as integers: `round(255·v)` as the nearest
 /// integer (ties to even), moved up where a tie went down (ties away from
-/// zero). (A function, not a closure: a closure would be compiled without
-/// the caller's instruction set.)
+/// zero). (An `#[inline(always)]` function, not a closure: a closure that
+/// the optimiser leaves out of line is compiled without the caller's
+/// instruction set, and this one was, its vector operations becoming
+/// calls.)
 #[inline(always)]
 fn quantize_vector<S: Simd>(simd: S, v: S::f32s) -> S::u32s {
     // 2²³: adding it rounds [0, 255] to an integer.

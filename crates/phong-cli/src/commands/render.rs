@@ -41,18 +41,11 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
     // frames: between two frames nothing else runs, the render threads stay
     // awake. (A frame of about a millisecond costs 1.4–3.4× as much after a
     // pause of a few milliseconds here: `docs/raster-performance.md`.)
-    let timed = |run: u32| run > 0 || runs == 1;
-    let mut load_times = Vec::new();
-    let mut last = None;
-    for run in 0..runs {
+    let (loaded, load_times) = repeated(runs, || {
         let t0 = Instant::now();
         let loaded = load_with(&input, &a.frame, &a.edges, model_size)?;
-        if timed(run) {
-            load_times.push(t0.elapsed());
-        }
-        last = Some(loaded);
-    }
-    let loaded = last.ok_or_else(|| anyhow!("nothing loaded"))?;
+        Ok((loaded, t0.elapsed()))
+    })?;
     let size = a.frame.size.unwrap_or(frame_size(loaded.file.resolution));
     let shading_name = frame_shading(&a.frame, loaded.file.shading)?;
     if a.show_choice && !matches!(shading_name, Shading::Adaptive(_)) {
@@ -77,9 +70,7 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
     // One renderer and one RGBA8 buffer for every run: repeats allocate no image memory.
     let mut renderer = None;
     let mut rgba = Vec::new();
-    let mut frame_times = Vec::new();
-    let mut last = None;
-    for run in 0..runs {
+    let (mut stats, frame_times) = repeated(runs, || {
         let stats = render_rgba(
             &mut renderer,
             world,
@@ -88,14 +79,11 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
             &mut rgba,
             &loaded.file.file,
         )?;
-        if timed(run) {
-            frame_times.push((stats.setup, stats.raster));
-        }
         bar.inc();
-        last = Some(stats);
-    }
+        let times = (stats.setup, stats.raster);
+        Ok((stats, times))
+    })?;
     bar.finish();
-    let mut stats = last.ok_or_else(|| anyhow!("nothing rendered"))?;
     if a.show_choice {
         // The counts of the adaptive frame, not of its debug view.
         let mut frame = Renderer::new(&opts)
@@ -105,17 +93,11 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
         stats.setup = frame.stats.setup;
         stats.raster = frame.stats.raster;
     }
-    let mut encode_times = Vec::new();
-    let mut last = None;
-    for run in 0..runs {
+    let (png, encode_times) = repeated(runs, || {
         let t1 = Instant::now();
         let png = encode_png(opts.width, opts.height, &rgba, a.frame.png)?;
-        if timed(run) {
-            encode_times.push(t1.elapsed());
-        }
-        last = Some(png);
-    }
-    let png = last.ok_or_else(|| anyhow!("nothing encoded"))?;
+        Ok((png, t1.elapsed()))
+    })?;
     let times: Vec<StageTimes> = load_times
         .iter()
         .zip(&frame_times)
@@ -163,6 +145,23 @@ pub(super) fn render(a: &RenderArgs) -> Result<()> {
         ),
     );
     Ok(())
+}
+
+/// Runs `step` `runs` times (at least once); returns the last value and the
+/// times of every run but the first, the untimed warm-up (of the only run
+/// when `runs` is 1).
+fn repeated<T, D>(runs: u32, mut step: impl FnMut() -> Result<(T, D)>) -> Result<(T, Vec<D>)> {
+    let (mut value, first) = step()?;
+    let mut times = Vec::new();
+    if runs <= 1 {
+        times.push(first);
+    }
+    for _ in 1..runs {
+        let (v, t) = step()?;
+        value = v;
+        times.push(t);
+    }
+    Ok((value, times))
 }
 
 /// The colours of `--show-choice`: flat, Gouraud, Phong (linear RGB).

@@ -79,8 +79,10 @@ impl Stopwatch {
 /// One rendered image.
 ///
 /// Equality compares the image (size and colours) and the counts of
-/// [`RenderStats`], never its timings.
-#[derive(Clone, Debug)]
+/// [`RenderStats`], never its timings. [`Frame::default`] is the empty
+/// 0×0 frame, for [`Renderer::render_into`](crate::Renderer::render_into)
+/// to fill.
+#[derive(Clone, Debug, Default)]
 pub struct Frame {
     /// Width in pixels.
     pub width: u32,

@@ -51,6 +51,8 @@
 //! list, never on the tile or thread that computed it: the output is
 //! bit-identical for any number of threads.
 
+use std::cell::Cell;
+
 use glam::Vec3;
 use phong_lighting::{LANES, LaneMask, Lanes, SurfaceLanes, Vec3Lanes, shade_lanes};
 use pulp::{Simd, WithSimd};
@@ -408,7 +410,7 @@ fn band_tiles<const LANES_PATH: bool, S: Simd>(
     let mut ids = [NONE; TILE_PIXELS];
     let mut shaded = [0; 3];
     let per_pixel = shader.shading.per_pixel();
-    let mut queue = (LANES_PATH && per_pixel).then(PhongQueue::new);
+    let mut queue = (LANES_PATH && per_pixel).then(PhongQueue::take);
     #[expect(
         clippy::cast_possible_truncation,
         clippy::cast_possible_wrap,
@@ -485,6 +487,9 @@ fn band_tiles<const LANES_PATH: bool, S: Simd>(
                 _ => shade_pixels(&mut band, shader, chunk, t, &r),
             }
         }
+    }
+    if let Some(q) = queue {
+        q.put_back();
     }
     shaded
 }
@@ -966,7 +971,25 @@ struct PhongQueue {
     len: usize,
 }
 
+thread_local! {
+    /// The queue of this thread's last band, kept for its next band: a
+    /// queue is 128 KiB, which a band would otherwise allocate and zero.
+    static SPARE_QUEUE: Cell<Option<Box<PhongQueue>>> = const { Cell::new(None) };
+}
+
 impl PhongQueue {
+    /// This thread's spare queue, or a new one. Its contents are stale and
+    /// need not be cleared: `len` says which pixels are queued, and the
+    /// lanes past it are masked off (as within a band, between tiles).
+    fn take() -> Box<Self> {
+        SPARE_QUEUE.take().unwrap_or_else(PhongQueue::new)
+    }
+
+    /// Keeps the queue for this thread's next band.
+    fn put_back(self: Box<Self>) {
+        SPARE_QUEUE.set(Some(self));
+    }
+
     fn new() -> Box<Self> {
         Box::new(PhongQueue {
             p: [[0.0; QUEUE]; 3],
@@ -1014,12 +1037,12 @@ impl PhongQueue {
                     slerp,
                 ),
                 // Adaptive frames only: the runs of the cheaper
-                // techniques, as their own frames shade them.
+                // techniques, as their own frames shade them (Gouraud
+                // sixteen at a time however short the run, as in
+                // `band_tiles`; the queue's pixels are written after
+                // them, so a block past a run's end is overwritten).
                 Payload::Flat(c) => out.fill_color(r.at, r.len(), r.room, c),
-                Payload::Gouraud(c) if r.len() >= LANES / 2 => {
-                    gouraud_run(simd, out, t, c, &r);
-                }
-                Payload::Gouraud(_) => shade_pixels(out, shader, chunk, t, &r),
+                Payload::Gouraud(c) => gouraud_run(simd, out, t, c, &r),
             }
         }
         self.light(simd, shader, slerp, out);

@@ -125,12 +125,7 @@ impl Renderer {
     /// # Errors
     /// As [`render`].
     pub fn render(&mut self, scene: &Scene, options: &RenderOptions) -> Result<Frame, RenderError> {
-        let mut frame = Frame {
-            width: 0,
-            height: 0,
-            color: Vec::new(),
-            stats: RenderStats::default(),
-        };
+        let mut frame = Frame::default();
         self.render_into(scene, options, &mut frame)?;
         Ok(frame)
     }

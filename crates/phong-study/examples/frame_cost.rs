@@ -16,7 +16,7 @@
 
 use std::process::ExitCode;
 
-use phong_raster::{RenderOptions, icosphere, render, uv_sphere};
+use phong_raster::{Frame, RenderOptions, Renderer, icosphere, uv_sphere};
 use phong_study::{StudyConfig, shading_name, study_scene};
 
 fn main() -> ExitCode {
@@ -57,16 +57,23 @@ fn main() -> ExitCode {
         threads: Some(1),
         ..RenderOptions::default()
     };
-    let mut covered = 0;
+    // One renderer and one frame for every repeat, as the study times them:
+    // a frame's cost, not the allocator's.
+    let mut renderer = match Renderer::new(&options) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("no renderer: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let mut frame = Frame::default();
     for _ in 0..frames {
-        match render(&scene, &options) {
-            Ok(frame) => covered = frame.stats.pixels_shaded,
-            Err(e) => {
-                eprintln!("render failed: {e}");
-                return ExitCode::FAILURE;
-            }
+        if let Err(e) = renderer.render_into(&scene, &options, &mut frame) {
+            eprintln!("render failed: {e}");
+            return ExitCode::FAILURE;
         }
     }
+    let covered = frame.stats.pixels_shaded;
     println!("{frames} frame(s), {covered} pixels shaded per frame");
     ExitCode::SUCCESS
 }

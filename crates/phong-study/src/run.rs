@@ -8,7 +8,7 @@ use phong_lighting::{
 };
 use phong_raster::{
     AnalyticSphere, Camera, Mesh, ReferenceImage, ReferenceOptions, RenderOptions, Scene, Shading,
-    icosphere, raycast_sphere, render, uv_sphere,
+    Frame, RenderError, Renderer, icosphere, raycast_sphere, render, uv_sphere,
 };
 
 use crate::StudyError;
@@ -189,10 +189,7 @@ pub fn run(
     };
     // Renders candidate `c` of `scene`, an error naming it.
     let render_candidate = |scene: &Scene, c: &Candidate| {
-        render(scene, &options_for(c)).map_err(|source| StudyError::Render {
-            candidate: describe(c),
-            source,
-        })
+        render(scene, &options_for(c)).map_err(render_failed(c))
     };
 
     // Warm-up round (not timed): the error of every candidate, in chunks so
@@ -243,14 +240,21 @@ pub fn run(
         progress(&format!("measured the error of {last}/{total} candidates"));
     }
 
-    // Timed rounds, interleaved over all candidates.
+    // Timed rounds, interleaved over all candidates. One renderer and one
+    // frame for all of them (every candidate has the study's size), so a
+    // timed frame allocates nothing: what is timed is the technique, not
+    // the allocator and the page faults of a new frame buffer.
     let mut rr = RoundRobin::new(total);
+    let mut renderer = Renderer::default();
+    let mut frame = Frame::default();
     for round in 0..config.repeats {
         pool.install(|| {
             rr.round(|i| {
                 let c = &candidates[i];
                 let scene = scene_for(&mut scenes, c);
-                let frame = render_candidate(scene, c)?;
+                renderer
+                    .render_into(scene, &options_for(c), &mut frame)
+                    .map_err(render_failed(c))?;
                 std::hint::black_box(&frame);
                 Ok::<(), StudyError>(())
             })
@@ -281,6 +285,14 @@ pub fn run(
         f32_floor,
         elapsed: start.elapsed(),
     })
+}
+
+/// The study's error for a failed render of candidate `c`.
+fn render_failed(c: &Candidate) -> impl FnOnce(RenderError) -> StudyError + '_ {
+    |source| StudyError::Render {
+        candidate: describe(c),
+        source,
+    }
 }
 
 /// An adaptive frame against the Phong frame of the same candidate (and

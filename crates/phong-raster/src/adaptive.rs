@@ -76,7 +76,8 @@
 //!
 //! ```text
 //! |Σβᵢ max(0, dᵢ) − max(0, L(p)·N)| ≤ sign + |Σβᵢdᵢ − L(p)·N|
-//!   sign = 0 if all dᵢ have one sign, else min(maxᵢ(−dᵢ), maxᵢ dᵢ)      (the terminator)
+//!   sign = 0 if all dᵢ have one sign, else u·w/(u + w),
+//!          u = maxᵢ dᵢ, w = maxᵢ(−dᵢ)                                       (the terminator)
 //! Σβᵢdᵢ − L·N = Σβᵢ(L(pᵢ) − L(p))·Nᵢ + L·(m − N)
 //! |L·(m − N)| = |L·N|·(1 − |m|),  1 − |m|² = Σ_{i<j} βᵢβⱼ|Nᵢ − Nⱼ|² ≤ ΔN²/3 =: q
 //!             ≤ a·q/(1 + √(1 − q))                                           (normal spread)
@@ -85,7 +86,13 @@
 //!       ≤ Δp²/(2r²) + Δp·ΔN/(3r)                                            (point lights)
 //! ```
 //!
-//! (`a` = the largest `|L·N|` over the cones, `|m| ≤ 1`; the second line
+//! (`sign`: with `P = Σβᵢ max(0, dᵢ)` and `M = Σβᵢ max(0, −dᵢ)`, the
+//! convexity gap `Σβᵢ max(0, dᵢ) − max(0, Σβᵢdᵢ)` is `min(P, M)`, the
+//! minimum of two linear functions; its largest value on the triangle is
+//! where `P = M` on an edge between a lit and an unlit corner, `u·w/(u + w)`
+//! for the pair of corners with the largest `dᵢ` and `−dᵢ`, since that
+//! value grows with both; it is at most `min(u, w)` and at least half of
+//! it. `a` = the largest `|L·N|` over the cones, `|m| ≤ 1`; the second line
 //! uses Cauchy–Schwarz and `Σβᵢ|Nᵢ − m|² = Σ_{i<j}βᵢβⱼ|Nᵢ − Nⱼ|²`.) For a
 //! directional light the normal-spread line is the whole diffuse error and
 //! is nearly exact at the centroid of an equilateral triangle: the bound
@@ -232,6 +239,18 @@ const COS_TOLERANCE: f64 = 1e-5;
 /// effect of `COS_TOLERANCE`-sized input errors on `xⁿ` are both below it.
 const POWER_TOLERANCE: f64 = 1e-3;
 
+/// Where `n·(1 − x) ≥ FAR_EXPONENT`, `xⁿ ≤ e^(−n·(1 − x))` (from
+/// `ln x ≤ x − 1`) is below [`FAR_POWER`], and the specular bound is that
+/// constant instead of a `powf` call (`Powf` only: `Schlick`'s
+/// approximation is far larger than `xⁿ` there, and the other options are
+/// bounded through `powf` as well, as before).
+const FAR_EXPONENT: f64 = 40.0;
+
+/// `e⁻⁴⁰ = 4.248·10⁻¹⁸`, rounded up, times `1 + POWER_TOLERANCE`: a
+/// specular factor no pixel of the triangle can exceed (and far below the
+/// flush threshold 2⁻³² that makes the pipeline's own value 0).
+const FAR_POWER: f64 = 4.26e-18;
+
 /// What [`bounds`] needs of one triangle.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct TriangleInput {
@@ -357,16 +376,21 @@ fn cone(dirs: &[DVec3]) -> Option<Cone> {
         sum += *u;
     }
     let axis = sum.try_normalize()?;
-    // Every angle is checked to be acute, so the widest has the largest sine.
-    let mut radius = Angle::ZERO;
+    // The widest direction has the least cosine (unit vectors); only its
+    // angle is computed in full (its sine from the cross product).
+    let mut widest = (f64::INFINITY, axis);
     for u in &units[..dirs.len()] {
-        let a = Angle::between(*u, axis);
-        if a.cos.is_nan() || a.cos <= WIDEST_CONE_COS {
+        let cos = u.dot(axis);
+        if cos.is_nan() || cos <= WIDEST_CONE_COS {
             return None;
         }
-        if a.sin > radius.sin {
-            radius = a;
+        if cos < widest.0 {
+            widest = (cos, *u);
         }
+    }
+    let radius = Angle::between(widest.1, axis);
+    if radius.cos.is_nan() || radius.cos <= WIDEST_CONE_COS {
+        return None;
     }
     Some(Cone { axis, radius })
 }
@@ -406,6 +430,21 @@ struct Reach {
     d_min: f64,
     /// `Sₗ`, the bound on the specular factor.
     specular: f64,
+}
+
+/// The largest convexity gap `Σβᵢ max(0, dᵢ) − max(0, Σβᵢdᵢ)` over the
+/// triangle's barycentrics `β`, for corner values `d` (the terminator term
+/// of the module docs): `u·w/(u + w)` with `u = maxᵢ dᵢ`, `w = maxᵢ(−dᵢ)`
+/// when the corners change sign, else 0. Exact up to rounding.
+fn terminator_gap(d: [f64; 3]) -> f64 {
+    let (neg, pos) = d
+        .iter()
+        .fold((0.0f64, 0.0f64), |(a, b), &x| (a.max(-x), b.max(x)));
+    if neg > 0.0 && pos > 0.0 {
+        pos * neg / (pos + neg)
+    } else {
+        0.0
+    }
 }
 
 /// The per-channel bounds of one triangle (see the module docs). The flat
@@ -486,6 +525,11 @@ pub(crate) fn bounds(
             return 0.0;
         }
         let x = (x + COS_TOLERANCE).min(1.0);
+        if power == phong_lighting::SpecularPower::Powf && shininess * (1.0 - x) >= FAR_EXPONENT {
+            // xⁿ = e^(n·ln x) ≤ e^(−n·(1 − x)) ≤ e^(−FAR_EXPONENT): no power
+            // needs computing far from the highlight.
+            return FAR_POWER;
+        }
         let powf =
             phong_lighting::f64::specular_power(x, shininess, phong_lighting::SpecularPower::Powf);
         let p = if power == phong_lighting::SpecularPower::Powf {
@@ -597,10 +641,7 @@ pub(crate) fn bounds(
                 .map_or(l.axis, |q| (q - p[i]).normalize_or_zero());
             dir.dot(n[i])
         });
-        let (neg, pos) = d
-            .iter()
-            .fold((0.0f64, 0.0f64), |(a, b), &x| (a.max(-x), b.max(x)));
-        let sign = neg.min(pos);
+        let sign = terminator_gap(d);
         let q = (dn2 / 3.0).min(1.0);
         let a = r.d_max.abs().max(r.d_min.abs()).min(1.0);
         let spread = a * q / (1.0 + (1.0 - q).sqrt());
@@ -711,6 +752,56 @@ mod tests {
                 .fold(0.0f64, f64::max);
             prop_assert!((k.radius.sin.atan2(k.radius.cos) - widest).abs() <= 1e-12);
         }
+    }
+
+    /// The gap at barycentrics `b` (the quantity `terminator_gap` bounds).
+    fn gap_at(d: [f64; 3], b: [f64; 3]) -> f64 {
+        let interpolated: f64 = (0..3).map(|i| b[i] * d[i]).sum();
+        let clamped: f64 = (0..3).map(|i| b[i] * d[i].max(0.0)).sum();
+        clamped - interpolated.max(0.0)
+    }
+
+    proptest! {
+        /// `terminator_gap` against the gap on a grid of barycentrics and
+        /// at its claimed maximiser: never below either (it is a bound),
+        /// and reached at the crossing on the edge between the two extreme
+        /// corners (it is the maximum, not just a bound). `1e-12`: f64
+        /// rounding of sums of values ≤ 1.
+        #[test]
+        fn the_terminator_gap_is_the_largest_gap(
+            d in proptest::array::uniform3(-1.0f64..1.0),
+        ) {
+            let g = terminator_gap(d);
+            let steps = 40;
+            for i in 0..=steps {
+                for j in 0..=steps - i {
+                    let b = [i, j, steps - i - j].map(|k| f64::from(k) / f64::from(steps));
+                    prop_assert!(gap_at(d, b) <= g + 1e-12, "{d:?} at {b:?}");
+                }
+            }
+            let (hi, lo) = (0..3).fold((0, 0), |(h, l), k| {
+                (if d[k] > d[h] { k } else { h }, if d[k] < d[l] { k } else { l })
+            });
+            if d[hi] > 0.0 && d[lo] < 0.0 {
+                let t = d[hi] / (d[hi] - d[lo]);
+                let mut b = [0.0; 3];
+                b[hi] = 1.0 - t;
+                b[lo] = t;
+                prop_assert!((gap_at(d, b) - g).abs() <= 1e-12, "{d:?}: reached at the crossing");
+            } else {
+                prop_assert_eq!(g, 0.0, "{:?}: one sign, no gap", d);
+            }
+        }
+    }
+
+    #[test]
+    fn terminator_gaps_by_hand() {
+        assert_eq!(terminator_gap([0.1, 0.2, 0.3]), 0.0, "lit: no gap");
+        assert_eq!(terminator_gap([-0.1, -0.2, 0.0]), 0.0, "unlit: no gap");
+        // Halfway along the edge between +0.2 and −0.2 both sides are 0.1:
+        // half of min(0.2, 0.2), the term this replaced.
+        assert!((terminator_gap([0.2, -0.2, 0.05]) - 0.1).abs() < 1e-15);
+        assert!((terminator_gap([0.3, -0.1, 0.0]) - 0.075).abs() < 1e-15);
     }
 
     #[test]

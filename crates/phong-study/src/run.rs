@@ -7,8 +7,8 @@ use phong_lighting::{
     Illum, Light, Material, ShadeOptions, SpecularModel, SurfacePoint, shade_clamped,
 };
 use phong_raster::{
-    AnalyticSphere, Camera, Mesh, ReferenceImage, ReferenceOptions, RenderOptions, Scene, Shading,
-    Frame, RenderError, Renderer, icosphere, raycast_sphere, render, uv_sphere,
+    AnalyticSphere, Camera, Frame, Mesh, ReferenceImage, ReferenceOptions, RenderError,
+    RenderOptions, Renderer, Scene, Shading, icosphere, raycast_sphere, render, uv_sphere,
 };
 
 use crate::StudyError;
@@ -188,9 +188,8 @@ pub fn run(
         simd: phong_raster::SimdPath::Auto,
     };
     // Renders candidate `c` of `scene`, an error naming it.
-    let render_candidate = |scene: &Scene, c: &Candidate| {
-        render(scene, &options_for(c)).map_err(render_failed(c))
-    };
+    let render_candidate =
+        |scene: &Scene, c: &Candidate| render(scene, &options_for(c)).map_err(render_failed(c));
 
     // Warm-up round (not timed): the error of every candidate, in chunks so
     // that progress can be reported between them.

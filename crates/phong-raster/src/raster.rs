@@ -1042,7 +1042,10 @@ impl PhongQueue {
                 // `band_tiles`; the queue's pixels are written after
                 // them, so a block past a run's end is overwritten).
                 Payload::Flat(c) => out.fill_color(r.at, r.len(), r.room, c),
-                Payload::Gouraud(c) => gouraud_run(simd, out, t, c, &r),
+                Payload::Gouraud(c) if r.len() >= LANES / 2 => {
+                    gouraud_run(simd, out, t, c, &r);
+                }
+                Payload::Gouraud(_) => shade_pixels(out, shader, chunk, t, &r),
             }
         }
         self.light(simd, shader, slerp, out);

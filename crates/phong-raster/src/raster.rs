@@ -973,7 +973,8 @@ struct PhongQueue {
 
 thread_local! {
     /// The queue of this thread's last band, kept for its next band: a
-    /// queue is 128 KiB, which a band would otherwise allocate and zero.
+    /// queue is 33 KiB (1,040 pixels of eight `f32`/`u32` fields), which a
+    /// band would otherwise allocate and zero.
     static SPARE_QUEUE: Cell<Option<Box<PhongQueue>>> = const { Cell::new(None) };
 }
 
@@ -1037,12 +1038,15 @@ impl PhongQueue {
                     slerp,
                 ),
                 // Adaptive frames only: the runs of the cheaper
-                // techniques, as their own frames shade them (Gouraud
-                // sixteen at a time however short the run, as in
-                // `band_tiles`; the queue's pixels are written after
-                // them, so a block past a run's end is overwritten).
+                // techniques, as their own frames shade them. Gouraud
+                // sixteen at a time from two pixels on, single pixels
+                // one by one: of the thresholds measured (1, 2, 4, 8)
+                // the one whose code makes this loop cheapest for Phong
+                // and adaptive frames alike (docs/raster-performance.md).
+                // The queue's pixels are written after these runs, so a
+                // block stored past a run's end is overwritten.
                 Payload::Flat(c) => out.fill_color(r.at, r.len(), r.room, c),
-                Payload::Gouraud(c) if r.len() >= LANES / 2 => {
+                Payload::Gouraud(c) if r.len() >= 2 => {
                     gouraud_run(simd, out, t, c, &r);
                 }
                 Payload::Gouraud(_) => shade_pixels(out, shader, chunk, t, &r),

@@ -9,7 +9,7 @@
 mod common;
 
 use glam::Vec3;
-use phong_lighting::{Light, Material, SpecularModel};
+use phong_lighting::{Light, Material, SpecularModel, SpecularPower};
 use phong_raster::{
     Budget, Camera, Frame, Mesh, RenderOptions, Scene, Shading, SimdPath, Technique,
     adaptive_choices, icosphere, render,
@@ -26,6 +26,9 @@ struct Case {
     eye: Vec3,
     material: Material,
     specular: SpecularModel,
+    /// How `xⁿ` is evaluated (`Powf` except in
+    /// `other_specular_powers_are_within_budget`).
+    power: SpecularPower,
     budget: f64,
 }
 
@@ -65,6 +68,7 @@ impl Case {
             height: 40,
             shading,
             specular: self.specular,
+            power: self.power,
             threads: Some(1),
             ..RenderOptions::default()
         }
@@ -199,6 +203,7 @@ fn case() -> impl Strategy<Value = Case> {
                 let face = if face == Vec3::ZERO { Vec3::Z } else { face };
                 let n = |r: Vec3| (face + r * spread).normalize();
                 Case {
+                    power: SpecularPower::Powf,
                     positions,
                     normals: [n(r0), n(r1), n(r2)],
                     lights,
@@ -235,6 +240,28 @@ proptest! {
     #[test]
     fn adaptive_is_within_budget_of_phong(c in case()) {
         if let Err(e) = check(&c, 1.0) {
+            return Err(TestCaseError::fail(e));
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config(150))]
+
+    /// The same claim with the other ways of evaluating `xⁿ`: the bound
+    /// raises its cosine bound with the configured power and never takes
+    /// less than `powf` (`Schlick`'s lobe is far wider than `xⁿ`, so no
+    /// shortcut that holds for `xⁿ` may be used for it).
+    #[test]
+    fn other_specular_powers_are_within_budget(
+        c in case(),
+        power in prop::sample::select(vec![
+            SpecularPower::Integer,
+            SpecularPower::Fast,
+            SpecularPower::Schlick,
+        ]),
+    ) {
+        if let Err(e) = check(&Case { power, ..c }, 1.0) {
             return Err(TestCaseError::fail(e));
         }
     }
@@ -435,6 +462,7 @@ fn highlight_case(size: f32, at: impl Fn(&[Vec3; 3]) -> (Vec3, Vec3), n: f32) ->
     let v = (eye - point).normalize();
     let to_light = normal * (2.0 * normal.dot(v)) - v;
     Case {
+        power: SpecularPower::Powf,
         positions,
         normals,
         lights: vec![Light::Directional {
@@ -502,6 +530,7 @@ fn viewer_along_the_reflection() {
     let v = Vec3::new(-0.4, 0.1, 1.0).normalize();
     let l = normal * (2.0 * normal.dot(v)) - v;
     let c = Case {
+        power: SpecularPower::Powf,
         positions,
         normals,
         lights: vec![Light::Point {
@@ -529,6 +558,7 @@ fn grazing_light() {
     for n in [10.0, 500.0] {
         for specular in [SpecularModel::Reflection, SpecularModel::HalfVector] {
             let c = Case {
+                power: SpecularPower::Powf,
                 positions,
                 normals,
                 lights: vec![Light::Directional {
@@ -583,6 +613,7 @@ fn shininess_ten_thousand() {
 fn no_specular() {
     let (positions, normals) = sphere_triangle(Vec3::new(0.3, 0.2, 1.0).normalize(), 0.04);
     let mut c = Case {
+        power: SpecularPower::Powf,
         positions,
         normals,
         lights: vec![Light::Point {

@@ -240,9 +240,9 @@ pub fn run(
     }
 
     // Timed rounds, interleaved over all candidates. One renderer and one
-    // frame for all of them (every candidate has the study's size), so a
-    // timed frame allocates nothing: what is timed is the technique, not
-    // the allocator and the page faults of a new frame buffer.
+    // frame for all of them (every candidate has the study's size), so no
+    // timed frame allocates a frame buffer: what is timed is the technique,
+    // not the allocator and the page faults of a new 3 MiB buffer.
     let mut rr = RoundRobin::new(total);
     let mut renderer = Renderer::default();
     let mut frame = Frame::default();

@@ -267,6 +267,41 @@ proptest! {
     }
 }
 
+/// `Schlick` far from the highlight: a deterministic run of cases aimed at
+/// it (`ks` and every light's intensity 1, n in [20, 400], budget 0.25).
+/// Where `n·(1 − x) ≥ 40`, `xⁿ` is negligible and the bound skips its
+/// power, but `Schlick`'s `x/(n − n·x + x)` is not; a bound that took the
+/// shortcut for it too puts a pixel over budget in this run (checked by
+/// hand: a Gouraud triangle 0.285 steps off), where the general property
+/// tests do not. A fixed seed and count, whatever `PROPTEST_CASES` says
+/// (4,000 cases were not enough to catch it).
+#[test]
+fn schlick_far_from_the_highlight() {
+    let aimed = (case(), 20.0f32..400.0).prop_map(|(mut c, n)| {
+        c.power = SpecularPower::Schlick;
+        c.material.ks = Vec3::ONE;
+        c.material.shininess = n;
+        c.budget = 0.25;
+        for l in &mut c.lights {
+            if let Light::Point { intensity, .. } | Light::Directional { intensity, .. } = l {
+                *intensity = Vec3::ONE;
+            }
+        }
+        c
+    });
+    let config = Config {
+        cases: 20000,
+        failure_persistence: None,
+        ..Config::default()
+    };
+    let rng = TestRng::deterministic_rng(RngAlgorithm::ChaCha);
+    let mut runner = TestRunner::new_with_rng(config, rng);
+    let result = runner.run(&aimed, |c| {
+        check(&c, 1.0).map(|_| ()).map_err(TestCaseError::fail)
+    });
+    assert!(result.is_ok(), "{result:?}");
+}
+
 /// The property test can fail: with the bound loosened 64 times (each
 /// triangle judged against a budget 64 times larger than the one checked),
 /// a deterministic run of the same generator finds a pixel over budget.

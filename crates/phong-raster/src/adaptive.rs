@@ -16,6 +16,15 @@
 //! 8-bit steps). A pixel shaded Phong is bit for bit the pixel of
 //! `Shading::Phong`, one shaded Gouraud that of `Shading::Gouraud`.
 //!
+//! **Small triangles.** A triangle whose projection covers fewer than
+//! `SMALL_TRIANGLE_PIXELS` (32) pixels is shaded per-pixel Phong without
+//! its bound: there the bound costs more time than the per-pixel lighting
+//! it could save (about 0.4 µs per triangle against 10–20 ns per pixel
+//! saved, measured). The area is that of the snapped corners (all three
+//! inside the guard band; a triangle crossing it is always bounded), so the
+//! choice depends on the view's resolution as well as on the scene. Per-pixel
+//! Phong is exact, so the budget holds for these triangles trivially.
+//!
 //! # The bound
 //!
 //! Notation: corners `pᵢ`, unit corner normals `Nᵢ`, a pixel's
@@ -132,7 +141,10 @@
 //! 2,300 instructions per triangle with two point lights, against 7,500
 //! with `atan2`, `asin` and `cos` (callgrind, `scenes/uvsphere_shiny.json`
 //! at budget 1); the choices are the same on every scene of the repository
-//! at every budget of the tables below.
+//! at every budget of the tables below. The corners' unclamped colours come
+//! from the same lanes as Gouraud's colours (which are their clamps), so
+//! every lane path makes the same choices; the scalar path (`shade`) can
+//! differ from them only where a bound is within a few ULP of the budget.
 //!
 //! **8-bit output.** The bound is on linear values; after
 //! `round(255·clamp(I))` two values within `B/255` differ by at most
@@ -221,6 +233,16 @@ impl Technique {
         }
     }
 }
+
+/// Triangles whose projection covers fewer pixels (samples, with
+/// supersampling) than this are lit per pixel without evaluating their
+/// bound: below it the bound costs more than the per-pixel lighting it can
+/// save. Measured on the study's sphere at n = 500, 512², one thread, AVX2
+/// (`docs/adaptive-shading.md`, "Small triangles"): of the thresholds 0, 8,
+/// 16, 32 and 64, 32 gives the 20,480-triangle sphere (13 pixels per
+/// triangle) 1.02× Phong's time, against 1.41× with every bound evaluated,
+/// and leaves the 1,280-triangle sphere (218 pixels per triangle) as it was.
+pub(crate) const SMALL_TRIANGLE_PIXELS: f64 = 32.0;
 
 /// Added to both bounds: the f32 evaluation of the two paths (normals,
 /// barycentrics, dot products, a few ULP of values ≤ 1 each, and `Σβᵢ ≠ 1`

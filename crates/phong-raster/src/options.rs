@@ -14,7 +14,8 @@ use crate::simd::SimdPath;
 /// Phong       I = clamp(shade(Σ λᵢpᵢ, normalize(Σ λᵢN̂ᵢ)))            once per pixel
 /// PhongSlerp  I = clamp(shade(Σ λᵢpᵢ, barycentric_slerp(N̂ᵢ, λᵢ)))    once per pixel
 /// Adaptive    per triangle, Flat, Gouraud or Phong: the cheapest whose
-///             error bound against Phong is within the budget
+///             error bound against Phong is within the budget (Phong
+///             for triangles under 32 pixels, without a bound)
 /// ```
 ///
 /// `λᵢ` are the perspective-correct barycentric weights of the pixel centre.

@@ -18,7 +18,7 @@ use std::borrow::Cow;
 use glam::{Mat4, Vec3};
 use phong_lighting::{Material, ShadeOptions};
 
-use crate::adaptive::{Budget, Technique, TriangleInput, bounds};
+use crate::adaptive::{Budget, SMALL_TRIANGLE_PIXELS, Technique, TriangleInput, bounds};
 use crate::camera::world_to_clip;
 use crate::error::{MAX_DIMENSION, MAX_PIXELS, RenderError};
 use crate::face::face_normal;
@@ -29,9 +29,10 @@ use crate::par::{ThreadPool, build_pool};
 use crate::raster::{Floats, Rgba8, Tiles};
 use crate::scene::{Mesh, Scene};
 use crate::setup::{
-    Chunk, Corner, Payload, PhongAttrs, Source, TILE, Viewport, setup_chunk, setup_jobs,
+    Chunk, Corner, Payload, PhongAttrs, Source, TILE, Viewport, projected_area, setup_chunk,
+    setup_jobs,
 };
-use crate::shader::{Lighting, PixelShader, clamp01, light_points};
+use crate::shader::{Lighting, PixelShader, clamp01, light_points, light_points_unclamped};
 use crate::simd::SimdPath;
 
 /// Renders one frame of `scene`.
@@ -468,8 +469,11 @@ fn render_sized(
 
 /// The technique [`Shading::Adaptive`] gives every triangle of every mesh
 /// (`[mesh][triangle]`), whether or not it is visible: what the frame of
-/// `scene` with `options` uses, for debug views and tests. Other shadings
-/// give their own technique for every triangle (Phong-SLERP as
+/// `scene` with `options` uses, for debug views and tests. A triangle whose
+/// projection covers fewer than 32 pixels of the `options`' frame gets
+/// [`Technique::Phong`] without its bound being evaluated (it would cost
+/// more than it saves; `docs/adaptive-shading.md`). Other shadings give
+/// their own technique for every triangle (Phong-SLERP as
 /// [`Technique::Phong`]).
 ///
 /// # Errors
@@ -536,6 +540,10 @@ fn choose(
     budget: Budget,
 ) -> Technique {
     let idx = mesh.triangles[t].map(|i| i as usize);
+    // Too small to repay its bound (see `SMALL_TRIANGLE_PIXELS`).
+    if projected_area(&idx.map(|i| prep.corners[i])).is_some_and(|a| a < SMALL_TRIANGLE_PIXELS) {
+        return Technique::Phong;
+    }
     let material = prep.materials.get(t);
     let raw = prep
         .vertex_raw
@@ -672,43 +680,40 @@ fn prepare<'a>(
                 mask
             });
             let mut colors = vec![Vec3::ZERO; mesh.positions.len()];
-            colors
-                .par_chunks_mut(LIGHT_CHUNK)
-                .zip(mesh.positions.par_chunks(LIGHT_CHUNK))
-                .zip(normals.par_chunks(LIGHT_CHUNK))
-                .for_each(|((out, p), n)| light_points(lighting, m, p, n, true, out, simd));
-            if let Some(mask) = &mask {
-                for (c, &used) in colors.iter_mut().zip(mask) {
-                    if !used {
-                        *c = Vec3::ZERO;
-                    }
-                }
-            }
             if adaptive {
-                // The unclamped corner colours of the bound (scalar `shade`:
-                // the same on every instruction-set path).
-                let material = &lighting.materials[m as usize];
+                // The unclamped corner colours of the bound, in the same
+                // lanes: their clamps are Gouraud's colours, bit for bit.
                 let mut raw = vec![Vec3::ZERO; mesh.positions.len()];
                 raw.par_chunks_mut(LIGHT_CHUNK)
                     .zip(mesh.positions.par_chunks(LIGHT_CHUNK))
                     .zip(normals.par_chunks(LIGHT_CHUNK))
                     .for_each(|((out, p), n)| {
-                        for ((o, &p), &n) in out.iter_mut().zip(p).zip(n) {
-                            let point = phong_lighting::SurfacePoint {
-                                position: p,
-                                normal: phong_math::normalize(n).unwrap_or(Vec3::ZERO),
-                                to_viewer: crate::shader::unit(lighting.eye - p),
-                            };
-                            *o = phong_lighting::shade(
-                                material,
-                                lighting.ambient,
-                                lighting.lights,
-                                &point,
-                                &lighting.options,
-                            );
-                        }
+                        light_points_unclamped(lighting, m, p, n, out, simd);
                     });
+                if let Some(mask) = &mask {
+                    for (c, &used) in raw.iter_mut().zip(mask) {
+                        if !used {
+                            *c = Vec3::ZERO;
+                        }
+                    }
+                }
+                for (c, r) in colors.iter_mut().zip(&raw) {
+                    *c = clamp01(*r);
+                }
                 vertex_raw.push((m, raw));
+            } else {
+                colors
+                    .par_chunks_mut(LIGHT_CHUNK)
+                    .zip(mesh.positions.par_chunks(LIGHT_CHUNK))
+                    .zip(normals.par_chunks(LIGHT_CHUNK))
+                    .for_each(|((out, p), n)| light_points(lighting, m, p, n, true, out, simd));
+                if let Some(mask) = &mask {
+                    for (c, &used) in colors.iter_mut().zip(mask) {
+                        if !used {
+                            *c = Vec3::ZERO;
+                        }
+                    }
+                }
             }
             vertex_colors.push((m, colors));
         }

@@ -291,6 +291,30 @@ impl Corner {
     }
 }
 
+/// The area in pixels of the triangle with corners `c` as projected, when
+/// all three are inside the guard band (`None` otherwise: such a triangle is
+/// clipped first, and its pieces are not known here). From the snapped
+/// corners, as setup sees them; either winding.
+pub(crate) fn projected_area(c: &[Corner; 3]) -> Option<f64> {
+    if c.iter().any(|c| !c.finite || c.code != 0) {
+        return None;
+    }
+    let (Some(a), Some(b), Some(d)) = (
+        c[0].screen.snapped,
+        c[1].screen.snapped,
+        c[2].screen.snapped,
+    ) else {
+        return None;
+    };
+    // Snapped coordinates are below 2^24 in magnitude: the doubled area is
+    // below 2^49, exact in f64.
+    #[expect(clippy::cast_precision_loss, reason = "exact below 2^53")]
+    let doubled = doubled_area(&[a, b, d]).unsigned_abs() as f64;
+    #[expect(clippy::cast_precision_loss, reason = "a power of two")]
+    let unit = (crate::fixed::ONE * crate::fixed::ONE) as f64;
+    Some(doubled / (2.0 * unit))
+}
+
 /// A vertex projected to the framebuffer: snapped pixel position, NDC depth
 /// `z/w` and `1/w`; `None` in `snapped` where `w ≤ 0`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -604,6 +628,43 @@ mod tests {
             |_| p.map(|p| Corner::new(vp, p)),
             |_| Source::Ready(Payload::Gouraud([Vec3::ONE; 3])),
         )
+    }
+
+    /// The projected area against the f64 cross product of the window
+    /// coordinates: equal within the snapping (each corner moves by at most
+    /// half a 1/256 pixel, which moves the area by at most half the
+    /// perimeter times that, plus rounding); `None` once a corner leaves
+    /// the guard band or is behind the eye.
+    #[test]
+    fn projected_areas() {
+        let vp = Viewport::new(64, 64, false);
+        proptest::proptest!(|(c in proptest::array::uniform3((
+            -100.0f32..164.0, -100.0f32..164.0, 0.5f32..4.0)))| {
+            let corners = c.map(|(x, y, w)| Corner::new(&vp, at(x, y, 0.5, w)));
+            let area = projected_area(&corners).expect("inside the guard band");
+            let p = c.map(|(x, y, _)| glam::DVec2::new(f64::from(x), f64::from(y)));
+            let exact = (p[1] - p[0]).perp_dot(p[2] - p[0]).abs() / 2.0;
+            let perimeter = (p[1] - p[0]).length() + (p[2] - p[1]).length() + (p[0] - p[2]).length();
+            let tolerance = perimeter * 0.5 / 256.0 + 1e-3;
+            proptest::prop_assert!((area - exact).abs() <= tolerance, "{area} vs {exact}");
+        });
+        let inside = at(10.0, 10.0, 0.5, 1.0);
+        let far = at(1e6, 10.0, 0.5, 1.0);
+        let behind = Vec4::new(0.0, 0.0, 0.5, -1.0);
+        for out in [far, behind] {
+            let c = [inside, at(20.0, 10.0, 0.5, 1.0), out].map(|p| Corner::new(&vp, p));
+            assert_eq!(projected_area(&c), None);
+        }
+        let c = [
+            at(0.0, 0.0, 0.5, 1.0),
+            at(8.0, 0.0, 0.5, 2.0),
+            at(0.0, 4.0, 0.5, 1.0),
+        ];
+        assert_eq!(
+            projected_area(&c.map(|p| Corner::new(&vp, p))),
+            Some(16.0),
+            "8×4/2"
+        );
     }
 
     /// A flat payload gets the depth plane and no interpolation planes.

@@ -61,6 +61,23 @@ impl Lighting<'_> {
         };
         clamp01(shade(m, self.ambient, self.lights, &point, &self.options))
     }
+
+    /// [`Lighting::lit`] before the clamp: the unclamped intensity.
+    #[inline]
+    pub(crate) fn unclamped(&self, material: u32, position: Vec3, normal: Vec3) -> Vec3 {
+        let point = SurfacePoint {
+            position,
+            normal,
+            to_viewer: unit(self.eye - position),
+        };
+        shade(
+            &self.materials[material as usize],
+            self.ambient,
+            self.lights,
+            &point,
+            &self.options,
+        )
+    }
 }
 
 /// `v` clamped to [0, 1], NaN and −0 mapped to +0: the one clamp of every
@@ -143,6 +160,49 @@ pub(crate) fn light_points(
     out: &mut [Vec3],
     simd: SimdPath,
 ) {
+    light_points_as(
+        lighting,
+        material,
+        (positions, normals),
+        normalize,
+        true,
+        out,
+        simd,
+    );
+}
+
+/// [`light_points`] without the clamp: the unclamped intensities, which
+/// adaptive shading's bound takes at the corners (their clamps are the
+/// Gouraud colours, bit for bit those of [`light_points`]).
+pub(crate) fn light_points_unclamped(
+    lighting: &Lighting<'_>,
+    material: u32,
+    positions: &[Vec3],
+    normals: &[Vec3],
+    out: &mut [Vec3],
+    simd: SimdPath,
+) {
+    light_points_as(
+        lighting,
+        material,
+        (positions, normals),
+        true,
+        false,
+        out,
+        simd,
+    );
+}
+
+/// [`light_points`] with the clamp optional.
+fn light_points_as(
+    lighting: &Lighting<'_>,
+    material: u32,
+    (positions, normals): (&[Vec3], &[Vec3]),
+    normalize: bool,
+    clamp: bool,
+    out: &mut [Vec3],
+    simd: SimdPath,
+) {
     let unit_normal = |n: Vec3| {
         if normalize {
             phong_math::normalize(n).unwrap_or(Vec3::ZERO)
@@ -152,7 +212,8 @@ pub(crate) fn light_points(
     };
     if simd == SimdPath::Scalar {
         for ((o, &p), &n) in out.iter_mut().zip(positions).zip(normals) {
-            *o = lighting.lit(material, p, unit_normal(n));
+            let c = lighting.unclamped(material, p, unit_normal(n));
+            *o = if clamp { clamp01(c) } else { c };
         }
         return;
     }
@@ -164,6 +225,7 @@ pub(crate) fn light_points(
             positions,
             normals,
             unit_normal,
+            clamp,
             out,
         },
     );
@@ -176,6 +238,8 @@ struct LightPoints<'a, 'b, F> {
     positions: &'a [Vec3],
     normals: &'a [Vec3],
     unit_normal: F,
+    /// Clamp each result to [0, 1] ([`clamp01_lanes`]).
+    clamp: bool,
     out: &'a mut [Vec3],
 }
 
@@ -206,9 +270,8 @@ impl<F: Fn(Vec3) -> Vec3> WithSimd for LightPoints<'_, '_, F> {
                 normal,
                 to_viewer: unit_lanes(eye - position, active),
             };
-            let c = clamp01_lanes(shade_lanes(
-                m, l.ambient, l.lights, &points, active, &l.options,
-            ));
+            let c = shade_lanes(m, l.ambient, l.lights, &points, active, &l.options);
+            let c = if self.clamp { clamp01_lanes(c) } else { c };
             for (i, o) in self.out[k..k + count].iter_mut().enumerate() {
                 *o = c.lane(i);
             }

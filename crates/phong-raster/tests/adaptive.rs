@@ -40,12 +40,24 @@ impl Case {
         } else {
             Vec3::Y
         };
+        // The view frames the triangle (its circumscribing sphere about the
+        // centroid, plus a margin), so that it covers hundreds of the 40×40
+        // pixels: triangles under `SMALL_TRIANGLE_PIXELS` (32) pixels are
+        // lit per pixel without their bound, which would leave the bound
+        // untested.
+        let rho = self
+            .positions
+            .iter()
+            .map(|p| (*p - c).length())
+            .fold(0.0f32, f32::max);
+        let d = (self.eye - c).length();
+        let fovy_deg = (2.0 * (1.15 * rho / d).atan().to_degrees()).clamp(1.0, 120.0);
         Scene {
             camera: Camera {
                 eye: self.eye,
                 target: c,
                 up,
-                fovy_deg: 50.0,
+                fovy_deg,
                 near: 0.05,
                 far: 100.0,
             },
@@ -678,6 +690,58 @@ fn no_specular() {
     assert!(linear < 0.1, "flat is exact there: {linear}");
 }
 
+/// A triangle the bound passes as Gouraud when it covers hundreds of pixels
+/// is lit per pixel, without its bound, when it covers fewer than
+/// `SMALL_TRIANGLE_PIXELS` (32): the frame is then the Phong frame bit for
+/// bit, and `adaptive_choices` says so too.
+#[test]
+fn small_triangles_are_lit_per_pixel() {
+    let (positions, normals) = sphere_triangle(Vec3::new(0.3, 0.2, 1.0).normalize(), 0.04);
+    let c = Case {
+        power: SpecularPower::Powf,
+        positions,
+        normals,
+        lights: vec![Light::Point {
+            position: Vec3::new(3.0, 3.0, 4.0),
+            intensity: Vec3::ONE,
+        }],
+        eye: Vec3::new(0.0, 0.0, 3.0),
+        material: Material {
+            ks: Vec3::ZERO,
+            ..shiny(10.0)
+        },
+        specular: SpecularModel::Reflection,
+        budget: 0.5,
+    };
+    let (t, _) = check(&c, 1.0).expect("within budget");
+    assert_eq!(t, Technique::Gouraud, "framed: hundreds of pixels");
+    let adaptive = c.options(Shading::Adaptive(Budget::new(c.budget).expect("in range")));
+    let phong = c.options(Shading::Phong);
+    // A view narrow enough for 32 pixels or more: still the bound's choice.
+    let mut scene = c.scene();
+    scene.camera.fovy_deg = 6.0;
+    let a = render(&scene, &adaptive).expect("valid scene");
+    assert!(a.stats.pixels_shaded >= 32, "{}", a.stats.pixels_shaded);
+    assert_eq!(a.stats.gouraud.triangles, 1, "{:?}", a.stats);
+    // The view widened until the triangle covers fewer than 32 pixels.
+    for fovy_deg in [10.0, 14.0, 20.0] {
+        let mut scene = c.scene();
+        scene.camera.fovy_deg = fovy_deg;
+        let a = render(&scene, &adaptive).expect("valid scene");
+        let p = render(&scene, &phong).expect("valid scene");
+        assert!(a.stats.pixels_shaded > 0, "visible at {fovy_deg}°");
+        assert!(
+            a.stats.pixels_shaded < 32,
+            "{} pixels at {fovy_deg}°",
+            a.stats.pixels_shaded
+        );
+        assert_eq!(a.stats.phong.triangles, 1, "at {fovy_deg}°");
+        assert!(a.color == p.color, "the Phong frame at {fovy_deg}°");
+        let choice = adaptive_choices(&scene, &adaptive).expect("valid scene")[0][0];
+        assert_eq!(choice, Technique::Phong, "at {fovy_deg}°");
+    }
+}
+
 fn sphere_scene(n: f32) -> Scene {
     let mut mesh = icosphere(3);
     mesh.compute_normals(phong_math::NormalWeighting::Uniform)
@@ -692,10 +756,12 @@ fn sphere_scene(n: f32) -> Scene {
     common::point_lit_scene(0.2, material, mesh)
 }
 
+/// 320×320: the sphere's triangles cover about 70 pixels each, above
+/// `SMALL_TRIANGLE_PIXELS`, so their bounds are evaluated.
 fn sphere_options(shading: Shading) -> RenderOptions {
     RenderOptions {
-        width: 160,
-        height: 160,
+        width: 320,
+        height: 320,
         shading,
         ..RenderOptions::default()
     }
@@ -775,16 +841,38 @@ fn budget_zero_is_phong_bit_for_bit() {
     );
 }
 
-/// Without specular light everything fits a budget of 255 flat: the frame is
-/// the flat frame bit for bit (same centroid, face normal and lighting).
+/// Without specular light everything fits a budget of 255 flat: each pixel
+/// is the flat frame's bit for bit (same centroid, face normal and
+/// lighting), except on the triangles under `SMALL_TRIANGLE_PIXELS`
+/// (32 pixels: here the ones seen edge-on at the silhouette), which are lit
+/// per pixel without a bound and are the Phong frame's.
 #[test]
 fn diffuse_at_a_large_budget_is_the_flat_frame() {
     let mut scene = sphere_scene(10.0);
     scene.materials[0].ks = Vec3::ZERO;
     let a = sphere_frame(&scene, adaptive(255.0));
     let f = sphere_frame(&scene, Shading::Flat);
-    assert!(a.color == f.color, "bit for bit");
-    assert_eq!(a.stats.flat.pixels, a.stats.pixels_shaded);
+    let p = sphere_frame(&scene, Shading::Phong);
+    let neither = (0..a.color.len())
+        .filter(|&i| a.color[i] != f.color[i] && a.color[i] != p.color[i])
+        .count();
+    assert_eq!(neither, 0, "pixels neither flat nor Phong");
+    assert_eq!(a.stats.gouraud.triangles, 0);
+    assert_eq!(
+        a.stats.flat.pixels + a.stats.phong.pixels,
+        a.stats.pixels_shaded
+    );
+    // Most of the sphere faces the eye: its triangles are large enough.
+    assert!(
+        a.stats.phong.pixels * 10 < a.stats.pixels_shaded,
+        "{:?}",
+        a.stats
+    );
+    assert!(
+        a.stats.flat.triangles > 3 * a.stats.phong.triangles,
+        "{:?}",
+        a.stats
+    );
 }
 
 /// The same bits for every thread count and every lane path.

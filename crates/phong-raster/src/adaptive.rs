@@ -117,8 +117,8 @@
 //! corner is clamped or the terminator crosses the triangle.
 //!
 //! `E_gouraud = min(range, interpolation)` per channel, `E_flat = range`,
-//! both plus [`MARGIN`]. Corners whose normals are not unit (within
-//! `UNIT_TOLERANCE`) get no interpolation bound; a light closer to the
+//! both plus [`MARGIN`]. Corners whose normals are not unit
+//! (`|‖Nᵢ‖² − 1| ≤ UNIT_TOLERANCE`) get no interpolation bound; a light closer to the
 //! centroid than `ρ`, an eye within the triangle's sphere, a cone of 90° or
 //! more, or a half vector that can vanish give no bound at all (Phong).
 //!
@@ -249,8 +249,9 @@ pub(crate) const SMALL_TRIANGLE_PIXELS: f64 = 32.0;
 /// by rounding), well below one 8-bit step (`2·10⁻⁴ ≈ 0.05/255`).
 pub(crate) const MARGIN: f64 = 2e-4;
 
-/// Largest `|‖Nᵢ‖ − 1|` for which the interpolation bound is used
-/// (`phong_math` normals are within 6ε; this allows 32 ULP).
+/// Largest `|‖Nᵢ‖² − 1|` for which the interpolation bound is used (it
+/// implies `|‖Nᵢ‖ − 1| ≤` the same; `phong_math` normals are within 6ε in
+/// length, 12ε in squared length; this allows 32 ULP of the square).
 const UNIT_TOLERANCE: f64 = 4e-6;
 
 /// Allowance on the cosine bound before it is raised to `n`: the f32
@@ -337,6 +338,17 @@ impl Angle {
         }
     }
 
+    /// The angle between two unit vectors: [`Angle::between`] without its
+    /// normalisation (`(a·b)² + |a × b|² = |a|²|b|²`, within a few ULP of 1
+    /// for unit vectors, so the cosine and sine are already within a few
+    /// ULP), one square root and two divisions fewer.
+    fn between_units(a: DVec3, b: DVec3) -> Angle {
+        Angle {
+            cos: a.dot(b).clamp(-1.0, 1.0),
+            sin: a.cross(b).length().min(1.0),
+        }
+    }
+
     /// The acute angle of sine `sin` (in `[0, 1]`).
     fn with_sin(sin: f64) -> Angle {
         Angle {
@@ -410,7 +422,7 @@ fn cone(dirs: &[DVec3]) -> Option<Cone> {
             widest = (cos, *u);
         }
     }
-    let radius = Angle::between(widest.1, axis);
+    let radius = Angle::between_units(widest.1, axis);
     if radius.cos.is_nan() || radius.cos <= WIDEST_CONE_COS {
         return None;
     }
@@ -441,7 +453,8 @@ fn seen_point(position: DVec3, c: DVec3, rho: f64) -> Option<(DVec3, Angle, f64)
     if d.is_nan() || d <= rho * (1.0 + 1e-9) + 1e-30 {
         return None;
     }
-    Some((to / d, Angle::with_sin(rho / d), d - rho))
+    let inv = 1.0 / d;
+    Some((to * inv, Angle::with_sin(rho * inv), d - rho))
 }
 
 /// What one light contributes to the bounds over one cone of normals.
@@ -506,10 +519,16 @@ pub(crate) fn bounds(
     let p = [v(t.positions[0]), v(t.positions[1]), v(t.positions[2])];
     let n = [v(t.normals[0]), v(t.normals[1]), v(t.normals[2])];
     let c = (p[0] + p[1] + p[2]) / 3.0;
-    let rho = p.iter().map(|q| (*q - c).length()).fold(0.0f64, f64::max);
+    let rho = p
+        .iter()
+        .map(|q| (*q - c).length_squared())
+        .fold(0.0f64, f64::max)
+        .sqrt();
     let base = v(material.ke) + v(material.ka) * v(lighting.ambient);
     let shininess = f64::from(material.shininess);
     let eye = seen_point(v(lighting.eye), c, rho);
+    // The eye's direction and the chord of its spread, the same for every light.
+    let eye_chord = eye.map(|(axis, spread, _)| (axis, spread.chord()));
     let power = lighting.options.power;
     let clamp = |x: DVec3| x.clamp(DVec3::ZERO, DVec3::ONE);
     let corners = [
@@ -523,17 +542,17 @@ pub(crate) fn bounds(
         if !specular || d_max <= 0.0 {
             return 0.0;
         }
-        let Some((v_axis, v_spread, _)) = eye else {
+        let Some((v_axis, v_chord)) = eye_chord else {
             return 1.0;
         };
         let w = l.axis + v_axis;
         let s = w.length();
-        let e = l.spread.chord() + v_spread.chord();
+        let e = l.spread.chord() + v_chord;
         if s.is_nan() || s <= e {
             return 1.0;
         }
         let spread = cone.radius.plus(Angle::with_sin(e / s));
-        let gamma = Angle::between(cone.axis, w);
+        let gamma = Angle::between_units(cone.axis, w * (1.0 / s));
         let (gamma_min, gamma_max) = (gamma.minus(spread), gamma.plus(spread));
         let x = match lighting.options.specular {
             SpecularModel::Reflection => {
@@ -562,7 +581,7 @@ pub(crate) fn bounds(
         (p * (1.0 + POWER_TOLERANCE)).min(1.0)
     };
     let reach = |cone: &Cone, l: &Seen| -> Reach {
-        let theta = Angle::between(cone.axis, l.axis);
+        let theta = Angle::between_units(cone.axis, l.axis);
         let spread = cone.radius.plus(l.spread);
         let d_max = theta.minus(spread).cos;
         Reach {
@@ -590,7 +609,10 @@ pub(crate) fn bounds(
     if flat_cone.is_none() && gouraud_cone.is_none() {
         return NONE;
     }
-    let unit = n.iter().all(|x| (x.length() - 1.0).abs() <= UNIT_TOLERANCE);
+    // |‖N‖² − 1| ≤ t implies |‖N‖ − 1| ≤ t (as ‖N‖ + 1 ≥ 1): no square roots.
+    let unit = n
+        .iter()
+        .all(|x| (x.length_squared() - 1.0).abs() <= UNIT_TOLERANCE);
     let longest = |x: &[DVec3; 3]| {
         (x[0] - x[1])
             .length_squared()
@@ -598,6 +620,11 @@ pub(crate) fn bounds(
             .max((x[2] - x[0]).length_squared())
     };
     let (dn2, dp2) = (longest(&n), longest(&p));
+    // The normal-spread factor q/(1 + √(1 − q)) and Δp·ΔN, the same for
+    // every light.
+    let q = (dn2 / 3.0).min(1.0);
+    let spread_factor = q / (1.0 + (1.0 - q).sqrt());
+    let dp_dn = (dp2 * dn2).sqrt();
 
     // Range bounds [lo, hi] over each cone, and the interpolation bound.
     let (mut flat_lo, mut flat_hi) = (base, base);
@@ -664,12 +691,11 @@ pub(crate) fn bounds(
             dir.dot(n[i])
         });
         let sign = terminator_gap(d);
-        let q = (dn2 / 3.0).min(1.0);
         let a = r.d_max.abs().max(r.d_min.abs()).min(1.0);
-        let spread = a * q / (1.0 + (1.0 - q).sqrt());
+        let spread = a * spread_factor;
         let moving = if l.distance.is_finite() {
-            let dist = l.distance;
-            0.5 * dp2 / (dist * dist) + (dp2 * dn2).sqrt() / (3.0 * dist)
+            let inv = 1.0 / l.distance;
+            (0.5 * dp2 * inv + dp_dn / 3.0) * inv
         } else {
             0.0
         };
@@ -745,6 +771,8 @@ mod tests {
         fn the_angle_between_two_vectors_is_atan2s(a in direction(), b in direction()) {
             let t = a.cross(b).length().atan2(a.dot(b));
             let g = Angle::between(a, b);
+            prop_assert!((g.cos - t.cos()).abs() <= TRIG && (g.sin - t.sin()).abs() <= TRIG);
+            let g = Angle::between_units(a.normalize(), b.normalize());
             prop_assert!((g.cos - t.cos()).abs() <= TRIG && (g.sin - t.sin()).abs() <= TRIG);
         }
 

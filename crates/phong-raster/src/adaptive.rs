@@ -327,21 +327,10 @@ impl Angle {
         sin: 0.0,
     };
 
-    /// The angle between two non-zero vectors (accurate near 0 and π: the
-    /// sine comes from the cross product).
-    fn between(a: DVec3, b: DVec3) -> Angle {
-        let (cos, sin) = (a.dot(b), a.cross(b).length());
-        let r = (cos * cos + sin * sin).sqrt();
-        Angle {
-            cos: cos / r,
-            sin: sin / r,
-        }
-    }
-
-    /// The angle between two unit vectors: [`Angle::between`] without its
-    /// normalisation (`(a·b)² + |a × b|² = |a|²|b|²`, within a few ULP of 1
-    /// for unit vectors, so the cosine and sine are already within a few
-    /// ULP), one square root and two divisions fewer.
+    /// The angle between two unit vectors (accurate near 0 and π: the sine
+    /// comes from the cross product). Not renormalised:
+    /// `(a·b)² + |a × b|² = |a|²|b|²` is within a few ULP of 1 for unit
+    /// vectors, so the cosine and sine are already within a few ULP.
     fn between_units(a: DVec3, b: DVec3) -> Angle {
         Angle {
             cos: a.dot(b).clamp(-1.0, 1.0),
@@ -770,8 +759,6 @@ mod tests {
         #[test]
         fn the_angle_between_two_vectors_is_atan2s(a in direction(), b in direction()) {
             let t = a.cross(b).length().atan2(a.dot(b));
-            let g = Angle::between(a, b);
-            prop_assert!((g.cos - t.cos()).abs() <= TRIG && (g.sin - t.sin()).abs() <= TRIG);
             let g = Angle::between_units(a.normalize(), b.normalize());
             prop_assert!((g.cos - t.cos()).abs() <= TRIG && (g.sin - t.sin()).abs() <= TRIG);
         }

@@ -742,6 +742,56 @@ fn small_triangles_are_lit_per_pixel() {
     }
 }
 
+/// The threshold is "fewer than 32 pixels": a triangle of exactly 32 (8 by
+/// 8 pixels, half of it, at a 90° field of view on a 64×64 frame, its
+/// corners on pixel boundaries, so snapping leaves them in place) is
+/// bounded, and as a plane under a directional light it is flat.
+#[test]
+fn a_triangle_of_exactly_32_pixels_is_bounded() {
+    let scene = Scene {
+        camera: Camera {
+            eye: Vec3::ZERO,
+            target: Vec3::new(0.0, 0.0, -1.0),
+            up: Vec3::Y,
+            fovy_deg: 90.0,
+            near: 0.05,
+            far: 10.0,
+        },
+        background: Vec3::ZERO,
+        ambient: Vec3::splat(0.2),
+        lights: vec![Light::Directional {
+            to_light: Vec3::new(0.2, 0.3, 1.0),
+            intensity: Vec3::ONE,
+        }],
+        materials: vec![Material {
+            ks: Vec3::ZERO,
+            ..Material::default()
+        }],
+        meshes: vec![Mesh {
+            // Window corners (32, 32), (40, 32), (32, 24): 8·8/2 pixels.
+            positions: vec![
+                Vec3::new(0.0, 0.0, -1.0),
+                Vec3::new(0.25, 0.0, -1.0),
+                Vec3::new(0.0, 0.25, -1.0),
+            ],
+            normals: Some(vec![Vec3::Z; 3]),
+            triangles: vec![[0, 1, 2]],
+            runs: vec![],
+        }],
+    };
+    let options = RenderOptions {
+        width: 64,
+        height: 64,
+        shading: adaptive(0.5),
+        threads: Some(1),
+        ..RenderOptions::default()
+    };
+    let a = render(&scene, &options).expect("valid scene");
+    assert_eq!(a.stats.flat.triangles, 1, "{:?}", a.stats);
+    let choice = adaptive_choices(&scene, &options).expect("valid scene")[0][0];
+    assert_eq!(choice, Technique::Flat);
+}
+
 fn sphere_scene(n: f32) -> Scene {
     let mut mesh = icosphere(3);
     mesh.compute_normals(phong_math::NormalWeighting::Uniform)
@@ -839,6 +889,41 @@ fn budget_zero_is_phong_bit_for_bit() {
         "the visible half: {:?}",
         f.stats.flat
     );
+}
+
+/// A mesh of two materials (the sphere's two halves by triangle order, the
+/// second a blue diffuse one): each material's corner colours are lit for
+/// its own vertices only, and the frame is within budget of Phong's at
+/// every budget, with Gouraud triangles in both materials' runs.
+#[test]
+fn two_materials_in_one_mesh_are_within_budget() {
+    let mut scene = sphere_scene(500.0);
+    let half = u32::try_from(scene.meshes[0].triangles.len() / 2).expect("small mesh");
+    scene.materials.push(Material {
+        ka: Vec3::splat(0.1),
+        kd: Vec3::new(0.1, 0.3, 0.7),
+        ks: Vec3::ZERO,
+        ..Material::default()
+    });
+    scene.meshes[0].runs = vec![common::run(0, half, 0), common::run(half, half, 1)];
+    for b in [0.5, 2.0] {
+        let a = sphere_frame(&scene, adaptive(b));
+        let p = sphere_frame(&scene, Shading::Phong);
+        let (linear, bytes) = difference(&a, &p);
+        assert!(
+            linear <= b && f64::from(bytes) <= b.floor() + 1.0,
+            "{b}: {linear} {bytes}"
+        );
+        let choices = adaptive_choices(&scene, &sphere_options(adaptive(b))).expect("valid");
+        let gouraud = |run: std::ops::Range<usize>| {
+            choices[0][run]
+                .iter()
+                .filter(|t| **t == Technique::Gouraud)
+                .count()
+        };
+        let n = choices[0].len();
+        assert!(gouraud(0..n / 2) > 0 && gouraud(n / 2..n) > 0, "budget {b}");
+    }
 }
 
 /// Without specular light everything fits a budget of 255 flat: each pixel

@@ -296,9 +296,8 @@ impl Corner {
 /// clipped first, and its pieces are not known here). From the snapped
 /// corners, as setup sees them; either winding.
 pub(crate) fn projected_area(c: &[Corner; 3]) -> Option<f64> {
-    if c.iter().any(|c| !c.finite || c.code != 0) {
-        return None;
-    }
+    // `snapped` is `Some` only for a finite corner inside the guard band and
+    // in front of the eye (`Corner::new`, `Screen::of`).
     let (Some(a), Some(b), Some(d)) = (
         c[0].screen.snapped,
         c[1].screen.snapped,

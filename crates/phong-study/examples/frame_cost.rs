@@ -16,8 +16,8 @@
 
 use std::process::ExitCode;
 
-use phong_raster::{Frame, RenderOptions, Renderer, icosphere, uv_sphere};
-use phong_study::{StudyConfig, shading_name, study_scene};
+use phong_raster::{Frame, RenderOptions, Renderer};
+use phong_study::{MeshSpec, StudyConfig, shading_name, study_scene};
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -35,11 +35,7 @@ fn main() -> ExitCode {
         eprintln!("unknown technique {shading:?}");
         return ExitCode::from(2);
     };
-    let mesh = if let Some(l) = mesh.strip_prefix("ico").and_then(|l| l.parse().ok()) {
-        icosphere(l)
-    } else if let Some(r) = mesh.strip_prefix("uv").and_then(|r| r.parse::<u32>().ok()) {
-        uv_sphere(r, 2 * r)
-    } else {
+    let Some(mesh) = MeshSpec::from_label(mesh).map(MeshSpec::build) else {
         eprintln!("unknown mesh {mesh:?} (icoL or uvR)");
         return ExitCode::from(2);
     };

@@ -18,8 +18,8 @@
 use std::process::ExitCode;
 use std::time::Instant;
 
-use phong_raster::{Budget, Frame, RenderOptions, Renderer, Shading, icosphere, uv_sphere};
-use phong_study::study_scene;
+use phong_raster::{Budget, Frame, RenderOptions, Renderer, Shading};
+use phong_study::{MeshSpec, study_scene};
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -31,11 +31,7 @@ fn main() -> ExitCode {
         eprintln!("N must be a number and ROUNDS a count");
         return ExitCode::from(2);
     };
-    let mesh = if let Some(l) = mesh.strip_prefix("ico").and_then(|l| l.parse().ok()) {
-        icosphere(l)
-    } else if let Some(r) = mesh.strip_prefix("uv").and_then(|r| r.parse::<u32>().ok()) {
-        uv_sphere(r, 2 * r)
-    } else {
+    let Some(mesh) = MeshSpec::from_label(mesh).map(MeshSpec::build) else {
         eprintln!("unknown mesh {mesh:?} (icoL or uvR)");
         return ExitCode::from(2);
     };

@@ -36,6 +36,31 @@ impl MeshSpec {
             Self::UvSphere { rings } => format!("uv{rings}"),
         }
     }
+
+    /// The spec of a [`MeshSpec::label`] (`icoL` or `uvR`), or `None`.
+    ///
+    /// ```
+    /// use phong_study::MeshSpec;
+    /// assert_eq!(MeshSpec::from_label("ico3"), Some(MeshSpec::Icosphere { level: 3 }));
+    /// assert_eq!(MeshSpec::from_label("uv16"), Some(MeshSpec::UvSphere { rings: 16 }));
+    /// assert_eq!(MeshSpec::from_label("cube"), None);
+    /// ```
+    pub fn from_label(label: &str) -> Option<MeshSpec> {
+        if let Some(level) = label.strip_prefix("ico") {
+            level.parse().ok().map(|level| Self::Icosphere { level })
+        } else {
+            let rings = label.strip_prefix("uv")?;
+            rings.parse().ok().map(|rings| Self::UvSphere { rings })
+        }
+    }
+
+    /// The mesh: `icosphere(level)` or `uv_sphere(rings, 2·rings)`.
+    pub fn build(self) -> phong_raster::Mesh {
+        match self {
+            Self::Icosphere { level } => phong_raster::icosphere(level),
+            Self::UvSphere { rings } => phong_raster::uv_sphere(rings, 2 * rings),
+        }
+    }
 }
 
 /// One point of the candidate matrix: what is rendered and compared with the truth.
@@ -295,6 +320,30 @@ pub fn power_name(power: SpecularPower) -> &'static str {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    proptest::proptest! {
+        /// `from_label` inverts `label`, and `build` makes the generator's mesh.
+        #[test]
+        fn labels_round_trip(level in 0u32..5, rings in 2u32..40) {
+            for spec in [MeshSpec::Icosphere { level }, MeshSpec::UvSphere { rings }] {
+                proptest::prop_assert_eq!(MeshSpec::from_label(&spec.label()), Some(spec));
+            }
+            let ico = MeshSpec::Icosphere { level }.build();
+            proptest::prop_assert_eq!(ico.triangles.len(), 20 * 4usize.pow(level));
+            let uv = MeshSpec::UvSphere { rings }.build();
+            proptest::prop_assert_eq!(uv.triangles.len(), phong_raster::uv_sphere(rings, 2 * rings).triangles.len());
+        }
+
+        /// Anything that is not `ico` or `uv` followed by a count is refused.
+        #[test]
+        fn other_labels_are_refused(label in "[a-z]{0,4}[0-9]{0,3}") {
+            let parsed = MeshSpec::from_label(&label);
+            let well_formed = ["ico", "uv"].iter().any(|p| {
+                label.strip_prefix(p).is_some_and(|n| !n.is_empty() && n.parse::<u32>().is_ok())
+            });
+            proptest::prop_assert_eq!(parsed.is_some(), well_formed);
+        }
+    }
 
     #[test]
     fn candidates_are_unique_and_cover_both_sweeps() {

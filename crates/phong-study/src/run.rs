@@ -7,8 +7,8 @@ use phong_lighting::{
     Illum, Light, Material, ShadeOptions, SpecularModel, SurfacePoint, shade_clamped,
 };
 use phong_raster::{
-    AnalyticSphere, Camera, Frame, Mesh, ReferenceImage, ReferenceOptions, RenderError,
-    RenderOptions, Renderer, Scene, Shading, icosphere, raycast_sphere, render, uv_sphere,
+    AnalyticSphere, Camera, Frame, ReferenceImage, ReferenceOptions, RenderError, RenderOptions,
+    Renderer, Scene, Shading, raycast_sphere, render,
 };
 
 use crate::StudyError;
@@ -94,14 +94,6 @@ fn study_reference(scene: &Scene, n: f32, width: u32, height: u32) -> Option<Ref
     )
 }
 
-/// Builds the mesh of a [`MeshSpec`].
-fn build_mesh(spec: MeshSpec) -> Mesh {
-    match spec {
-        MeshSpec::Icosphere { level } => icosphere(level),
-        MeshSpec::UvSphere { rings } => uv_sphere(rings, 2 * rings),
-    }
-}
-
 /// Renders and measures every candidate of `config`; see the crate docs for the method.
 ///
 /// `progress` receives one line per phase (references, error measurement, each
@@ -159,7 +151,7 @@ pub fn run(
         .iter()
         .map(|&spec| {
             let mut scene = study_scene(1.0);
-            scene.meshes.push(build_mesh(spec));
+            scene.meshes.push(spec.build());
             (spec, scene)
         })
         .collect();

@@ -679,42 +679,34 @@ fn prepare<'a>(
                 }
                 mask
             });
-            let mut colors = vec![Vec3::ZERO; mesh.positions.len()];
-            if adaptive {
-                // The unclamped corner colours of the bound, in the same
-                // lanes: their clamps are Gouraud's colours, bit for bit.
-                let mut raw = vec![Vec3::ZERO; mesh.positions.len()];
-                raw.par_chunks_mut(LIGHT_CHUNK)
-                    .zip(mesh.positions.par_chunks(LIGHT_CHUNK))
-                    .zip(normals.par_chunks(LIGHT_CHUNK))
-                    .for_each(|((out, p), n)| {
+            // Adaptive shading keeps the unclamped colours for its bound,
+            // from the same lanes: their clamps are Gouraud's colours, bit
+            // for bit.
+            let mut lit = vec![Vec3::ZERO; mesh.positions.len()];
+            lit.par_chunks_mut(LIGHT_CHUNK)
+                .zip(mesh.positions.par_chunks(LIGHT_CHUNK))
+                .zip(normals.par_chunks(LIGHT_CHUNK))
+                .for_each(|((out, p), n)| {
+                    if adaptive {
                         light_points_unclamped(lighting, m, p, n, out, simd);
-                    });
-                if let Some(mask) = &mask {
-                    for (c, &used) in raw.iter_mut().zip(mask) {
-                        if !used {
-                            *c = Vec3::ZERO;
-                        }
+                    } else {
+                        light_points(lighting, m, p, n, true, out, simd);
                     }
-                }
-                for (c, r) in colors.iter_mut().zip(&raw) {
-                    *c = clamp01(*r);
-                }
-                vertex_raw.push((m, raw));
-            } else {
-                colors
-                    .par_chunks_mut(LIGHT_CHUNK)
-                    .zip(mesh.positions.par_chunks(LIGHT_CHUNK))
-                    .zip(normals.par_chunks(LIGHT_CHUNK))
-                    .for_each(|((out, p), n)| light_points(lighting, m, p, n, true, out, simd));
-                if let Some(mask) = &mask {
-                    for (c, &used) in colors.iter_mut().zip(mask) {
-                        if !used {
-                            *c = Vec3::ZERO;
-                        }
+                });
+            if let Some(mask) = &mask {
+                for (c, &used) in lit.iter_mut().zip(mask) {
+                    if !used {
+                        *c = Vec3::ZERO;
                     }
                 }
             }
+            let colors = if adaptive {
+                let colors = lit.iter().map(|c| clamp01(*c)).collect();
+                vertex_raw.push((m, lit));
+                colors
+            } else {
+                lit
+            };
             vertex_colors.push((m, colors));
         }
     }

@@ -654,12 +654,12 @@ fn shininess_ten_thousand() {
     );
 }
 
-/// ks = 0: a curved triangle needs no per-pixel lighting, a plane under a
-/// directional light not even per-vertex lighting.
-#[test]
-fn no_specular() {
+/// A small curved triangle of the unit sphere, diffuse only (`ks = 0`),
+/// under a point light, seen from a local eye, at budget 0.5: the bound
+/// passes it as Gouraud.
+fn curved_diffuse_case() -> Case {
     let (positions, normals) = sphere_triangle(Vec3::new(0.3, 0.2, 1.0).normalize(), 0.04);
-    let mut c = Case {
+    Case {
         power: SpecularPower::Powf,
         positions,
         normals,
@@ -674,7 +674,15 @@ fn no_specular() {
         },
         specular: SpecularModel::Reflection,
         budget: 0.5,
-    };
+    }
+}
+
+/// ks = 0: a curved triangle needs no per-pixel lighting, a plane under a
+/// directional light not even per-vertex lighting.
+#[test]
+fn no_specular() {
+    let mut c = curved_diffuse_case();
+    let positions = c.positions;
     let (t, _) = check(&c, 1.0).expect("within budget");
     assert_eq!(t, Technique::Gouraud, "a small curved diffuse triangle");
     let face = (positions[1] - positions[0])
@@ -696,23 +704,7 @@ fn no_specular() {
 /// bit, and `adaptive_choices` says so too.
 #[test]
 fn small_triangles_are_lit_per_pixel() {
-    let (positions, normals) = sphere_triangle(Vec3::new(0.3, 0.2, 1.0).normalize(), 0.04);
-    let c = Case {
-        power: SpecularPower::Powf,
-        positions,
-        normals,
-        lights: vec![Light::Point {
-            position: Vec3::new(3.0, 3.0, 4.0),
-            intensity: Vec3::ONE,
-        }],
-        eye: Vec3::new(0.0, 0.0, 3.0),
-        material: Material {
-            ks: Vec3::ZERO,
-            ..shiny(10.0)
-        },
-        specular: SpecularModel::Reflection,
-        budget: 0.5,
-    };
+    let c = curved_diffuse_case();
     let (t, _) = check(&c, 1.0).expect("within budget");
     assert_eq!(t, Technique::Gouraud, "framed: hundreds of pixels");
     let adaptive = c.options(Shading::Adaptive(Budget::new(c.budget).expect("in range")));

@@ -292,6 +292,34 @@ const BLOCK_FILL: usize = 256;
 /// Id of "no triangle".
 const NONE: u32 = u32::MAX;
 
+/// The visibility pass' buffers of one tile, which stay in L1: each pixel's
+/// depth and the id of the triangle that won it.
+struct TileBuffers {
+    depth: [f32; TILE_PIXELS],
+    ids: [u32; TILE_PIXELS],
+    /// `u32::MAX`, read through `black_box` once per buffer so that the
+    /// optimiser cannot fold it into [`depth_lanes`]' blends.
+    ones: u32,
+}
+
+impl TileBuffers {
+    /// Cleared buffers.
+    fn new() -> Self {
+        TileBuffers {
+            depth: [1.0; TILE_PIXELS],
+            ids: [NONE; TILE_PIXELS],
+            ones: std::hint::black_box(u32::MAX),
+        }
+    }
+
+    /// Depth 1 (the far plane) and no triangle at every pixel.
+    #[inline(always)]
+    fn clear(&mut self) {
+        self.depth.fill(1.0);
+        self.ids.fill(NONE);
+    }
+}
+
 /// Below this many pixels per row (of the bounding box in a tile) the
 /// visibility pass steps the edge functions pixel by pixel instead of
 /// solving each row's span.
@@ -406,8 +434,7 @@ fn band_tiles<const LANES_PATH: bool, S: Simd>(
     let w = usize::try_from(width).unwrap_or(0).max(1);
     let rows = band.pixels() / w;
     let skip_empty = band.holds_background();
-    let mut depth = [1.0f32; TILE_PIXELS];
-    let mut ids = [NONE; TILE_PIXELS];
+    let mut buf = TileBuffers::new();
     let mut shaded = [0; 3];
     let per_pixel = shader.shading.per_pixel();
     let mut queue = (LANES_PATH && per_pixel).then(PhongQueue::take);
@@ -446,13 +473,12 @@ fn band_tiles<const LANES_PATH: bool, S: Simd>(
             reason = "≤ 16384"
         )]
         let (x0, nx, ny) = ((tx * tile) as i32, cols as i32, rows as i32);
-        depth.fill(1.0);
-        ids.fill(NONE);
+        buf.clear();
         for (ci, chunk) in chunks.iter().enumerate() {
             let base = u32::try_from(ci).unwrap_or(0) << 16;
             for &l in chunk.bins.get(bin) {
                 let t = &chunk.tris[usize::from(l)];
-                visibility(t, base | u32::from(l), x0, y0, nx, ny, &mut depth, &mut ids);
+                visibility(t, base | u32::from(l), x0, y0, nx, ny, &mut buf);
             }
         }
         if let Some(q) = queue.as_deref_mut() {
@@ -460,7 +486,7 @@ fn band_tiles<const LANES_PATH: bool, S: Simd>(
                 simd,
                 chunks,
                 shader,
-                &ids,
+                &buf.ids,
                 (x0, y0, cols, rows),
                 &mut band,
                 tx * tile,
@@ -471,7 +497,7 @@ fn band_tiles<const LANES_PATH: bool, S: Simd>(
             }
             continue;
         }
-        for r in TileRuns::new(chunks, &ids, (x0, y0, cols, rows), (tx * tile, w)) {
+        for r in TileRuns::new(chunks, &buf.ids, (x0, y0, cols, rows), (tx * tile, w)) {
             let Some((chunk, t)) = r.hit else {
                 band.fill_background(r.at, r.len());
                 continue;
@@ -684,18 +710,8 @@ fn column_offset(k: usize) -> i32 {
 }
 
 /// Pass 1 for one triangle over the tile at (`x0`, `y0`) of `nx`×`ny` pixels.
-#[expect(clippy::too_many_arguments, reason = "hot inner function, kept flat")]
 #[inline(always)]
-fn visibility(
-    t: &SetupTri,
-    id: u32,
-    x0: i32,
-    y0: i32,
-    nx: i32,
-    ny: i32,
-    depth: &mut [f32; TILE_PIXELS],
-    ids: &mut [u32; TILE_PIXELS],
-) {
+fn visibility(t: &SetupTri, id: u32, x0: i32, y0: i32, nx: i32, ny: i32, buf: &mut TileBuffers) {
     let xa = t.bbox[0].max(x0);
     let xb = t.bbox[2].min(x0 + nx - 1);
     let ya = t.bbox[1].max(y0);
@@ -710,7 +726,7 @@ fn visibility(
     let mut r1 = e1.at_pixel(xa, ya);
     let mut r2 = e2.at_pixel(xa, ya);
     if xb - xa < NARROW {
-        narrow_rows(t, id, (xa, xb, ya, yb), (x0, y0), [r0, r1, r2], depth, ids);
+        narrow_rows(t, id, (xa, xb, ya, yb), (x0, y0), [r0, r1, r2], buf);
         return;
     }
     let last = i64::from(xb - xa);
@@ -740,7 +756,7 @@ fn visibility(
         let start = base + usize::try_from(lo - x0).unwrap_or(0);
         let end = base + usize::try_from(hi - x0).unwrap_or(0) + 1;
         let d0 = lo - t.bbox[0];
-        wide_row(t, id, (start, end), (zrow, d0), depth, ids);
+        wide_row(t, id, (start, end), (zrow, d0), buf);
     }
 }
 
@@ -756,9 +772,9 @@ fn wide_row(
     id: u32,
     (start, end): (usize, usize),
     (zrow, d0): (f32, i32),
-    depth: &mut [f32; TILE_PIXELS],
-    ids: &mut [u32; TILE_PIXELS],
+    buf: &mut TileBuffers,
 ) {
+    let TileBuffers { depth, ids, ones } = buf;
     // end − start ≤ TILE: every count below is exact in i32.
     #[expect(
         clippy::cast_possible_truncation,
@@ -784,7 +800,7 @@ fn wide_row(
         // n − 1 − k − lane: negative for the lanes past the span.
         let w = LANE.map(|l| n - 1 - k - l);
         let offs = lane_offsets(d0 + k);
-        depth_lanes(d, i, &w, &offs.map(|o| zrow + t.z.dx * o), id);
+        depth_lanes(d, i, &w, &offs.map(|o| zrow + t.z.dx * o), id, *ones);
         k += NARROW;
     }
 }
@@ -828,6 +844,14 @@ fn lane_offsets(off: i32) -> [f32; BLOCK] {
 /// `id`. Copied in, blended as bits and copied out, a form the compiler
 /// turns into a few vector instructions; the lanes left out keep their
 /// values (they are written back unchanged).
+///
+/// `ones` is [`TileBuffers::ones`], all ones: the values read go through
+/// `& ones` (no change to them) so that the optimiser does not see each
+/// store as "the loaded value where the test fails", a blend that LLVM 22
+/// turns into a masked store (`vpmaskmovd`). On AMD Zen 1–3 that
+/// instruction is microcoded; it cost this pass about a third of the dense
+/// icosphere's raster time (`docs/raster-performance.md`), and
+/// `scripts/check-masked-stores.sh` (run by CI) keeps it out of the binary.
 #[inline(always)]
 fn depth_lanes(
     d: &mut [f32; BLOCK],
@@ -835,8 +859,10 @@ fn depth_lanes(
     w: &[i32; BLOCK],
     z: &[f32; BLOCK],
     id: u32,
+    ones: u32,
 ) {
-    let (dv, iv) = (*d, *i);
+    let dv = d.map(|v| f32::from_bits(v.to_bits() & ones));
+    let iv = i.map(|v| v & ones);
     let mut take = [0u32; BLOCK];
     for k in 0..BLOCK {
         take[k] = u32::from((w[k] >= 0) & (z[k] < dv[k])).wrapping_neg();
@@ -868,9 +894,9 @@ fn narrow_rows(
     (xa, xb, ya, yb): (i32, i32, i32, i32),
     (x0, y0): (i32, i32),
     mut r: [i64; 3],
-    depth: &mut [f32; TILE_PIXELS],
-    ids: &mut [u32; TILE_PIXELS],
+    buf: &mut TileBuffers,
 ) {
+    let TileBuffers { depth, ids, ones } = buf;
     let sx = t.edges.map(|e| e.step_x());
     let sy = t.edges.map(|e| e.step_y());
     let last = xb - xa;
@@ -907,7 +933,7 @@ fn narrow_rows(
                     w[k] |= r32[e].wrapping_add(kx[k]);
                 }
             }
-            depth_lanes(d, i, &w, &offs.map(|o| zrow + t.z.dx * o), id);
+            depth_lanes(d, i, &w, &offs.map(|o| zrow + t.z.dx * o), id, *ones);
         } else {
             let mut w = r;
             for k in 0..=usize::try_from(last).unwrap_or(0) {
@@ -1472,14 +1498,13 @@ mod tests {
                 .iter()
                 .filter_map(|&(v, [c, dx, dy])| tri(shift(v), Plane { c, dx, dy }))
                 .collect();
-            let mut depth = [1.0f32; TILE_PIXELS];
-            let mut ids = [NONE; TILE_PIXELS];
+            let mut buf = TileBuffers::new();
             for (id, t) in (0u32..).zip(&tris) {
-                visibility(t, id, x0, y0, TILE, TILE, &mut depth, &mut ids);
+                visibility(t, id, x0, y0, TILE, TILE, &mut buf);
             }
             let (want_depth, want_ids) = reference(&tris, x0, y0);
-            prop_assert_eq!(&ids[..], &want_ids[..]);
-            for (got, want) in depth.iter().zip(&want_depth) {
+            prop_assert_eq!(&buf.ids[..], &want_ids[..]);
+            for (got, want) in buf.depth.iter().zip(&want_depth) {
                 prop_assert_eq!(got.to_bits(), want.to_bits());
             }
         }

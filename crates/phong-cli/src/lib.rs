@@ -37,11 +37,13 @@
 
 mod cli;
 mod commands;
+mod encode;
 mod label;
 mod progress;
 mod size;
 mod stats;
 
+pub use cli::PngSize;
 pub use cli::{CheckArgs, DiffArgs, DiffOptions, OverLimit, ProfileArgs};
 pub use cli::{
     Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, RenderArgs, ShininessArgs,
@@ -51,6 +53,7 @@ pub use cli::{Crease, EdgeArgs, EdgesArgs};
 pub use commands::PART_OBJ;
 pub use commands::ThresholdsExceeded;
 pub use commands::{COMPARE_SCENE, DEFAULT_BUNNY, DEFAULT_SCENE, run};
+pub use encode::encode_png;
 pub use label::{
     Canvas, DETAIL_COLOR, FIGURE_BACKGROUND, GAP, Panel, TITLE_COLOR, TextSize, compose, fit_text,
     text_width,

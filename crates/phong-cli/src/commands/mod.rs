@@ -51,6 +51,7 @@ use crate::cli::{
     Cli, Command, CompareArgs, FrameArgs, InfoArgs, MaterialsArgs, PngSize, RenderArgs,
     ShininessArgs, StudyArgs,
 };
+use crate::encode::encode_png;
 use crate::label::{Canvas, Panel, compose};
 use crate::progress::{Progress, interactive};
 use crate::size::{FrameSize, MAX_SIDE, memory_budget};
@@ -387,34 +388,6 @@ fn frame_rgba(frame: &Frame, srgb: bool) -> Vec<u8> {
     } else {
         frame.to_rgba8()
     }
-}
-
-/// PNG bytes (RGB, 8 bits) of an RGBA8 buffer.
-fn encode_png(width: u32, height: u32, rgba: &[u8], size: PngSize) -> Result<Vec<u8>> {
-    use image::ImageEncoder;
-    use image::codecs::png::CompressionType;
-    // Preallocated and written through fixed-size chunks (a `flat_map` collect
-    // pushes byte by byte: 15 ms of the 18 ms this step took at 1080p).
-    let mut rgb = vec![0u8; rgba.len() / 4 * 3];
-    for (o, p) in rgb.chunks_exact_mut(3).zip(rgba.chunks_exact(4)) {
-        o.copy_from_slice(&p[..3]);
-    }
-    let mut out = Vec::new();
-    // Measured on a 1080p render (docs/raster-performance.md): fast deflate with the Sub
-    // filter is 1.6× quicker than with the adaptive filter and 30 times quicker than the
-    // default level; the best level gives the smallest file (about half the size).
-    let compression = match size {
-        PngSize::Fast => CompressionType::Fast,
-        PngSize::Small => CompressionType::Best,
-    };
-    image::codecs::png::PngEncoder::new_with_quality(
-        &mut out,
-        compression,
-        image::codecs::png::FilterType::Sub,
-    )
-    .write_image(&rgb, width, height, image::ExtendedColorType::Rgb8)
-    .context("encoding the PNG")?;
-    Ok(out)
 }
 
 fn warn_all(warnings: &[String]) {

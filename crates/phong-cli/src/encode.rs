@@ -124,7 +124,9 @@ fn sub_filter_row(rgba: &[u8], out: &mut [u8]) {
     let (outs, tail_out) = out[1..].as_chunks_mut::<12>();
     let mut left = 0u32;
     for (q, o) in quads.iter().zip(outs.iter_mut()) {
-        let p = [0, 4, 8, 12].map(|k| u32::from_le_bytes([q[k], q[k + 1], q[k + 2], q[k + 3]]));
+        // Spelled out: `[0, 4, 8, 12].map(…)` was left a call per pixel.
+        let word = |k: usize| u32::from_le_bytes([q[k], q[k + 1], q[k + 2], q[k + 3]]);
+        let p = [word(0), word(4), word(8), word(12)];
         let d = [
             sub_bytes(p[0], left),
             sub_bytes(p[1], p[0]),

@@ -140,7 +140,20 @@ impl<'a> Iterator for Lines<'a> {
 
 /// Splits a line into tokens, stopping at a token that starts with `#`.
 pub(crate) fn tokens(text: &str) -> Vec<Token<'_>> {
-    let mut out = Vec::new();
+    // Room for the longest common statements (`f` with four `v/vt/vn`
+    // corners is five tokens) in one allocation.
+    let mut out = Vec::with_capacity(8);
+    if text.is_ascii() {
+        ascii_tokens(text, &mut out);
+    } else {
+        char_tokens(text, &mut out);
+    }
+    out
+}
+
+/// [`tokens`] of any line, character by character (columns count
+/// characters).
+fn char_tokens<'a>(text: &'a str, out: &mut Vec<Token<'a>>) {
     let mut column: u32 = 0;
     let mut start: Option<(usize, u32)> = None;
     for (i, c) in text.char_indices() {
@@ -156,7 +169,7 @@ pub(crate) fn tokens(text: &str) -> Vec<Token<'_>> {
             }
         } else if start.is_none() {
             if c == '#' {
-                return out;
+                return;
             }
             start = Some((i, column));
         }
@@ -169,7 +182,33 @@ pub(crate) fn tokens(text: &str) -> Vec<Token<'_>> {
             end: text.len(),
         });
     }
-    out
+}
+
+/// [`tokens`] of an ASCII line, byte by byte: each character is one byte,
+/// so a token's column is its byte offset plus one.
+fn ascii_tokens<'a>(text: &'a str, out: &mut Vec<Token<'a>>) {
+    let bytes = text.as_bytes();
+    let blank = |b: u8| matches!(b, b' ' | b'\t' | b'\x0b' | b'\x0c' | b'\r');
+    let mut i = 0;
+    while i < bytes.len() {
+        if blank(bytes[i]) {
+            i += 1;
+            continue;
+        }
+        if bytes[i] == b'#' {
+            return;
+        }
+        let start = i;
+        while i < bytes.len() && !blank(bytes[i]) {
+            i += 1;
+        }
+        out.push(Token {
+            text: &text[start..i],
+            column: u32::try_from(start + 1).unwrap_or(u32::MAX),
+            start,
+            end: i,
+        });
+    }
 }
 
 #[cfg(test)]
@@ -218,6 +257,22 @@ mod tests {
         let ls: Vec<_> = lines(b"newmtl caf\xe9\n").collect();
         assert!(ls[0].lossy, "flagged");
         assert_eq!(ls[0].text, "newmtl caf\u{fffd}", "lossy text");
+    }
+
+    proptest::proptest! {
+        /// The ASCII scan gives the tokens, columns and offsets of the
+        /// character scan.
+        #[test]
+        fn ascii_tokens_are_char_tokens(text in "[ \t\x0b\x0c\r#/a-z0-9.-]{0,40}") {
+            let (mut fast, mut slow) = (Vec::new(), Vec::new());
+            ascii_tokens(&text, &mut fast);
+            char_tokens(&text, &mut slow);
+            let key = |t: &Token<'_>| (t.text.to_owned(), t.column, t.start, t.end);
+            proptest::prop_assert_eq!(
+                fast.iter().map(key).collect::<Vec<_>>(),
+                slow.iter().map(key).collect::<Vec<_>>()
+            );
+        }
     }
 
     #[test]

@@ -867,11 +867,16 @@ impl<'f> PrePass<'f> {
         let first_deferred = self.deferred.len();
         let mut ok = true;
         for t in args {
-            let mut parts = t.text.split('/');
-            let v = parts.next().unwrap_or("");
-            let vt = parts.next();
-            let vn = parts.next();
-            if parts.next().is_some() || v.is_empty() {
+            // `v`, `v/vt`, `v//vn` or `v/vt/vn` (the parts of `split('/')`,
+            // found with `split_once`, which searches bytes faster).
+            let (v, vt, vn) = match t.text.split_once('/') {
+                None => (t.text, None, None),
+                Some((v, rest)) => match rest.split_once('/') {
+                    None => (v, Some(rest), None),
+                    Some((vt, vn)) => (v, Some(vt), Some(vn)),
+                },
+            };
+            if vn.is_some_and(|vn| vn.contains('/')) || v.is_empty() {
                 self.ctx.malformed(
                     n,
                     t.column,

@@ -295,7 +295,9 @@ const NONE: u32 = u32::MAX;
 /// The visibility pass' buffers of one tile, which stay in L1: each pixel's
 /// depth and the id of the triangle that won it.
 struct TileBuffers {
+    /// NDC depth of the nearest triangle so far, row by row.
     depth: [f32; TILE_PIXELS],
+    /// Its id (chunk index · 2¹⁶ + local index), [`NONE`] where none.
     ids: [u32; TILE_PIXELS],
     /// `u32::MAX`, read through `black_box` once per buffer so that the
     /// optimiser cannot fold it into [`depth_lanes`]' blends.

@@ -116,6 +116,21 @@ fn bad_indices_are_errors_with_line_and_column() {
     assert!(e.contains(":5:3: f: relative normal index -5"), "{e}");
 }
 
+/// A corner with three slashes, or with nothing before its first one, is
+/// not one of the four corner forms: the error says so and quotes it.
+#[test]
+fn corners_of_no_known_form_are_errors() {
+    for corner in ["1/2/3/4", "/2", "//3", "1//3/"] {
+        let text = format!("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nf 1 {corner} 3\n");
+        let e = match parse_obj(text.as_bytes(), "c.obj", &ObjOptions::default(), no_mtl) {
+            Ok(_) => panic!("{corner}: should fail"),
+            Err(e) => e.to_string(),
+        };
+        let want = format!("c.obj:6:5: f: expected v, v/vt, v//vn or v/vt/vn, found \"{corner}\"");
+        assert!(e.contains(&want), "{corner}: {e}");
+    }
+}
+
 #[test]
 fn normal_indices_without_normals_are_dropped_in_lenient_mode() {
     let m = load("smoothing-group-two-squares.obj");

@@ -75,7 +75,7 @@ fn encode_fast(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>> {
     } else {
         zlib
     };
-    let mut out = Vec::with_capacity(zlib.len() + 64);
+    let mut out = Vec::new();
     let mut encoder = png::Encoder::new(&mut out, width, height);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
@@ -91,7 +91,7 @@ fn encode_fast(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>> {
 }
 
 /// The largest PNG chunk, `2³¹ − 1` bytes.
-const MAX_CHUNK: usize = (u32::MAX >> 1) as usize;
+const MAX_CHUNK: usize = 0x7fff_ffff;
 
 /// The zlib stream of filtered rows (each `row_out` bytes) that arrive in
 /// bands, fed to `fdeflate` one row per call as the `png` crate feeds it
@@ -277,6 +277,20 @@ mod tests {
             err.to_string().contains("63 bytes for a 4x4 RGBA image"),
             "{err}"
         );
+    }
+
+    #[test]
+    fn an_image_of_no_pixels_is_an_error() {
+        for (w, h) in [(0, 5), (5, 0), (0, 0)] {
+            for size in [PngSize::Fast, PngSize::Small] {
+                let err = encode_png(w, h, &[], size).expect_err("no pixels");
+                assert!(
+                    err.to_string()
+                        .contains(&format!("a {w}x{h} image has no pixels")),
+                    "{err}"
+                );
+            }
+        }
     }
 
     #[test]

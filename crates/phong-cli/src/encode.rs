@@ -180,8 +180,24 @@ fn stored(rgba: &[u8], row_in: usize) -> Result<Vec<u8>> {
 
 /// `image`'s PNG encoder at its best compression, the Sub filter.
 fn encode_small(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>> {
+    image_png(
+        width,
+        height,
+        rgba,
+        image::codecs::png::CompressionType::Best,
+    )
+}
+
+/// `image`'s PNG encoder with the Sub filter at `compression`, on the RGB
+/// bytes of `rgba`.
+fn image_png(
+    width: u32,
+    height: u32,
+    rgba: &[u8],
+    compression: image::codecs::png::CompressionType,
+) -> Result<Vec<u8>> {
     use image::ImageEncoder;
-    use image::codecs::png::{CompressionType, FilterType, PngEncoder};
+    use image::codecs::png::{FilterType, PngEncoder};
     // Preallocated and written through fixed-size chunks (a `flat_map` collect
     // pushes byte by byte).
     let mut rgb = vec![0u8; rgba.len() / 4 * 3];
@@ -189,7 +205,7 @@ fn encode_small(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>> {
         o.copy_from_slice(&p[..3]);
     }
     let mut out = Vec::new();
-    PngEncoder::new_with_quality(&mut out, CompressionType::Best, FilterType::Sub)
+    PngEncoder::new_with_quality(&mut out, compression, FilterType::Sub)
         .write_image(&rgb, width, height, image::ExtendedColorType::Rgb8)
         .context("encoding the PNG")?;
     Ok(out)
@@ -202,17 +218,13 @@ mod tests {
 
     /// What the CLI wrote before: `image`'s encoder, fast deflate, Sub filter.
     fn reference(width: u32, height: u32, rgba: &[u8]) -> Vec<u8> {
-        use image::ImageEncoder;
-        use image::codecs::png::{CompressionType, FilterType, PngEncoder};
-        let rgb: Vec<u8> = rgba
-            .chunks_exact(4)
-            .flat_map(|p| [p[0], p[1], p[2]])
-            .collect();
-        let mut out = Vec::new();
-        PngEncoder::new_with_quality(&mut out, CompressionType::Fast, FilterType::Sub)
-            .write_image(&rgb, width, height, image::ExtendedColorType::Rgb8)
-            .expect("the reference encoder takes any non-empty image");
-        out
+        image_png(
+            width,
+            height,
+            rgba,
+            image::codecs::png::CompressionType::Fast,
+        )
+        .expect("the reference encoder takes any non-empty image")
     }
 
     /// An image of smooth gradients and flat areas, as renders are.

@@ -41,7 +41,13 @@ pub(crate) struct Token<'a> {
 
 /// True for the blanks that separate tokens.
 pub(crate) fn is_blank(c: char) -> bool {
-    matches!(c, ' ' | '\t' | '\u{b}' | '\u{c}' | '\r')
+    u8::try_from(c).is_ok_and(is_blank_byte)
+}
+
+/// [`is_blank`] of one byte: space, tab, vertical tab, form feed, carriage
+/// return.
+fn is_blank_byte(b: u8) -> bool {
+    matches!(b, b' ' | b'\t' | b'\x0b' | b'\x0c' | b'\r')
 }
 
 /// Iterator over the logical lines of a file.
@@ -73,9 +79,7 @@ fn strip_cr(line: &[u8]) -> &[u8] {
 
 /// If the line ends in `\` (after trailing blanks), the part before it.
 fn continued(line: &[u8]) -> Option<&[u8]> {
-    let end = line
-        .iter()
-        .rposition(|&b| !matches!(b, b' ' | b'\t' | b'\x0b' | b'\x0c' | b'\r'))?;
+    let end = line.iter().rposition(|&b| !is_blank_byte(b))?;
     (line[end] == b'\\').then(|| &line[..end])
 }
 
@@ -188,10 +192,9 @@ fn char_tokens<'a>(text: &'a str, out: &mut Vec<Token<'a>>) {
 /// so a token's column is its byte offset plus one.
 fn ascii_tokens<'a>(text: &'a str, out: &mut Vec<Token<'a>>) {
     let bytes = text.as_bytes();
-    let blank = |b: u8| matches!(b, b' ' | b'\t' | b'\x0b' | b'\x0c' | b'\r');
     let mut i = 0;
     while i < bytes.len() {
-        if blank(bytes[i]) {
+        if is_blank_byte(bytes[i]) {
             i += 1;
             continue;
         }
@@ -199,7 +202,7 @@ fn ascii_tokens<'a>(text: &'a str, out: &mut Vec<Token<'a>>) {
             return;
         }
         let start = i;
-        while i < bytes.len() && !blank(bytes[i]) {
+        while i < bytes.len() && !is_blank_byte(bytes[i]) {
             i += 1;
         }
         out.push(Token {

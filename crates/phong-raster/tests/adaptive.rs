@@ -369,12 +369,13 @@ fn a_loosened_bound_is_caught() {
 #[test]
 fn every_scene_is_within_budget() {
     let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let shared = phong_testkit::shared_dir().unwrap_or_else(|| root.join("../shared"));
     let mut files: Vec<std::path::PathBuf> = Vec::new();
     for dir in [
         root.join("scenes"),
         root.join("crates/phong-raster/tests/data/peer"),
-        root.join("../shared/peers/scenes"),
-        root.join("../shared/peers/scenes/project"),
+        shared.join("peers/scenes"),
+        shared.join("peers/scenes/project"),
     ] {
         let Ok(entries) = std::fs::read_dir(&dir) else {
             println!("{}: not found, skipped", dir.display());

@@ -166,6 +166,21 @@ pub fn in_read_only_folder(ro: &Path, check: impl FnOnce()) {
     set_mode(ro, 0o755);
 }
 
+/// The project's shared folder (test data, the llvmpipe harness' scenes):
+/// `PHONG_SHARED_DIR` when it is set, else `../shared` beside the workspace.
+/// `None` when that folder is absent.
+///
+/// The variable is for test runs from a copy of the workspace (cargo-mutants
+/// builds one in a scratch folder, where nothing is beside it); `.ci/run`
+/// sets it.
+pub fn shared_dir() -> Option<PathBuf> {
+    let p = match std::env::var_os("PHONG_SHARED_DIR") {
+        Some(d) if !d.is_empty() => PathBuf::from(d),
+        _ => Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared"),
+    };
+    p.is_dir().then_some(p)
+}
+
 #[cfg(all(test, unix))]
 mod tests {
     use super::*;
@@ -181,5 +196,17 @@ mod tests {
         assert_eq!(mode_of(&d), 0o755, "after the check");
         assert_eq!(sorted_names(&d), ["kept"], "the probe is gone");
         fs::remove_dir_all(&d).expect("clean up");
+    }
+
+    /// CI always has the shared folder (`.ci/run` names it by absolute path),
+    /// so there a missing one is a failure; where it is found, it holds the
+    /// test data the crates' tests read.
+    #[test]
+    fn shared_dir_is_found_in_ci_and_holds_the_data() {
+        let in_ci = std::env::var("CI").is_ok_and(|v| v == "true" || v == "1");
+        match shared_dir() {
+            Some(d) => assert!(d.join("data").is_dir(), "{} has no data/", d.display()),
+            None => assert!(!in_ci, "no shared folder, and CI always has it"),
+        }
     }
 }

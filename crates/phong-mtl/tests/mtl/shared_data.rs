@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 use phong_mtl::{ColorSpec, MapKind, MtlLibrary, ObjOptions, Strictness, load_obj, parse_mtl};
 
 fn shared_data() -> Option<PathBuf> {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data");
+    let p = phong_testkit::shared_dir()?.join("data");
     p.is_dir().then_some(p)
 }
 

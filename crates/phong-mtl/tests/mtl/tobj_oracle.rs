@@ -14,9 +14,9 @@ use phong_mtl::{ObjOptions, Strictness, load_obj};
 fn tobj_agrees_with_our_geometry_on_every_obj_file() {
     let here = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut files = Vec::new();
-    let shared = here.join("../../../shared/data");
-    if shared.is_dir() {
-        common::walk(&shared, &mut files, &["obj"]);
+    let shared = phong_testkit::shared_dir().map(|d| d.join("data"));
+    if let Some(shared) = &shared {
+        common::walk(shared, &mut files, &["obj"]);
     } else {
         println!("note: ../shared/data not found beside the workspace; only the crates' files");
     }
@@ -33,9 +33,9 @@ fn tobj_agrees_with_our_geometry_on_every_obj_file() {
     let mut disagreements = Vec::new();
     for path in &files {
         let bytes = std::fs::read(path).expect("readable test file");
-        let name = match path.strip_prefix(&shared) {
-            Ok(rel) => format!("shared data: {}", rel.display()),
-            Err(_) => path
+        let name = match shared.as_ref().and_then(|s| path.strip_prefix(s).ok()) {
+            Some(rel) => format!("shared data: {}", rel.display()),
+            None => path
                 .strip_prefix(here)
                 .unwrap_or(path)
                 .display()

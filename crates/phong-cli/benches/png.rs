@@ -1,7 +1,8 @@
 //! PNG encoding of a rendered 1080p frame: `phong_cli::encode_png` (the
-//! CLI's default, filtering beside deflating) against `image`'s PNG encoder
-//! with the same settings (fast deflate, the Sub filter), which writes the
-//! same bytes on one thread. Results: `docs/raster-performance.md`.
+//! CLI's default: the rows in one part per thread, each filtered and
+//! deflated on its own thread) against `image`'s PNG encoder with the same
+//! settings (fast deflate, the Sub filter) on one thread. Both files decode
+//! to the same pixels. Results: `docs/raster-performance.md`.
 //!
 //! ```text
 //! cargo bench -p phong-cli --bench png
@@ -67,10 +68,16 @@ fn image_fast(rgba: &[u8]) -> Vec<u8> {
 
 fn bench(c: &mut Criterion) {
     let rgba = frame();
+    let decode = |png: &[u8]| {
+        image::load_from_memory_with_format(png, image::ImageFormat::Png)
+            .expect("a PNG the decoder reads")
+            .to_rgb8()
+            .into_raw()
+    };
     assert_eq!(
-        encode_png(WIDTH, HEIGHT, &rgba, PngSize::Fast).expect("encodes"),
-        image_fast(&rgba),
-        "both encoders write the same file"
+        decode(&encode_png(WIDTH, HEIGHT, &rgba, PngSize::Fast).expect("encodes")),
+        decode(&image_fast(&rgba)),
+        "both files hold the same pixels"
     );
     let mut g = c.benchmark_group("png_1080p");
     g.sample_size(30);

@@ -1,26 +1,47 @@
 //! PNG encoding of a frame's RGBA8 bytes as an 8-bit RGB PNG.
 //!
-//! The default (`--png fast`) is the `png` crate's fast mode, written out so
-//! that its two halves run at once: one thread converts the rows to RGB and
-//! applies the Sub filter (each byte minus the same channel of the pixel to
-//! its left, PNG specification §9.2), band by band, while the calling thread
-//! deflates the bands already filtered with `fdeflate`, the compressor that
-//! the `png` crate's fast mode uses, fed row by row as that mode feeds it.
-//! The file is the same, byte for byte, as `image`'s PNG encoder writes with
-//! `CompressionType::Fast` and `FilterType::Sub` (a test compares them); the
-//! deflate pass is then the whole wait, the filtering hidden behind it
-//! (`docs/raster-performance.md`). `--png small` goes through `image`'s
-//! encoder at its best compression.
+//! The default (`--png fast`) is the `png` crate's fast mode (the Sub filter,
+//! `fdeflate`'s compressor fed row by row), split across the machine's
+//! threads: the rows are cut into as many parts as there are threads (one
+//! part per 64 rows at most), each part is filtered and deflated on its own
+//! thread, and the parts' deflate streams are joined into one zlib stream,
+//! as `pigz` joins its blocks (Adler, *pigz*; RFC 1951 §3.2.3–3.2.4):
+//!
+//! - every part but the last has its one block marked not final (`BFINAL`,
+//!   the first bit after the zlib header, cleared);
+//! - after a part's end-of-block code, an empty stored block (`BTYPE` 00,
+//!   `LEN` 0, `NLEN` 0xFFFF, what zlib's `Z_SYNC_FLUSH` writes) brings the
+//!   stream to a byte boundary, where the next part's block begins; its
+//!   three header bits are the zero bits that pad the part's last byte, or
+//!   a zero byte when fewer than three pad it;
+//! - the stream's Adler-32 is combined from the parts' (RFC 1950 §8.2:
+//!   `A = A₁ + A₂ − 1`, `B = B₁ + B₂ + n₂·(A₁ − 1)`, modulo 65521, for a
+//!   second part of `n₂` bytes).
+//!
+//! Finding where a part's last code ends takes one fact of `fdeflate`'s
+//! format: its end-of-block code's last bit is a one, so the highest set bit
+//! of the part's last byte is the code's end. [`joining_works`] checks that
+//! once per process, by joining small streams and inflating them; if it ever
+//! fails (a later `fdeflate` with other codes), the image is deflated in one
+//! part. An image of one part is the same file, byte for byte, as `image`'s
+//! PNG encoder writes with `CompressionType::Fast` and `FilterType::Sub` (a
+//! test compares them); one of several parts decodes to the same pixels.
+//! `--png small` goes through `image`'s encoder at its best compression.
 
-use std::sync::mpsc;
+use std::sync::OnceLock;
 
 use anyhow::{Context, Result};
 
 use crate::cli::PngSize;
 
-/// Rows per band handed from the filtering thread to the deflating one: 16
-/// bands at 1080p, so the deflate pass waits only for the first.
+/// Rows filtered at a time, and the fewest rows a part gets: a band of a
+/// 1080p frame is 360 KB of RGB, which stays in the caches between the
+/// filter and deflate.
 const BAND_ROWS: usize = 64;
+
+/// At most this many parts (and threads): joining costs a few bytes and a
+/// copy of each part's stream.
+const MAX_PARTS: usize = 8;
 
 /// PNG bytes (RGB, 8 bits) of an RGBA8 buffer of `width`×`height` pixels
 /// (alpha is dropped).
@@ -41,35 +62,64 @@ pub fn encode_png(width: u32, height: u32, rgba: &[u8], size: PngSize) -> Result
         rgba.len()
     );
     match size {
-        PngSize::Fast => encode_fast(width, height, rgba),
+        PngSize::Fast => {
+            let threads = std::thread::available_parallelism().map_or(1, usize::from);
+            encode_fast(width, height, rgba, part_count(height, threads))
+        }
         PngSize::Small => encode_small(width, height, rgba),
     }
 }
 
-/// The `png` crate's fast mode, its filtering beside its deflate pass.
-fn encode_fast(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>> {
+/// Parts for an image of `height` rows on `threads` threads: one per thread,
+/// none shorter than a band, at most [`MAX_PARTS`]; one when joining
+/// streams does not work with this `fdeflate`.
+fn part_count(height: u32, threads: usize) -> usize {
+    let rows = usize::try_from(height).unwrap_or(usize::MAX);
+    let parts = threads.min(rows / BAND_ROWS).clamp(1, MAX_PARTS);
+    if parts > 1 && joining_works() {
+        parts
+    } else {
+        1
+    }
+}
+
+/// The `png` crate's fast mode in `parts` parts of rows, each deflated on a
+/// thread of its own (the last on the caller's).
+fn encode_fast(width: u32, height: u32, rgba: &[u8], parts: usize) -> Result<Vec<u8>> {
     let w = usize::try_from(width).unwrap_or(0);
+    let h = usize::try_from(height).unwrap_or(0);
     let row_in = 4 * w;
     // A filtered row: its filter type, then three bytes per pixel.
     let row_out = 1 + 3 * w;
-    let zlib = std::thread::scope(|s| -> Result<Vec<u8>> {
-        // Two bands in flight at most: the filter stays ahead of deflate.
-        let (tx, rx) = mpsc::sync_channel::<Vec<u8>>(2);
-        s.spawn(move || {
-            for band in rgba.chunks(row_in * BAND_ROWS) {
-                let mut out = vec![0u8; band.len() / row_in * row_out];
-                for (o, row) in out.chunks_exact_mut(row_out).zip(band.chunks_exact(row_in)) {
-                    sub_filter_row(row, o);
-                }
-                if tx.send(out).is_err() {
-                    return; // the deflating side stopped on an error
-                }
+    let rows_of = |k: usize| &rgba[k * h / parts * row_in..(k + 1) * h / parts * row_in];
+    let zlib = if parts == 1 {
+        deflate_part(rgba, row_in, row_out)?
+    } else {
+        let streams = std::thread::scope(|s| -> Result<Vec<Part>> {
+            let others: Vec<_> = (0..parts - 1)
+                .map(|k| s.spawn(move || deflate_part(rows_of(k), row_in, row_out)))
+                .collect();
+            let last = deflate_part(rows_of(parts - 1), row_in, row_out);
+            let mut streams = Vec::with_capacity(parts);
+            for (k, t) in others.into_iter().enumerate() {
+                let stream = t
+                    .join()
+                    .map_err(|_| anyhow::anyhow!("encoding the PNG: a deflate thread failed"))??;
+                streams.push(Part {
+                    stream,
+                    len: rows_of(k).len() / row_in * row_out,
+                });
             }
-        });
-        deflate_rows(rx.into_iter(), row_out)
-    })?;
+            streams.push(Part {
+                stream: last?,
+                len: rows_of(parts - 1).len() / row_in * row_out,
+            });
+            Ok(streams)
+        })?;
+        join_streams(&streams).context("encoding the PNG: joining the deflate streams")?
+    };
     // As the `png` crate does: stored blocks when deflate would be larger.
-    let raw_len = row_out * usize::try_from(height).unwrap_or(0);
+    let raw_len = row_out * h;
     let zlib = if zlib.len() > fdeflate::StoredOnlyCompressor::<()>::compressed_size(raw_len) {
         stored(rgba, row_in)?
     } else {
@@ -93,20 +143,125 @@ fn encode_fast(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>> {
 /// The largest PNG chunk, `2³¹ − 1` bytes.
 const MAX_CHUNK: usize = 0x7fff_ffff;
 
-/// The zlib stream of filtered rows (each `row_out` bytes) that arrive in
-/// bands, fed to `fdeflate` one row per call as the `png` crate feeds it
-/// (its output depends on where the calls split the data).
-fn deflate_rows(bands: impl Iterator<Item = Vec<u8>>, row_out: usize) -> Result<Vec<u8>> {
+/// The zlib stream of `rows` (RGBA, `row_in` bytes a row) filtered (each
+/// `row_out` bytes) a band at a time and fed to `fdeflate` one row per call,
+/// as the `png` crate feeds it (its output depends on where the calls split
+/// the data).
+fn deflate_part(rows: &[u8], row_in: usize, row_out: usize) -> Result<Vec<u8>> {
     let mut compressor =
         fdeflate::Compressor::new(Vec::new()).context("encoding the PNG: deflate")?;
-    for band in bands {
-        for row in band.chunks_exact(row_out) {
+    let mut filtered = vec![0u8; BAND_ROWS * row_out];
+    for band in rows.chunks(row_in * BAND_ROWS) {
+        for (o, row) in filtered
+            .chunks_exact_mut(row_out)
+            .zip(band.chunks_exact(row_in))
+        {
+            sub_filter_row(row, o);
             compressor
-                .write_data(row)
+                .write_data(o)
                 .context("encoding the PNG: deflate")?;
         }
     }
     compressor.finish().context("encoding the PNG: deflate")
+}
+
+/// One part's zlib stream, of `len` bytes before deflating.
+struct Part {
+    stream: Vec<u8>,
+    len: usize,
+}
+
+/// The zlib header and the Adler-32 trailer around a stream's deflate data.
+const ZLIB_HEADER: usize = 2;
+const ADLER: usize = 4;
+
+/// The Adler-32 modulus (RFC 1950 §8.2).
+const ADLER_BASE: u64 = 65_521;
+
+/// One zlib stream of the parts' data in turn (the module docs say how).
+/// `None` when a stream is not as `fdeflate` writes it.
+fn join_streams(parts: &[Part]) -> Option<Vec<u8>> {
+    let total = parts.iter().map(|p| p.stream.len() + 5).sum::<usize>();
+    let mut out = Vec::with_capacity(total);
+    let mut adler = 1u32;
+    for (k, part) in parts.iter().enumerate() {
+        let s = &part.stream;
+        let data = s.get(ZLIB_HEADER..s.len().checked_sub(ADLER)?)?;
+        let (&first, _) = data.split_first()?;
+        let &last = data.last()?;
+        let trailer: [u8; ADLER] = s.get(s.len() - ADLER..)?.try_into().ok()?;
+        adler = if k == 0 {
+            u32::from_be_bytes(trailer)
+        } else {
+            adler32_combine(adler, u32::from_be_bytes(trailer), part.len)
+        };
+        if k == 0 {
+            out.extend_from_slice(s.get(..ZLIB_HEADER)?);
+        }
+        if k + 1 == parts.len() {
+            out.extend_from_slice(data);
+            break;
+        }
+        // The block is not the last: BFINAL, bit 0 of its first byte, cleared.
+        out.push(first & !1);
+        out.extend_from_slice(&data[1..]);
+        // The end-of-block code ends at the last byte's highest set bit.
+        if last == 0 {
+            return None;
+        }
+        let pad = last.leading_zeros();
+        if pad < 3 {
+            out.push(0);
+        }
+        out.extend_from_slice(&[0x00, 0x00, 0xff, 0xff]);
+    }
+    out.extend_from_slice(&adler.to_be_bytes());
+    Some(out)
+}
+
+/// The Adler-32 of `x ‖ y` from that of `x` (`a`) and that of `y` (`b`,
+/// `len` bytes): with `A` the sums' low halves and `B` their high halves,
+/// `A = A_x + A_y − 1` and `B = B_x + B_y + len·(A_x − 1)`, modulo 65521
+/// (each of `y`'s running sums `A` is `A_x − 1` larger after `x`).
+fn adler32_combine(a: u32, b: u32, len: usize) -> u32 {
+    let (a_lo, a_hi) = (u64::from(a & 0xffff), u64::from(a >> 16));
+    let (b_lo, b_hi) = (u64::from(b & 0xffff), u64::from(b >> 16));
+    let n = u64::try_from(len).unwrap_or(u64::MAX) % ADLER_BASE;
+    let lo = (a_lo + b_lo + ADLER_BASE - 1) % ADLER_BASE;
+    let hi = (a_hi + b_hi + n * ((a_lo + ADLER_BASE - 1) % ADLER_BASE)) % ADLER_BASE;
+    // Both below 65521 < 2¹⁶.
+    u32::try_from(hi << 16 | lo).unwrap_or(0)
+}
+
+/// Whether [`join_streams`] makes valid zlib streams with this `fdeflate`:
+/// parts whose last codes end at each of the eight bit positions of a byte
+/// are joined two and three at a time and inflated back (once per process,
+/// a few microseconds).
+fn joining_works() -> bool {
+    static WORKS: OnceLock<bool> = OnceLock::new();
+    *WORKS.get_or_init(|| {
+        let samples: Vec<Vec<u8>> = (0..24u8)
+            .map(|k| (0..k).map(|i| i.wrapping_mul(37) ^ k).collect())
+            .collect();
+        samples.windows(2).chain(samples.windows(3)).all(|w| {
+            let parts: Option<Vec<Part>> = w
+                .iter()
+                .map(|d| {
+                    let mut c = fdeflate::Compressor::new(Vec::new()).ok()?;
+                    c.write_data(d).ok()?;
+                    Some(Part {
+                        stream: c.finish().ok()?,
+                        len: d.len(),
+                    })
+                })
+                .collect();
+            let want: Vec<u8> = w.concat();
+            parts
+                .and_then(|p| join_streams(&p))
+                .and_then(|z| fdeflate::decompress_to_vec(&z).ok())
+                .is_some_and(|got| got == want)
+        })
+    })
 }
 
 /// Row `rgba` (four bytes per pixel) as RGB with the Sub filter into `out`
@@ -251,14 +406,95 @@ mod tests {
         (rgb.width(), rgb.height(), rgb.into_raw())
     }
 
-    /// The same bytes as the encoder it replaces, on an image of several
-    /// bands (a partial last band included).
+    /// In one part, the same bytes as the encoder it replaces, on an image
+    /// of several bands (a partial last band included).
     #[test]
-    fn fast_png_is_the_image_crates_fast_png_byte_for_byte() {
+    fn fast_png_of_one_part_is_the_image_crates_fast_png_byte_for_byte() {
         let (w, h) = (301, 2 * BAND_ROWS as u32 + 17);
         let rgba = render_like(w, h);
-        let got = encode_png(w, h, &rgba, PngSize::Fast).expect("encodes");
+        let got = encode_fast(w, h, &rgba, 1).expect("encodes");
         assert_eq!(got, reference(w, h, &rgba), "fast PNG differs from image's");
+    }
+
+    /// In 2 to 8 parts (parts of unequal rows included), the file decodes
+    /// to the input's pixels, and its stream is valid zlib (the decoder
+    /// checks the combined Adler-32).
+    #[test]
+    fn fast_png_in_parts_decodes_to_the_pixels() {
+        let (w, h) = (301, 8 * BAND_ROWS as u32 + 17);
+        let rgba = render_like(w, h);
+        let rgb: Vec<u8> = rgba
+            .chunks_exact(4)
+            .flat_map(|p| [p[0], p[1], p[2]])
+            .collect();
+        let one = encode_fast(w, h, &rgba, 1).expect("encodes");
+        for parts in 2..=MAX_PARTS {
+            let png = encode_fast(w, h, &rgba, parts).expect("encodes");
+            assert_eq!(decode(&png), (w, h, rgb.clone()), "{parts} parts");
+            // Each join adds 4 or 5 bytes to the parts' streams, whose own
+            // zlib wrapping (6 bytes) and block headers (51 bytes) remain.
+            assert!(
+                png.len() <= one.len() + parts * 64,
+                "{parts} parts: {} bytes",
+                png.len()
+            );
+        }
+    }
+
+    /// The CLI's choice of parts: one per thread, none under a band of rows.
+    #[test]
+    fn parts_follow_the_threads_and_the_rows() {
+        assert_eq!(part_count(1080, 2), 2);
+        assert_eq!(part_count(1080, 1), 1);
+        assert_eq!(part_count(1080, 64), MAX_PARTS);
+        assert_eq!(part_count(2 * BAND_ROWS as u32 - 1, 2), 1);
+        assert_eq!(part_count(2 * BAND_ROWS as u32, 2), 2);
+        assert_eq!(part_count(1, 8), 1);
+    }
+
+    /// This `fdeflate`'s streams join: the check the encoder relies on holds
+    /// (if a later version breaks it, images are still encoded, in one part,
+    /// and this test says why they got slower).
+    #[test]
+    fn fdeflate_streams_join() {
+        assert!(joining_works(), "joined fdeflate streams do not inflate");
+    }
+
+    /// The self-check's samples end their last code at every bit of a byte,
+    /// so it tries both ways of writing the stored block's header (in the
+    /// pad bits, or in a byte of its own).
+    #[test]
+    fn the_self_check_covers_every_end_bit() {
+        let mut seen = [false; 8];
+        for k in 0..24u8 {
+            let d: Vec<u8> = (0..k).map(|i| i.wrapping_mul(37) ^ k).collect();
+            let mut c = fdeflate::Compressor::new(Vec::new()).expect("compressor");
+            c.write_data(&d).expect("compresses");
+            let z = c.finish().expect("finishes");
+            let last = z[z.len() - ADLER - 1];
+            seen[last.leading_zeros() as usize % 8] = true;
+        }
+        assert_eq!(seen, [true; 8], "pad bits seen");
+    }
+
+    /// A stream that is not `fdeflate`'s (too short, or ending in a zero
+    /// byte) is refused, not joined into a broken file.
+    #[test]
+    fn streams_of_another_shape_are_refused() {
+        let short = Part {
+            stream: vec![0x78, 0x01, 0, 0, 0],
+            len: 0,
+        };
+        assert!(join_streams(&[short]).is_none());
+        let zero_end = Part {
+            stream: vec![0x78, 0x01, 0xed, 0, 0, 0, 0, 1],
+            len: 3,
+        };
+        let ok = Part {
+            stream: vec![0x78, 0x01, 0xed, 1, 0, 0, 0, 1],
+            len: 3,
+        };
+        assert!(join_streams(&[zero_end, ok]).is_none());
     }
 
     /// Noise does not deflate: both fall back to stored blocks, alike.
@@ -315,7 +551,59 @@ mod tests {
         assert_eq!(decode(&small), decode(&fast), "same pixels");
     }
 
+    /// Adler-32 by its definition (RFC 1950 §8.2), the test's reference.
+    fn adler32(data: &[u8]) -> u32 {
+        let (mut a, mut b) = (1u64, 0u64);
+        for &x in data {
+            a = (a + u64::from(x)) % ADLER_BASE;
+            b = (b + a) % ADLER_BASE;
+        }
+        u32::try_from(b << 16 | a).expect("both halves under 2^16")
+    }
+
+    /// Lengths near and past the modulus, where the `len·(A_x − 1)` term wraps.
+    #[test]
+    fn adler_combines_across_the_modulus() {
+        for n in [65_520usize, 65_521, 65_522, 3 * 65_521 + 7] {
+            let x: Vec<u8> = (0..1000u32).map(|i| (i * 7 + 3) as u8).collect();
+            let y = vec![255u8; n];
+            let whole = [x.as_slice(), y.as_slice()].concat();
+            assert_eq!(
+                adler32_combine(adler32(&x), adler32(&y), n),
+                adler32(&whole),
+                "n = {n}"
+            );
+        }
+    }
+
     proptest! {
+        /// The combined Adler-32 of two byte strings is that of the two in
+        /// turn.
+        #[test]
+        fn adler_combines_as_the_concatenation(
+            x in prop::collection::vec(any::<u8>(), 0..300),
+            y in prop::collection::vec(prop_oneof![Just(255u8), any::<u8>()], 0..300),
+        ) {
+            let whole = [x.as_slice(), y.as_slice()].concat();
+            prop_assert_eq!(adler32_combine(adler32(&x), adler32(&y), y.len()), adler32(&whole));
+        }
+
+        /// Any byte strings in 2 to 5 parts: the joined stream inflates to
+        /// their concatenation.
+        #[test]
+        fn joined_streams_inflate_to_the_parts_in_turn(
+            data in prop::collection::vec(prop::collection::vec(
+                prop_oneof![Just(0u8), any::<u8>()], 0..200), 2..6),
+        ) {
+            let parts: Vec<Part> = data.iter().map(|d| {
+                let mut c = fdeflate::Compressor::new(Vec::new()).expect("compressor");
+                c.write_data(d).expect("compresses");
+                Part { stream: c.finish().expect("finishes"), len: d.len() }
+            }).collect();
+            let z = join_streams(&parts).expect("fdeflate's streams join");
+            prop_assert_eq!(fdeflate::decompress_to_vec(&z).expect("inflates"), data.concat());
+        }
+
         /// Each byte of `sub_bytes(a, b)` is that byte of `a` minus that
         /// of `b`, modulo 256.
         #[test]
@@ -325,8 +613,8 @@ mod tests {
             prop_assert_eq!(sub_bytes(a, b).to_le_bytes().to_vec(), want);
         }
 
-        /// Any image: the same bytes as `image`'s fast PNG, and it decodes
-        /// to the RGB of the input.
+        /// Any image: in one part the same bytes as `image`'s fast PNG, in
+        /// any number of parts a file that decodes to the RGB of the input.
         #[test]
         fn fast_png_round_trips(
             (w, h, rgba) in (1u32..90, 1u32..150).prop_flat_map(|(w, h)| {
@@ -335,9 +623,11 @@ mod tests {
                     (w * h * 4) as usize,
                 ))
             }),
+            parts in 1usize..=4,
         ) {
-            let png = encode_png(w, h, &rgba, PngSize::Fast).expect("encodes");
-            prop_assert_eq!(&png, &reference(w, h, &rgba));
+            let parts = parts.min(h as usize);
+            prop_assert_eq!(encode_fast(w, h, &rgba, 1).expect("encodes"), reference(w, h, &rgba));
+            let png = encode_fast(w, h, &rgba, parts).expect("encodes");
             let rgb: Vec<u8> = rgba.chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect();
             prop_assert_eq!(decode(&png), (w, h, rgb));
         }

@@ -20,7 +20,7 @@
 //!
 //! Finding where a part's last code ends takes one fact of `fdeflate`'s
 //! format: its end-of-block code's last bit is a one, so the highest set bit
-//! of the part's last byte is the code's end. [`joining_works`] checks that
+//! of the part's last byte is the code's end. [`streams_join`] checks that
 //! once per process, by joining small streams and inflating them; if it ever
 //! fails (a later `fdeflate` with other codes), the image is deflated in one
 //! part. An image of one part is the same file, byte for byte, as `image`'s
@@ -72,11 +72,12 @@ pub fn encode_png(width: u32, height: u32, rgba: &[u8], size: PngSize) -> Result
 
 /// Parts for an image of `height` rows on `threads` threads: one per thread,
 /// none shorter than a band, at most [`MAX_PARTS`]; one when joining
-/// streams does not work with this `fdeflate`.
+/// streams does not work with this `fdeflate` (checked once per process).
 fn part_count(height: u32, threads: usize) -> usize {
+    static JOINS: OnceLock<bool> = OnceLock::new();
     let rows = usize::try_from(height).unwrap_or(usize::MAX);
     let parts = threads.min(rows / BAND_ROWS).clamp(1, MAX_PARTS);
-    if parts > 1 && joining_works() {
+    if *JOINS.get_or_init(|| streams_join(fdeflate_stream)) {
         parts
     } else {
         1
@@ -176,13 +177,13 @@ const ZLIB_HEADER: usize = 2;
 const ADLER: usize = 4;
 
 /// The Adler-32 modulus (RFC 1950 §8.2).
-const ADLER_BASE: u64 = 65_521;
+const ADLER_BASE: u128 = 65_521;
 
 /// One zlib stream of the parts' data in turn (the module docs say how).
 /// `None` when a stream is not as `fdeflate` writes it.
 fn join_streams(parts: &[Part]) -> Option<Vec<u8>> {
-    let total = parts.iter().map(|p| p.stream.len() + 5).sum::<usize>();
-    let mut out = Vec::with_capacity(total);
+    let mut out = Vec::new();
+    // The Adler-32 of no bytes.
     let mut adler = 1u32;
     for (k, part) in parts.iter().enumerate() {
         let s = &part.stream;
@@ -190,11 +191,7 @@ fn join_streams(parts: &[Part]) -> Option<Vec<u8>> {
         let (&first, _) = data.split_first()?;
         let &last = data.last()?;
         let trailer: [u8; ADLER] = s.get(s.len() - ADLER..)?.try_into().ok()?;
-        adler = if k == 0 {
-            u32::from_be_bytes(trailer)
-        } else {
-            adler32_combine(adler, u32::from_be_bytes(trailer), part.len)
-        };
+        adler = adler32_combine(adler, u32::from_be_bytes(trailer), part.len);
         if k == 0 {
             out.extend_from_slice(s.get(..ZLIB_HEADER)?);
         }
@@ -224,44 +221,52 @@ fn join_streams(parts: &[Part]) -> Option<Vec<u8>> {
 /// `A = A_x + A_y − 1` and `B = B_x + B_y + len·(A_x − 1)`, modulo 65521
 /// (each of `y`'s running sums `A` is `A_x − 1` larger after `x`).
 fn adler32_combine(a: u32, b: u32, len: usize) -> u32 {
-    let (a_lo, a_hi) = (u64::from(a & 0xffff), u64::from(a >> 16));
-    let (b_lo, b_hi) = (u64::from(b & 0xffff), u64::from(b >> 16));
-    let n = u64::try_from(len).unwrap_or(u64::MAX) % ADLER_BASE;
+    // In 128 bits, `len·(A_x − 1)` cannot overflow.
+    let (a_lo, a_hi) = (u128::from(a & 0xffff), u128::from(a >> 16));
+    let (b_lo, b_hi) = (u128::from(b & 0xffff), u128::from(b >> 16));
+    let n = u128::try_from(len).unwrap_or(u128::MAX);
     let lo = (a_lo + b_lo + ADLER_BASE - 1) % ADLER_BASE;
-    let hi = (a_hi + b_hi + n * ((a_lo + ADLER_BASE - 1) % ADLER_BASE)) % ADLER_BASE;
+    let hi = (a_hi + b_hi + n * (a_lo + ADLER_BASE - 1)) % ADLER_BASE;
     // Both below 65521 < 2¹⁶.
-    u32::try_from(hi << 16 | lo).unwrap_or(0)
+    u32::try_from((hi << 16) + lo).unwrap_or(0)
 }
 
-/// Whether [`join_streams`] makes valid zlib streams with this `fdeflate`:
-/// parts whose last codes end at each of the eight bit positions of a byte
-/// are joined two and three at a time and inflated back (once per process,
-/// a few microseconds).
-fn joining_works() -> bool {
-    static WORKS: OnceLock<bool> = OnceLock::new();
-    *WORKS.get_or_init(|| {
-        let samples: Vec<Vec<u8>> = (0..24u8)
-            .map(|k| (0..k).map(|i| i.wrapping_mul(37) ^ k).collect())
-            .collect();
-        samples.windows(2).chain(samples.windows(3)).all(|w| {
-            let parts: Option<Vec<Part>> = w
-                .iter()
-                .map(|d| {
-                    let mut c = fdeflate::Compressor::new(Vec::new()).ok()?;
-                    c.write_data(d).ok()?;
-                    Some(Part {
-                        stream: c.finish().ok()?,
-                        len: d.len(),
-                    })
+/// Whether [`join_streams`] makes valid zlib streams of the streams that
+/// `compress` writes: parts whose last codes end at each of the eight bit
+/// positions of a byte are joined two and three at a time and inflated back
+/// (a few microseconds).
+fn streams_join(compress: impl Fn(&[u8]) -> Option<Vec<u8>>) -> bool {
+    let samples = join_samples();
+    samples.windows(2).chain(samples.windows(3)).all(|w| {
+        let parts: Option<Vec<Part>> = w
+            .iter()
+            .map(|d| {
+                Some(Part {
+                    stream: compress(d)?,
+                    len: d.len(),
                 })
-                .collect();
-            let want: Vec<u8> = w.concat();
-            parts
-                .and_then(|p| join_streams(&p))
-                .and_then(|z| fdeflate::decompress_to_vec(&z).ok())
-                .is_some_and(|got| got == want)
-        })
+            })
+            .collect();
+        parts
+            .and_then(|p| join_streams(&p))
+            .and_then(|z| fdeflate::decompress_to_vec(&z).ok())
+            .is_some_and(|got| got == w.concat())
     })
+}
+
+/// The samples of [`streams_join`]: runs of 0 to 23 bytes of a value that
+/// `fdeflate` codes in an odd number of bits, so that eight consecutive
+/// lengths end their streams' last codes at the eight bits of a byte.
+fn join_samples() -> Vec<Vec<u8>> {
+    const BYTE: u8 = 7;
+    (0..24).map(|k| vec![BYTE; k]).collect()
+}
+
+/// `data` as one `fdeflate` zlib stream.
+fn fdeflate_stream(data: &[u8]) -> Option<Vec<u8>> {
+    let mut c = fdeflate::Compressor::new(Vec::new()).ok()?;
+    c.write_data(data).ok()?;
+    c.finish().ok()
 }
 
 /// Row `rgba` (four bytes per pixel) as RGB with the Sub filter into `out`
@@ -416,9 +421,24 @@ mod tests {
         assert_eq!(got, reference(w, h, &rgba), "fast PNG differs from image's");
     }
 
+    /// The zlib stream of a PNG file: its IDAT chunks' data in turn.
+    fn idat(png: &[u8]) -> Vec<u8> {
+        let mut out = Vec::new();
+        let mut at = 8; // the signature
+        while at + 8 <= png.len() {
+            let len = u32::from_be_bytes(png[at..at + 4].try_into().expect("4 bytes")) as usize;
+            if &png[at + 4..at + 8] == b"IDAT" {
+                out.extend_from_slice(&png[at + 8..at + 8 + len]);
+            }
+            at += 12 + len;
+        }
+        out
+    }
+
     /// In 2 to 8 parts (parts of unequal rows included), the file decodes
-    /// to the input's pixels, and its stream is valid zlib (the decoder
-    /// checks the combined Adler-32).
+    /// to the input's pixels, and its zlib stream inflates, Adler-32 checked
+    /// (PNG decoders skip that check), to the same filtered rows as one
+    /// part's.
     #[test]
     fn fast_png_in_parts_decodes_to_the_pixels() {
         let (w, h) = (301, 8 * BAND_ROWS as u32 + 17);
@@ -428,9 +448,12 @@ mod tests {
             .flat_map(|p| [p[0], p[1], p[2]])
             .collect();
         let one = encode_fast(w, h, &rgba, 1).expect("encodes");
+        let rows = fdeflate::decompress_to_vec(&idat(&one)).expect("one part inflates");
         for parts in 2..=MAX_PARTS {
             let png = encode_fast(w, h, &rgba, parts).expect("encodes");
             assert_eq!(decode(&png), (w, h, rgb.clone()), "{parts} parts");
+            let got = fdeflate::decompress_to_vec(&idat(&png)).expect("a valid zlib stream");
+            assert!(got == rows, "{parts} parts: other filtered rows");
             // Each join adds 4 or 5 bytes to the parts' streams, whose own
             // zlib wrapping (6 bytes) and block headers (51 bytes) remain.
             assert!(
@@ -457,20 +480,36 @@ mod tests {
     /// and this test says why they got slower).
     #[test]
     fn fdeflate_streams_join() {
-        assert!(joining_works(), "joined fdeflate streams do not inflate");
+        assert!(
+            streams_join(fdeflate_stream),
+            "joined fdeflate streams do not inflate"
+        );
     }
 
-    /// The self-check's samples end their last code at every bit of a byte,
-    /// so it tries both ways of writing the stored block's header (in the
-    /// pad bits, or in a byte of its own).
+    /// The check refuses streams whose last byte does not end in a code:
+    /// stored blocks, whose last byte is data.
     #[test]
-    fn the_self_check_covers_every_end_bit() {
+    fn streams_of_stored_blocks_do_not_join() {
+        let stored = |d: &[u8]| {
+            let mut c =
+                fdeflate::StoredOnlyCompressor::new(std::io::Cursor::new(Vec::new())).ok()?;
+            c.write_data(d).ok()?;
+            Some(c.finish().ok()?.into_inner())
+        };
+        assert!(
+            !streams_join(stored),
+            "stored blocks joined by the end-of-code rule"
+        );
+    }
+
+    /// The check's samples end their last code at every bit of a byte, so
+    /// it tries both ways of writing the stored block's header (in the pad
+    /// bits, or in a byte of its own).
+    #[test]
+    fn the_join_check_covers_every_end_bit() {
         let mut seen = [false; 8];
-        for k in 0..24u8 {
-            let d: Vec<u8> = (0..k).map(|i| i.wrapping_mul(37) ^ k).collect();
-            let mut c = fdeflate::Compressor::new(Vec::new()).expect("compressor");
-            c.write_data(&d).expect("compresses");
-            let z = c.finish().expect("finishes");
+        for d in join_samples() {
+            let z = fdeflate_stream(&d).expect("compresses");
             let last = z[z.len() - ADLER - 1];
             seen[last.leading_zeros() as usize % 8] = true;
         }
@@ -553,12 +592,13 @@ mod tests {
 
     /// Adler-32 by its definition (RFC 1950 §8.2), the test's reference.
     fn adler32(data: &[u8]) -> u32 {
-        let (mut a, mut b) = (1u64, 0u64);
+        const BASE: u32 = 65_521;
+        let (mut a, mut b) = (1u32, 0u32);
         for &x in data {
-            a = (a + u64::from(x)) % ADLER_BASE;
-            b = (b + a) % ADLER_BASE;
+            a = (a + u32::from(x)) % BASE;
+            b = (b + a) % BASE;
         }
-        u32::try_from(b << 16 | a).expect("both halves under 2^16")
+        (b << 16) | a
     }
 
     /// Lengths near and past the modulus, where the `len·(A_x − 1)` term wraps.
@@ -596,9 +636,7 @@ mod tests {
                 prop_oneof![Just(0u8), any::<u8>()], 0..200), 2..6),
         ) {
             let parts: Vec<Part> = data.iter().map(|d| {
-                let mut c = fdeflate::Compressor::new(Vec::new()).expect("compressor");
-                c.write_data(d).expect("compresses");
-                Part { stream: c.finish().expect("finishes"), len: d.len() }
+                Part { stream: fdeflate_stream(d).expect("compresses"), len: d.len() }
             }).collect();
             let z = join_streams(&parts).expect("fdeflate's streams join");
             prop_assert_eq!(fdeflate::decompress_to_vec(&z).expect("inflates"), data.concat());

@@ -92,33 +92,34 @@ fn encode_fast(width: u32, height: u32, rgba: &[u8], parts: usize) -> Result<Vec
     let row_in = 4 * w;
     // A filtered row: its filter type, then three bytes per pixel.
     let row_out = 1 + 3 * w;
+    // Part k: rows k·h/parts up to (k + 1)·h/parts.
     let rows_of = |k: usize| &rgba[k * h / parts * row_in..(k + 1) * h / parts * row_in];
-    let zlib = if parts == 1 {
-        deflate_part(rgba, row_in, row_out)?
-    } else {
-        let streams = std::thread::scope(|s| -> Result<Vec<Part>> {
-            let others: Vec<_> = (0..parts - 1)
-                .map(|k| s.spawn(move || deflate_part(rows_of(k), row_in, row_out)))
-                .collect();
-            let last = deflate_part(rows_of(parts - 1), row_in, row_out);
-            let mut streams = Vec::with_capacity(parts);
-            for (k, t) in others.into_iter().enumerate() {
-                let stream = t
-                    .join()
-                    .map_err(|_| anyhow::anyhow!("encoding the PNG: a deflate thread failed"))??;
-                streams.push(Part {
-                    stream,
-                    len: rows_of(k).len() / row_in * row_out,
-                });
-            }
-            streams.push(Part {
-                stream: last?,
-                len: rows_of(parts - 1).len() / row_in * row_out,
-            });
-            Ok(streams)
-        })?;
-        join_streams(&streams).context("encoding the PNG: joining the deflate streams")?
-    };
+    let streams = std::thread::scope(|s| -> Result<Vec<Vec<u8>>> {
+        let others: Vec<_> = (0..parts - 1)
+            .map(|k| s.spawn(move || deflate_part(rows_of(k), row_in, row_out)))
+            .collect();
+        let last = deflate_part(rows_of(parts - 1), row_in, row_out);
+        let mut streams = Vec::with_capacity(parts);
+        for t in others {
+            streams.push(
+                t.join()
+                    .map_err(|_| anyhow::anyhow!("encoding the PNG: a deflate thread failed"))??,
+            );
+        }
+        streams.push(last?);
+        Ok(streams)
+    })?;
+    // One part's stream is kept as it is (its Adler-32 combined with that of
+    // no bytes is its own).
+    let parts: Vec<Part> = streams
+        .into_iter()
+        .enumerate()
+        .map(|(k, stream)| Part {
+            stream,
+            len: rows_of(k).len() / row_in * row_out,
+        })
+        .collect();
+    let zlib = join_streams(&parts).context("encoding the PNG: joining the deflate streams")?;
     // As the `png` crate does: stored blocks when deflate would be larger.
     let raw_len = row_out * h;
     let zlib = if zlib.len() > fdeflate::StoredOnlyCompressor::<()>::compressed_size(raw_len) {

@@ -174,10 +174,10 @@ pub fn in_read_only_folder(ro: &Path, check: impl FnOnce()) {
 /// builds one in a scratch folder, where nothing is beside it); `.ci/run`
 /// sets it.
 pub fn shared_dir() -> Option<PathBuf> {
-    let p = match std::env::var_os("PHONG_SHARED_DIR") {
-        Some(d) if !d.is_empty() => PathBuf::from(d),
-        _ => Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared"),
-    };
+    let p = std::env::var_os("PHONG_SHARED_DIR").map_or_else(
+        || Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared"),
+        PathBuf::from,
+    );
     p.is_dir().then_some(p)
 }
 

@@ -13,8 +13,8 @@ mod files;
 mod rng;
 pub use encoding::utf16_with_bom;
 #[cfg(unix)]
-pub use files::{in_read_only_folder, is_fifo, mode_of, old_file, set_mode, shared_dir};
-pub use files::{is_symlink, mkfifo, pipe_reader, scratch_dir, sorted_names};
+pub use files::{in_read_only_folder, is_fifo, mode_of, old_file, set_mode};
+pub use files::{is_symlink, mkfifo, pipe_reader, scratch_dir, shared_dir, sorted_names};
 mod strategies;
 mod text;
 pub use rng::SplitMix64;

@@ -187,14 +187,13 @@ fn join_streams(parts: &[Part]) -> Option<Vec<u8>> {
     // The Adler-32 of no bytes.
     let mut adler = 1u32;
     for (k, part) in parts.iter().enumerate() {
-        let s = &part.stream;
-        let data = s.get(ZLIB_HEADER..s.len().checked_sub(ADLER)?)?;
-        let (&first, _) = data.split_first()?;
+        let (body, trailer) = part.stream.split_last_chunk::<ADLER>()?;
+        let (header, data) = body.split_first_chunk::<ZLIB_HEADER>()?;
+        let (&first, rest) = data.split_first()?;
         let &last = data.last()?;
-        let trailer: [u8; ADLER] = s.get(s.len() - ADLER..)?.try_into().ok()?;
-        adler = adler32_combine(adler, u32::from_be_bytes(trailer), part.len);
+        adler = adler32_combine(adler, u32::from_be_bytes(*trailer), part.len);
         if k == 0 {
-            out.extend_from_slice(s.get(..ZLIB_HEADER)?);
+            out.extend_from_slice(header);
         }
         if k + 1 == parts.len() {
             out.extend_from_slice(data);
@@ -202,7 +201,7 @@ fn join_streams(parts: &[Part]) -> Option<Vec<u8>> {
         }
         // The block is not the last: BFINAL, bit 0 of its first byte, cleared.
         out.push(first & !1);
-        out.extend_from_slice(&data[1..]);
+        out.extend_from_slice(rest);
         // The end-of-block code ends at the last byte's highest set bit.
         if last == 0 {
             return None;

@@ -978,3 +978,144 @@ fn adaptive_is_the_same_for_every_thread_count_and_lane_path() {
     let (linear, _) = difference(&s, &reference);
     assert!(linear < 0.01, "scalar vs lanes: {linear}");
 }
+
+/// The study's scene (`phong_study::study_scene`, restated: this crate
+/// cannot depend on the study): the unit icosphere of level 3 seen from
+/// (0, 0, 4), a point and a directional light, the study's material.
+fn study_scene(n: f32) -> Scene {
+    let base = Vec3::new(0.55, 0.35, 0.25);
+    Scene {
+        camera: Camera {
+            eye: Vec3::new(0.0, 0.0, 4.0),
+            target: Vec3::ZERO,
+            up: Vec3::Y,
+            fovy_deg: 40.0,
+            near: 0.5,
+            far: 10.0,
+        },
+        background: Vec3::ZERO,
+        ambient: Vec3::splat(0.15),
+        lights: vec![
+            Light::Point {
+                position: Vec3::new(3.0, 4.0, 5.0),
+                intensity: Vec3::splat(0.7),
+            },
+            Light::Directional {
+                to_light: Vec3::new(-1.0, -0.3, 0.5),
+                intensity: Vec3::splat(0.25),
+            },
+        ],
+        materials: vec![Material {
+            ka: base,
+            kd: base,
+            ks: Vec3::splat(0.5),
+            shininess: n,
+            ..Material::default()
+        }],
+        meshes: vec![icosphere(3)],
+    }
+}
+
+/// Pixels per technique over a mesh's triangles.
+#[derive(Debug, Default)]
+struct Tally {
+    flat: usize,
+    gouraud: usize,
+    phong: usize,
+}
+
+impl Tally {
+    fn add(&mut self, technique: Technique, pixels: usize) {
+        *match technique {
+            Technique::Flat => &mut self.flat,
+            Technique::Gouraud => &mut self.gouraud,
+            Technique::Phong => &mut self.phong,
+        } += pixels;
+    }
+}
+
+/// The choice against the best choice any per-triangle rule could make:
+/// each triangle of the study's sphere rendered alone, flat, Gouraud and
+/// Phong, gives its true largest error of flat and of Gouraud shading at
+/// its own pixels (exactly as the frame computes them), and so the
+/// cheapest technique within budget. The bound's choice must never be
+/// cheaper than that (it holds triangle by triangle), and, at budget 2, it
+/// may light per pixel at most 1.6× (n = 500) and 2.2× (n = 10) the pixels
+/// the best choice lights per pixel: a bound that grows looser fails here,
+/// as one that grows too tight fails `a_loosened_bound_is_caught`.
+/// Triangles under `SMALL_TRIANGLE_PIXELS` are Phong in both (the rule
+/// that skips their bound is part of the choice). `--nocapture` prints the
+/// pixel counts.
+#[test]
+fn the_choice_against_the_best_per_triangle_choice() {
+    let b = 2.0;
+    let options = |shading| RenderOptions {
+        width: 512,
+        height: 512,
+        shading,
+        cull_backfaces: true,
+        threads: Some(1),
+        ..RenderOptions::default()
+    };
+    let mut renderer = phong_raster::Renderer::new(&options(Shading::Phong)).expect("renderer");
+    let mut frames = [Frame::default(), Frame::default(), Frame::default()];
+    for (n, most) in [(500.0, 1.6), (10.0, 2.2)] {
+        let scene = study_scene(n);
+        let chosen = adaptive_choices(&scene, &options(adaptive(b))).expect("valid")[0].clone();
+        let mesh = &scene.meshes[0];
+        let normals = mesh.normals.as_ref().expect("the icosphere has normals");
+        let (mut ours, mut best) = (Tally::default(), Tally::default());
+        for (t, corners) in mesh.triangles.iter().enumerate() {
+            let mut alone = scene.clone();
+            alone.meshes = vec![Mesh {
+                positions: corners.map(|i| mesh.positions[i as usize]).to_vec(),
+                normals: Some(corners.map(|i| normals[i as usize]).to_vec()),
+                triangles: vec![[0, 1, 2]],
+                runs: vec![],
+            }];
+            let shadings = [Shading::Flat, Shading::Gouraud, Shading::Phong];
+            for (frame, shading) in frames.iter_mut().zip(shadings) {
+                renderer
+                    .render_into(&alone, &options(shading), frame)
+                    .expect("renders");
+            }
+            let pixels = frames[2].stats.pixels_shaded;
+            if pixels == 0 {
+                continue;
+            }
+            let error = |f: &Frame| f64::from(common::max_difference(f, &frames[2])) * 255.0;
+            let (flat, gouraud) = (error(&frames[0]), error(&frames[1]));
+            let small = pixels < 32;
+            let cheapest = if small {
+                Technique::Phong
+            } else if flat <= b {
+                Technique::Flat
+            } else if gouraud <= b {
+                Technique::Gouraud
+            } else {
+                Technique::Phong
+            };
+            let ours_t = chosen[t];
+            match ours_t {
+                Technique::Flat => assert!(flat <= b, "n = {n}, triangle {t}: flat off by {flat}"),
+                Technique::Gouraud => {
+                    assert!(
+                        gouraud <= b,
+                        "n = {n}, triangle {t}: Gouraud off by {gouraud}"
+                    );
+                }
+                Technique::Phong => {}
+            }
+            ours.add(ours_t, pixels);
+            best.add(cheapest, pixels);
+        }
+        println!("n = {n}, budget {b}: chosen {ours:?}, best per triangle {best:?}");
+        assert!(best.phong > 0, "n = {n}: the highlight needs Phong");
+        #[expect(clippy::cast_precision_loss, reason = "pixel counts")]
+        let ratio = ours.phong as f64 / best.phong as f64;
+        assert!(
+            ratio <= most,
+            "n = {n}: {ratio:.2}× the best choice's Phong pixels (at most {most})"
+        );
+    }
+}

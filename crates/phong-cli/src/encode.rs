@@ -158,7 +158,7 @@ fn deflate_part(rows: &[u8], row_in: usize, row_out: usize) -> Result<Vec<u8>> {
             .chunks_exact_mut(row_out)
             .zip(band.chunks_exact(row_in))
         {
-            sub_filter_row(row, o);
+            sub_filter(row, o);
             compressor
                 .write_data(o)
                 .context("encoding the PNG: deflate")?;
@@ -231,27 +231,26 @@ fn adler32_combine(a: u32, b: u32, len: usize) -> u32 {
     u32::try_from((hi << 16) + lo).unwrap_or(0)
 }
 
-/// Whether [`join_streams`] makes valid zlib streams of the streams that
-/// `compress` writes: parts whose last codes end at each of the eight bit
-/// positions of a byte are joined two and three at a time and inflated back
-/// (a few microseconds).
+/// Whether [`join_streams`] makes a valid zlib stream of the streams that
+/// `compress` writes: the samples, whose last codes end at each of the
+/// eight bit positions of a byte, each compressed once, are joined into one
+/// stream and inflated back. Each part but the first begins after one of
+/// those ends and each but the last ends at one.
 fn streams_join(compress: impl Fn(&[u8]) -> Option<Vec<u8>>) -> bool {
     let samples = join_samples();
-    samples.windows(2).chain(samples.windows(3)).all(|w| {
-        let parts: Option<Vec<Part>> = w
-            .iter()
-            .map(|d| {
-                Some(Part {
-                    stream: compress(d)?,
-                    len: d.len(),
-                })
+    let parts: Option<Vec<Part>> = samples
+        .iter()
+        .map(|d| {
+            Some(Part {
+                stream: compress(d)?,
+                len: d.len(),
             })
-            .collect();
-        parts
-            .and_then(|p| join_streams(&p))
-            .and_then(|z| fdeflate::decompress_to_vec(&z).ok())
-            .is_some_and(|got| got == w.concat())
-    })
+        })
+        .collect();
+    parts
+        .and_then(|p| join_streams(&p))
+        .and_then(|z| fdeflate::decompress_to_vec(&z).ok())
+        .is_some_and(|got| got == samples.concat())
 }
 
 /// The samples of [`streams_join`]: runs of 0 to 23 bytes of a value that
@@ -267,6 +266,46 @@ fn fdeflate_stream(data: &[u8]) -> Option<Vec<u8>> {
     let mut c = fdeflate::Compressor::new(Vec::new()).ok()?;
     c.write_data(data).ok()?;
     c.finish().ok()
+}
+
+/// [`sub_filter_row`]'s bytes, in the form that is fastest on this CPU:
+/// with AVX2 (x86-64-v3), [`sub_filter_pixels`] compiled for it, whose
+/// pixel-by-pixel differences the compiler packs with byte shuffles (about
+/// half the time of the word form); else the word form, which the x86-64
+/// baseline (no byte shuffle) runs best.
+fn sub_filter(rgba: &[u8], out: &mut [u8]) {
+    #[cfg(target_arch = "x86_64")]
+    if let Some(v3) = pulp::x86::V3::try_new() {
+        return v3.vectorize(
+            #[inline(always)]
+            || sub_filter_pixels(rgba, out),
+        );
+    }
+    sub_filter_row(rgba, out);
+}
+
+/// [`sub_filter_row`] written pixel by pixel: each output pixel the
+/// difference of two neighbouring input pixels' RGB bytes. Slow on the
+/// x86-64 baseline, fast where the compiler may shuffle bytes (AVX2).
+#[inline(always)]
+fn sub_filter_pixels(rgba: &[u8], out: &mut [u8]) {
+    let Some((kind, out)) = out.split_first_mut() else {
+        return;
+    };
+    *kind = 1;
+    let (outs, _) = out.as_chunks_mut::<3>();
+    let (pixels, _) = rgba.as_chunks::<4>();
+    let (Some((first, rest)), Some(p)) = (outs.split_first_mut(), pixels.first()) else {
+        return;
+    };
+    *first = [p[0], p[1], p[2]];
+    for (o, w) in rest.iter_mut().zip(pixels.windows(2)) {
+        *o = [
+            w[1][0].wrapping_sub(w[0][0]),
+            w[1][1].wrapping_sub(w[0][1]),
+            w[1][2].wrapping_sub(w[0][2]),
+        ];
+    }
 }
 
 /// Row `rgba` (four bytes per pixel) as RGB with the Sub filter into `out`
@@ -375,6 +414,9 @@ fn image_png(
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    /// A form of the Sub filter: an RGBA row into its filtered RGB row.
+    type SubFilter = fn(&[u8], &mut [u8]);
 
     /// What the CLI wrote before: `image`'s encoder, fast deflate, Sub filter.
     fn reference(width: u32, height: u32, rgba: &[u8]) -> Vec<u8> {
@@ -649,6 +691,34 @@ mod tests {
             let want: Vec<u8> = a.to_le_bytes().iter().zip(b.to_le_bytes())
                 .map(|(x, y)| x.wrapping_sub(y)).collect();
             prop_assert_eq!(sub_bytes(a, b).to_le_bytes().to_vec(), want);
+        }
+
+        /// Each form of the Sub filter against its definition on the RGB
+        /// bytes: the word form, the pixel form (here compiled for the
+        /// baseline) and the one `sub_filter` picks for this CPU.
+        #[test]
+        fn every_sub_filter_is_the_definition(
+            (w, rgba) in (0usize..70).prop_flat_map(|w| {
+                (Just(w), prop::collection::vec(any::<u8>(), 4 * w))
+            }),
+        ) {
+            let mut want = vec![1u8];
+            for x in 0..w {
+                for c in 0..3 {
+                    let left = if x == 0 { 0 } else { rgba[4 * (x - 1) + c] };
+                    want.push(rgba[4 * x + c].wrapping_sub(left));
+                }
+            }
+            let forms: [(&str, SubFilter); 3] = [
+                ("words", sub_filter_row),
+                ("pixels", sub_filter_pixels),
+                ("this CPU's", sub_filter),
+            ];
+            for (name, filter) in forms {
+                let mut out = vec![0xAA; 1 + 3 * w];
+                filter(&rgba, &mut out);
+                prop_assert_eq!(&out, &want, "{} form, width {}", name, w);
+            }
         }
 
         /// Any image: in one part the same bytes as `image`'s fast PNG, in

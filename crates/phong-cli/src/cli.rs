@@ -202,8 +202,9 @@ pub struct FrameArgs {
     /// the CPU lacks falls back to the widest below it.
     #[arg(long, value_name = "PATH", env = "PHONG_SIMD", value_parser = parse_simd)]
     pub simd: Option<phong_raster::SimdPath>,
-    /// PNG encoding: fast (quick deflate, Sub filter: about 4 ms at 1080p) or small (best
-    /// deflate, about half the file size, some 100 times slower).
+    /// PNG encoding: fast (quick deflate, Sub filter, one part of the rows per thread: a
+    /// few milliseconds at 1080p) or small (best deflate, about half the file size, some
+    /// 100 times slower).
     #[arg(long, value_enum, default_value_t = PngSize::Fast)]
     pub png: PngSize,
     /// Store sRGB-encoded 8-bit values instead of round(255·I) of the linear value (the

@@ -34,11 +34,9 @@
 use core::ops::{Add, Div, Mul, Sub};
 
 use glam::Vec3;
-use phong_math::normalize;
 
-use crate::float::Real;
 use crate::power::Power;
-use crate::{FLUSH_THRESHOLD, Illum, Light, Material, ShadeOptions, SpecularModel};
+use crate::{FLUSH_THRESHOLD, Light, Material, ShadeOptions};
 
 /// The number of surface points [`shade_lanes`] evaluates at once.
 ///
@@ -153,8 +151,12 @@ impl LaneMask {
     #[inline(always)]
     #[must_use]
     pub fn first(n: usize) -> Self {
+        // Compared as u32 (one vector compare with the lane numbers; as
+        // usize it took 64-bit compares and packing).
+        #[expect(clippy::cast_possible_truncation, reason = "at most LANES")]
+        let n = n.min(LANES) as u32;
         let mut r = [0; LANES];
-        for (i, r) in r.iter_mut().enumerate() {
+        for (i, r) in (0u32..).zip(r.iter_mut()) {
             *r = if i < n { u32::MAX } else { 0 };
         }
         Self(r)
@@ -212,6 +214,24 @@ impl LaneMask {
     #[must_use]
     pub fn any(self) -> bool {
         self.0.iter().fold(0, |a, &b| a | b) != 0
+    }
+
+    /// The lanes' words (all ones or all zeros each).
+    #[inline(always)]
+    pub(crate) fn words(&self) -> &[u32; LANES] {
+        &self.0
+    }
+
+    /// The lanes' words, to write (all ones or all zeros each).
+    #[inline(always)]
+    pub(crate) fn words_mut(&mut self) -> &mut [u32; LANES] {
+        &mut self.0
+    }
+
+    /// Makes lane `i` active.
+    #[inline(always)]
+    pub(crate) fn set(&mut self, i: usize) {
+        self.0[i] = u32::MAX;
     }
 }
 
@@ -314,146 +334,11 @@ pub struct SurfaceLanes {
     pub to_viewer: Vec3Lanes,
 }
 
-/// `phong_math::normalize` of every lane: the same operations where `‖v‖²`
-/// is in its fast range (`v` unchanged within 6ε of unit length, otherwise
-/// `v·(1/√‖v‖²)`), the scalar function itself in the other active lanes.
-/// The mask tells which lanes have a direction (`normalize` gave `Some`).
-#[inline(always)]
-fn normalize_lanes(v: Vec3Lanes, active: LaneMask) -> (Vec3Lanes, LaneMask) {
-    const MIN_L2: f32 = f32::MIN_POSITIVE / f32::EPSILON;
-    let l2 = v.dot(v);
-    let fast = l2.test(|l2| (MIN_L2..=f32::MAX).contains(&l2));
-    let near_unit = l2.test(|l2| (l2 - 1.0).abs() <= 6.0 * f32::EPSILON);
-    let s = l2.map(|l2| 1.0 / Real::sqrt_(l2));
-    let scaled = Vec3Lanes {
-        x: v.x * s,
-        y: v.y * s,
-        z: v.z * s,
-    };
-    let mut out = Vec3Lanes::select(near_unit, v, scaled);
-    let mut ok = fast;
-    let slow = active.and_not(fast);
-    if slow.any() {
-        for i in 0..LANES {
-            if slow.get(i)
-                && let Some(u) = normalize(v.lane(i))
-            {
-                out.set_lane(i, u);
-                ok.0[i] = u32::MAX;
-            }
-        }
-    }
-    (out, ok)
-}
-
-/// `x ≥ 1 → 1`, `x ≤ 0 or NaN → 0`, else `inner`: the policy shared by every option.
-#[inline(always)]
-fn power_policy(x: f32, inner: f32) -> f32 {
-    if x >= 1.0 {
-        1.0
-    } else if x > 0.0 {
-        inner
-    } else {
-        0.0
-    }
-}
-
-/// Results below [`FLUSH_THRESHOLD`] become exactly 0.
-#[inline(always)]
-fn flush(p: f32) -> f32 {
-    if p < FLUSH_THRESHOLD { 0.0 } else { p }
-}
-
-/// `(e, m)` with `x = 2ᵉ·m`, `m ∈ [√½, √2)`, for finite `x > 0` (subnormals
-/// lifted first); any other input gives some finite pair.
-#[inline(always)]
-fn split_exponent(x: f32) -> (f32, f32) {
-    const MANT_MASK: u32 = (1 << 23) - 1;
-    const LIFT: f32 = 33_554_432.0; // 2²⁵: lifts subnormals into the normal range
-    let small = x < f32::MIN_POSITIVE;
-    let xl = if small { x * LIFT } else { x };
-    let lifted: i32 = if small { 25 } else { 0 };
-    let bits = xl.to_bits();
-    #[expect(clippy::cast_possible_wrap, reason = "a 9-bit field")]
-    let mut e = (bits >> 23) as i32 - 127 - lifted;
-    let mut m = f32::from_bits((bits & MANT_MASK) | (127 << 23));
-    let big = m > core::f32::consts::SQRT_2;
-    m = if big { m * 0.5 } else { m };
-    e += i32::from(big);
-    #[expect(clippy::cast_precision_loss, reason = "|e| < 2⁸ is exact")]
-    let e = e as f32;
-    (e, m)
-}
-
-/// `2ʸ` for `y ∈ [−32, 0]` (other `y` are first replaced by 0):
-/// `2ᵏ·2ᶠ`, `k = ⌈y − ½⌉`, `f ∈ (−½, ½]`, degree-7 Taylor polynomial of
-/// `e^(f·ln 2)` (truncation ≤ 5.3e-9 relative). The operations of the
-/// scalar `SpecularPower::Fast` path, in its order.
-#[inline(always)]
-fn exp2_poly(y: f32) -> f32 {
-    // 2²³: adding it rounds a value in [0, 2²²] to an integer (ties to even).
-    const MAGIC: f32 = 8_388_608.0;
-    let y = if (-32.0..=0.0).contains(&y) { y } else { 0.0 };
-    // The scalar path's k = (y − ½) as i32 (towards zero), without a
-    // float-to-int conversion: u = −(y − ½) ∈ [½, 32.5] (negation is exact
-    // and rounds symmetrically), k = −⌊u⌋, ⌊u⌋ from round-to-nearest.
-    let u = -(y - 0.5);
-    let r = (u + MAGIC) - MAGIC;
-    let floor_u = if r > u { r - 1.0 } else { r };
-    let k = -floor_u;
-    let f = (y - k) * core::f32::consts::LN_2;
-    const P2: f32 = 1.0 / 2.0;
-    const P3: f32 = 1.0 / 6.0;
-    const P4: f32 = 1.0 / 24.0;
-    const P5: f32 = 1.0 / 120.0;
-    const P6: f32 = 1.0 / 720.0;
-    const P7: f32 = 1.0 / 5040.0;
-    let p = 1.0 + f * (1.0 + f * (P2 + f * (P3 + f * (P4 + f * (P5 + f * (P6 + f * P7))))));
-    // 2ᵏ from its exponent field k + 127 ∈ [94, 127], an exact small integer.
-    let biased = (127.0 - floor_u) + MAGIC;
-    let scale = f32::from_bits(biased.to_bits().wrapping_sub(MAGIC.to_bits()) << 23);
-    p * scale
-}
-
-const C1: f32 = 2.0 / core::f32::consts::LN_2;
-const C3: f32 = C1 / 3.0;
-const C5: f32 = C1 / 5.0;
-const C7: f32 = C1 / 7.0;
-const C9: f32 = C1 / 9.0;
-
-/// The scalar `SpecularPower::Fast` power, lane by lane, bit for bit.
-#[inline(always)]
-fn pow_fast(x: f32, n: f32) -> f32 {
-    let (e, m) = split_exponent(x);
-    let t = (m - 1.0) / (m + 1.0);
-    let t2 = t * t;
-    let series = t * (C1 + t2 * (C3 + t2 * (C5 + t2 * C7)));
-    let y = n * (e + series);
-    let r = exp2_poly(y);
-    power_policy(x, if y >= -32.0 { r } else { 0.0 })
-}
-
-/// `xⁿ` for `SpecularPower::Powf` in lanes: `2^(n·log₂ x)`, with one more
-/// term of the `log₂` series than `Fast` (truncation ≤ 2.4e-9 relative)
-/// and the reference's flush of results below [`FLUSH_THRESHOLD`].
-#[inline(always)]
-fn pow_accurate(x: f32, n: f32) -> f32 {
-    let (e, m) = split_exponent(x);
-    // m − 1 is exact (Sterbenz), so t keeps full relative accuracy near x = 1.
-    let t = (m - 1.0) / (m + 1.0);
-    let t2 = t * t;
-    let series = t * (C1 + t2 * (C3 + t2 * (C5 + t2 * (C7 + t2 * C9))));
-    let y = n * (e + series);
-    // 2ʸ < 2⁻³² = FLUSH_THRESHOLD exactly when y < −32 (also catches NaN).
-    let r = if y >= -32.0 { flush(exp2_poly(y)) } else { 0.0 };
-    power_policy(x, r)
-}
-
 /// `xᵉ` by squaring in f64, lanes flushed to 0 as soon as they fall below
 /// [`FLUSH_THRESHOLD`]: the scalar `SpecularPower::Integer` path's products
 /// in its order, so bit for bit the same result.
 #[inline(always)]
-fn pow_integer(x: Lanes, mut e: u32) -> Lanes {
+pub(crate) fn pow_integer(x: Lanes, mut e: u32) -> Lanes {
     let threshold = f64::from(FLUSH_THRESHOLD);
     let mut base = [0.0f64; LANES];
     for (b, x) in base.iter_mut().zip(x.0) {
@@ -485,7 +370,14 @@ fn pow_integer(x: Lanes, mut e: u32) -> Lanes {
     for ((r, a), x) in r.iter_mut().zip(acc).zip(x.0) {
         #[expect(clippy::cast_possible_truncation, reason = "acc ∈ [0, 1]")]
         let a = a as f32;
-        *r = power_policy(x, a);
+        // The policy: x ≥ 1 → 1, x ≤ 0 or NaN → 0.
+        *r = if x >= 1.0 {
+            1.0
+        } else if x > 0.0 {
+            a
+        } else {
+            0.0
+        };
     }
     Lanes(r)
 }
@@ -495,7 +387,7 @@ fn pow_integer(x: Lanes, mut e: u32) -> Lanes {
 /// the threshold by more than any option's error), else 0 (no skipping);
 /// 0 for Schlick's rational lobe, which is not a power.
 #[inline(always)]
-fn power_floor(power: Power<f32>) -> f32 {
+pub(crate) fn power_floor(power: Power<f32>) -> f32 {
     let n = match power {
         Power::Powf(n) | Power::Fast(n) => n,
         #[expect(clippy::cast_precision_loss, reason = "a bound, rounded down below")]
@@ -503,20 +395,9 @@ fn power_floor(power: Power<f32>) -> f32 {
         Power::Schlick(_) => return 0.0,
     };
     if n >= 1.0 {
-        exp2_poly(-32.0 / n) * (1.0 - 1e-4)
+        crate::vector::exp2_scalar(-32.0 / n) * (1.0 - 1e-4)
     } else {
         0.0
-    }
-}
-
-/// The power for one material, evaluated in every lane.
-#[inline(always)]
-fn eval_power(x: Lanes, power: Power<f32>) -> Lanes {
-    match power {
-        Power::Powf(n) => x.map(|x| pow_accurate(x, n)),
-        Power::Integer(e) => pow_integer(x, e),
-        Power::Fast(n) => x.map(|x| pow_fast(x, n)),
-        Power::Schlick(n) => x.map(|x| power_policy(x, flush(x / (n * (1.0 - x) + x)))),
     }
 }
 
@@ -552,7 +433,7 @@ fn eval_power(x: Lanes, power: Power<f32>) -> Lanes {
 #[inline(always)]
 #[must_use]
 pub fn specular_power_lanes(x: Lanes, n: f32, power: crate::SpecularPower) -> Lanes {
-    eval_power(x, Power::new(n, power))
+    crate::vector::power_lanes(pulp::Scalar::new(), &x, Power::new(n, power))
 }
 
 /// [`shade`](crate::shade) at sixteen surface points at once: the unclamped
@@ -610,93 +491,15 @@ pub fn shade_lanes(
     active: LaneMask,
     options: &ShadeOptions,
 ) -> Vec3Lanes {
-    let m = material;
-    let specular = match m.illum {
-        Illum::Color => {
-            return Vec3Lanes::select(active, Vec3Lanes::splat(m.kd), Vec3Lanes::ZERO);
-        }
-        Illum::Diffuse => false,
-        Illum::Specular => m.ks != Vec3::ZERO,
-    };
-    let base = m.ke + m.ka * ambient;
-    let power = Power::new(m.shininess, options.power);
-    let floor = power_floor(power);
-    let half = options.specular == SpecularModel::HalfVector;
-    let n = points.normal;
-    let v = points.to_viewer;
-    let n_dot_v = n.dot(v);
-    let mut diffuse = Vec3Lanes::ZERO;
-    let mut spec = Vec3Lanes::ZERO;
-    for light in lights {
-        let (l, has_direction, intensity) = match *light {
-            Light::Point {
-                position,
-                intensity,
-            } => {
-                let (l, ok) = normalize_lanes(Vec3Lanes::splat(position) - points.position, active);
-                (l, ok, intensity)
-            }
-            Light::Directional {
-                to_light,
-                intensity,
-            } => match normalize(to_light) {
-                Some(l) => (Vec3Lanes::splat(l), LaneMask::ALL, intensity),
-                None => continue,
-            },
-        };
-        let n_dot_l = n.dot(l);
-        // Also excludes a NaN from a non-finite normal.
-        let lit = has_direction.and(n_dot_l.test(|c| c > 0.0));
-        // ≤ 1 for unit vectors up to rounding, as in `shade`.
-        let c = n_dot_l.map(|c| if c < 1.0 { c } else { 1.0 });
-        diffuse = accumulate(lit, diffuse, c, intensity);
-        if specular {
-            let cos = if half {
-                let h = l + v;
-                let h2 = h.dot(h);
-                let s = (n_dot_l + n_dot_v) / h2.map(Real::sqrt_);
-                Lanes::select(h2.test(|h2| h2 > f32::MIN_POSITIVE), s, Lanes::ZERO)
-            } else {
-                n_dot_l * 2.0 * n_dot_v - l.dot(v)
-            };
-            // Below `floor` every option but Schlick's flushes the power to
-            // 0: skip the power when no lit lane reaches it (the shiny case).
-            if lit.and(cos.test(|c| c >= floor)).any() {
-                spec = accumulate(lit, spec, eval_power(cos, power), intensity);
-            }
-        }
-    }
-    let ch = |c: fn(Vec3) -> f32, d: Lanes, s: Lanes| {
-        channel(c(base), c(m.kd), specular.then(|| (c(m.ks), s)), d, active)
-    };
-    Vec3Lanes {
-        x: ch(|v| v.x, diffuse.x, spec.x),
-        y: ch(|v| v.y, diffuse.y, spec.y),
-        z: ch(|v| v.z, diffuse.z, spec.z),
-    }
-}
-
-/// `acc + t·Il` in the lanes where the light is `lit`, `acc` elsewhere.
-#[inline(always)]
-fn accumulate(lit: LaneMask, acc: Vec3Lanes, t: Lanes, intensity: Vec3) -> Vec3Lanes {
-    Vec3Lanes {
-        x: Lanes::select(lit, acc.x + t * intensity.x, acc.x),
-        y: Lanes::select(lit, acc.y + t * intensity.y, acc.y),
-        z: Lanes::select(lit, acc.z + t * intensity.z, acc.z),
-    }
-}
-
-/// One channel of the sum, `(base + kd·diffuse) + ks·specular` (the scalar
-/// order), NaN → 0, inactive lanes 0.
-#[inline(always)]
-fn channel(base: f32, kd: f32, ks: Option<(f32, Lanes)>, d: Lanes, active: LaneMask) -> Lanes {
-    let lit = Lanes::splat(base) + d * kd;
-    let total = match ks {
-        Some((ks, s)) => lit + s * ks,
-        None => lit,
-    };
-    let finite = total.map(|c| if c.is_nan() { 0.0 } else { c });
-    Lanes::select(active, finite, Lanes::ZERO)
+    crate::vector::shade_lanes_with(
+        pulp::Scalar::new(),
+        material,
+        ambient,
+        lights,
+        points,
+        active,
+        options,
+    )
 }
 
 #[cfg(test)]

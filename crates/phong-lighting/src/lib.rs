@@ -76,6 +76,7 @@ mod power;
 mod shade;
 mod surface_point;
 mod table;
+mod vector;
 mod widen;
 
 #[cfg(all(test, feature = "serde"))]
@@ -87,6 +88,7 @@ pub use lanes::{
 };
 pub use names::closest_material_names;
 pub use options::{ShadeOptions, SpecularModel, SpecularPower};
+pub use vector::shade_lanes_with;
 
 material::material_items!(f32, Vec3, "phong_lighting");
 light::light_items!(f32, Vec3);

@@ -8,10 +8,11 @@ use common::{hemisphere_dvec3, rgb, shininess, to_f32, unit_dvec3};
 use glam::Vec3;
 use phong_lighting::{
     FLUSH_THRESHOLD, Illum, LANES, LaneMask, Lanes, Light, Material, ShadeOptions, SpecularModel,
-    SpecularPower, SurfaceLanes, SurfacePoint, Vec3Lanes, shade, shade_lanes, specular_power,
-    specular_power_lanes,
+    SpecularPower, SurfaceLanes, SurfacePoint, Vec3Lanes, shade, shade_lanes, shade_lanes_with,
+    specular_power, specular_power_lanes,
 };
 use proptest::prelude::*;
+use pulp::{Simd, WithSimd};
 
 const POWERS: [SpecularPower; 4] = [
     SpecularPower::Powf,
@@ -81,8 +82,55 @@ fn lights() -> [Light; 3] {
     ]
 }
 
+/// `shade_lanes_with` as one operation for `Simd::vectorize`, so that it
+/// is compiled for the instruction set it runs on.
+struct ShadeOp<'a> {
+    m: &'a Material,
+    ambient: Vec3,
+    lights: &'a [Light],
+    points: &'a SurfaceLanes,
+    mask: LaneMask,
+    options: ShadeOptions,
+}
+
+impl WithSimd for ShadeOp<'_> {
+    type Output = Vec3Lanes;
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, simd: S) -> Vec3Lanes {
+        shade_lanes_with(
+            simd,
+            self.m,
+            self.ambient,
+            self.lights,
+            self.points,
+            self.mask,
+            &self.options,
+        )
+    }
+}
+
+/// `shade_lanes_with` on every vector instruction set of this CPU that
+/// `pulp` has (AVX2, AVX-512), each compiled for it, by name.
+fn on_every_isa<'a>(op: impl Fn() -> ShadeOp<'a>) -> Vec<(&'static str, Vec3Lanes)> {
+    let mut out = Vec::new();
+    #[cfg(target_arch = "x86_64")]
+    {
+        if let Some(v3) = pulp::x86::V3::try_new() {
+            out.push(("avx2", Simd::vectorize(v3, op())));
+        }
+        if let Some(v4) = pulp::x86::V4::try_new() {
+            out.push(("avx512", Simd::vectorize(v4, op())));
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = op;
+    out
+}
+
 /// Every lane against `shade`: equal bit for bit, or (for `Powf` with a
-/// specular term) within the documented bound of `shade_lanes`.
+/// specular term) within the documented bound of `shade_lanes`; and
+/// `shade_lanes_with` on every vector instruction set equal to
+/// `shade_lanes` bit for bit, in every lane.
 fn check_lanes(m: &Material, points: &[SurfacePoint; LANES], mask: LaneMask) {
     check_lanes_with(&lights(), m, points, mask);
 }
@@ -100,6 +148,25 @@ fn check_lanes_with(
         for specular in MODELS {
             let options = ShadeOptions { specular, power };
             let out = shade_lanes(m, ambient, lights, &packed, mask, &options);
+            let op = || ShadeOp {
+                m,
+                ambient,
+                lights,
+                points: &packed,
+                mask,
+                options,
+            };
+            for (isa, wide) in on_every_isa(op) {
+                for i in 0..LANES {
+                    assert_eq!(
+                        bits(wide.lane(i)),
+                        bits(out.lane(i)),
+                        "{isa} {options:?} lane {i}: {} vs {}",
+                        wide.lane(i),
+                        out.lane(i)
+                    );
+                }
+            }
             for (i, p) in points.iter().enumerate() {
                 let lane = out.lane(i);
                 if !mask.get(i) {

@@ -5,7 +5,7 @@
 //! ```text
 //! cargo build --release -p phong-raster --example frame_instructions
 //! valgrind --tool=callgrind --callgrind-out-file=cg.out \
-//!     target/release/examples/frame_instructions MODEL SIZE SHADING SIMD FRAMES
+//!     target/release/examples/frame_instructions MODEL SIZE SHADING SIMD FRAMES [LIGHTS]
 //! ```
 //!
 //! `MODEL` is an `.obj` path or `icoL`; `SIZE` `WxH`; `SHADING` a `Shading`
@@ -17,7 +17,9 @@
 //! `bunny_phong_blinn.json` (`tests/data/peer/`, built into the example): its
 //! camera at (0, 0.25, 2.3), background, ambient light, two point lights and
 //! a directional one and half-vector specular, with the `clay` material
-//! (`Ns 16`); the model is scaled into the unit sphere.
+//! (`Ns 16`); the model is scaled into the unit sphere. `LIGHTS`, if given,
+//! keeps only the first that many of the scene's lights: `2` leaves its two
+//! point lights, the lights of `scripts/time-vs-llvmpipe.sh`'s model scenes.
 
 use std::path::Path;
 use std::process::ExitCode;
@@ -62,11 +64,15 @@ fn mesh(model: &str) -> Result<Mesh, String> {
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let [model, size, shading, simd, frames] = args.as_slice() else {
-        eprintln!(
-            "usage: frame_instructions MODEL WxH SHADING SIMD FRAMES   e.g. frame_instructions bunny.obj 1920x1080 phong auto 3"
-        );
-        return ExitCode::from(2);
+    let (model, size, shading, simd, frames, lights) = match args.as_slice() {
+        [m, s, sh, si, f] => (m, s, sh, si, f, None),
+        [m, s, sh, si, f, l] => (m, s, sh, si, f, Some(l)),
+        _ => {
+            eprintln!(
+                "usage: frame_instructions MODEL WxH SHADING SIMD FRAMES [LIGHTS]   e.g. frame_instructions bunny.obj 1920x1080 phong auto 3"
+            );
+            return ExitCode::from(2);
+        }
     };
     let parsed = (|| {
         let (w, h) = size.split_once('x')?;
@@ -77,9 +83,13 @@ fn main() -> ExitCode {
             shading,
             SimdPath::from_name(simd)?,
             frames.parse::<u32>().ok()?,
+            match lights {
+                Some(l) => l.parse::<usize>().ok()?,
+                None => usize::MAX,
+            },
         ))
     })();
-    let Some((width, height, shading, simd, frames)) = parsed else {
+    let Some((width, height, shading, simd, frames, keep_lights)) = parsed else {
         eprintln!("bad arguments: {args:?}");
         return ExitCode::from(2);
     };
@@ -105,7 +115,12 @@ fn main() -> ExitCode {
         camera: peer.camera.to_camera(),
         background: peer.background.as_vec3(),
         ambient: peer.ambient.as_vec3(),
-        lights: peer.lights.iter().map(|l| l.to_f32()).collect(),
+        lights: peer
+            .lights
+            .iter()
+            .take(keep_lights)
+            .map(|l| l.to_f32())
+            .collect(),
         materials: vec![Material {
             ka: Vec3::new(0.25, 0.22, 0.20),
             kd: Vec3::new(0.75, 0.68, 0.60),
@@ -143,7 +158,8 @@ fn main() -> ExitCode {
         }
     }
     println!(
-        "{frames} frames, {shaded} pixels shaded per frame, path {}",
+        "{frames} frames, {shaded} pixels shaded per frame, {} lights, path {}",
+        scene.lights.len(),
         simd.resolve().name()
     );
     ExitCode::SUCCESS

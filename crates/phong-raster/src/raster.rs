@@ -54,14 +54,14 @@
 use std::cell::Cell;
 
 use glam::Vec3;
-use phong_lighting::{LANES, LaneMask, Lanes, SurfaceLanes, Vec3Lanes, shade_lanes};
+use phong_lighting::{LANES, LaneMask, Lanes, SurfaceLanes, Vec3Lanes, shade_lanes_with};
 use pulp::{Simd, WithSimd};
 
 use crate::frame::quantize;
 use crate::options::Shading;
 use crate::par::prelude::*;
 use crate::setup::{Chunk, Payload, SetupTri, TILE};
-use crate::shader::{PixelShader, clamp01_lanes, unit_lanes};
+use crate::shader::{PixelShader, clamp01_vectors, unit_lanes};
 use crate::simd::{SimdPath, dispatch};
 
 /// Where a band's pixels go: linear floats or 8-bit RGBA, indexed by pixel
@@ -205,6 +205,20 @@ impl Sink for Rgba8<'_> {
         // Quantised in lanes (the same exact rounding as `quantize`), then
         // stored as one little-endian RGBA word per pixel.
         let word = rgba_words(simd, c);
+        // Pixels of one tile row come in order: where the block's pixels
+        // are consecutive, one copy (a vector store) instead of a store
+        // per pixel.
+        let first = at[0];
+        let consecutive = (0u32..).zip(at).fold(true, |ok, (k, &i)| {
+            ok & (k as usize >= count || i == first.wrapping_add(k))
+        });
+        let start = first as usize;
+        if consecutive && let Some(block) = self.bytes.get_mut(4 * start..4 * (start + count)) {
+            for (px, w) in block.as_chunks_mut::<4>().0.iter_mut().zip(word) {
+                *px = w.to_le_bytes();
+            }
+            return;
+        }
         for (k, &i) in at.iter().enumerate().take(count) {
             let i = i as usize;
             self.bytes[4 * i..4 * i + 4].copy_from_slice(&word[k].to_le_bytes());
@@ -784,6 +798,13 @@ fn wide_row(
         reason = "≤ TILE"
     )]
     let n = (end - start) as i32;
+    // Carried from block to block, one vector step each: `w` is
+    // `n − 1 − k − lane` (negative for the lanes past the span) and `offs`
+    // the lanes' column offsets `d0 + k + lane` (exact in f32: ≤ 16384).
+    // Computed afresh from `k` in every block, the optimiser builds them
+    // lane by lane (about twenty instructions a block).
+    let mut w = LANE.map(|l| n - 1 - l);
+    let mut offs = lane_offsets(d0);
     let mut k = 0;
     while k < n {
         let at = start + k.unsigned_abs() as usize;
@@ -799,10 +820,11 @@ fn wide_row(
             }
             return;
         };
-        // n − 1 − k − lane: negative for the lanes past the span.
-        let w = LANE.map(|l| n - 1 - k - l);
-        let offs = lane_offsets(d0 + k);
         depth_lanes(d, i, &w, &offs.map(|o| zrow + t.z.dx * o), id, *ones);
+        w = w.map(|w| w - NARROW);
+        #[expect(clippy::cast_precision_loss, reason = "8 is exact")]
+        let step = NARROW as f32;
+        offs = offs.map(|o| o + step);
         k += NARROW;
     }
 }
@@ -995,6 +1017,9 @@ struct PhongQueue {
     at: [u32; QUEUE],
     /// Material of each pixel.
     material: [u32; QUEUE],
+    /// Whether the queued pixels have more than one material (else every
+    /// block of sixteen is lit whole, with no scan for where one ends).
+    mixed: bool,
     /// Queued pixels.
     len: usize,
 }
@@ -1025,6 +1050,7 @@ impl PhongQueue {
             n: [[0.0; QUEUE]; 3],
             at: [0; QUEUE],
             material: [0; QUEUE],
+            mixed: false,
             len: 0,
         })
     }
@@ -1047,6 +1073,7 @@ impl PhongQueue {
     ) -> Shaded {
         let slerp = shader.shading == Shading::PhongSlerp;
         self.len = 0;
+        self.mixed = false;
         let mut shaded = [0; 3];
         for r in TileRuns::new(chunks, ids, (x0, y0, cols, rows), (origin, stride)) {
             let Some((chunk, t)) = r.hit else {
@@ -1101,6 +1128,7 @@ impl PhongQueue {
         slerp: bool,
     ) {
         let a = &chunk.phong[attr as usize];
+        self.mixed |= self.len > 0 && self.material[0] != material;
         let mut s = x;
         while s < end {
             let count = (end - s).min(LANES);
@@ -1155,7 +1183,9 @@ impl PhongQueue {
         while k < self.len {
             let m = self.material[k];
             let mut end = (k + LANES).min(self.len);
-            if let Some(j) = self.material[k + 1..end].iter().position(|&x| x != m) {
+            if self.mixed
+                && let Some(j) = self.material[k + 1..end].iter().position(|&x| x != m)
+            {
                 end = k + 1 + j;
             }
             let count = end - k;
@@ -1177,7 +1207,8 @@ impl PhongQueue {
                 normal,
                 to_viewer,
             };
-            let c = shade_lanes(
+            let c = shade_lanes_with(
+                simd,
                 &l.materials[m as usize],
                 l.ambient,
                 l.lights,
@@ -1185,7 +1216,7 @@ impl PhongQueue {
                 active,
                 &l.options,
             );
-            let c = clamp01_lanes(c);
+            let c = clamp01_vectors(simd, c);
             let mut at = [0u32; LANES];
             at.copy_from_slice(&self.at[k..k + LANES]);
             out.set_lanes(simd, &at, count, &c);
@@ -1209,7 +1240,13 @@ fn gouraud_run<S: Simd>(simd: S, band: &mut impl Sink, t: &SetupTri, c: [Vec3; 3
             reason = "< TILE"
         )]
         let color = gouraud_lanes(simd, t, c, r.px + s as i32, r.py);
-        band.set_run(simd, r.at + s, count, r.room - s, &clamp01_lanes(color));
+        band.set_run(
+            simd,
+            r.at + s,
+            count,
+            r.room - s,
+            &clamp01_vectors(simd, color),
+        );
         s += count;
     }
 }

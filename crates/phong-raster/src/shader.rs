@@ -18,8 +18,8 @@
 
 use glam::{Vec3, Vec4};
 use phong_lighting::{
-    LANES, LaneMask, Lanes, Light, Material, ShadeOptions, SurfaceLanes, SurfacePoint, Vec3Lanes,
-    shade, shade_lanes,
+    LANES, LaneMask, Light, Material, ShadeOptions, SurfaceLanes, SurfacePoint, Vec3Lanes, shade,
+    shade_lanes_with,
 };
 use pulp::{Simd, WithSimd};
 
@@ -132,10 +132,27 @@ pub(crate) fn unit_lanes(v: Vec3Lanes, active: LaneMask) -> Vec3Lanes {
     out
 }
 
-/// [`clamp01`] of every lane (NaN and −0 → +0, then at most 1).
+/// [`clamp01_lanes`] with `simd`'s vector operations: [`clamp_unit`]'s
+/// two comparisons and selections per lane, so the same bits. (As a loop
+/// over the lanes, the optimiser took the lanes apart and put them back
+/// together one by one, about forty instructions a block.)
 #[inline(always)]
+pub(crate) fn clamp01_vectors<S: Simd>(simd: S, mut c: Vec3Lanes) -> Vec3Lanes {
+    let (zero, one) = (simd.splat_f32s(0.0), simd.splat_f32s(1.0));
+    for l in [&mut c.x, &mut c.y, &mut c.z] {
+        for v in S::as_mut_simd_f32s(&mut l.0).0 {
+            let below_one = simd.select_f32s(simd.less_than_f32s(*v, one), *v, one);
+            *v = simd.select_f32s(simd.greater_than_f32s(*v, zero), below_one, zero);
+        }
+    }
+    c
+}
+
+/// [`clamp01`] of every lane (NaN and −0 → +0, then at most 1), lane by
+/// lane: the definition [`clamp01_vectors`] is tested against.
+#[cfg(test)]
 pub(crate) fn clamp01_lanes(c: Vec3Lanes) -> Vec3Lanes {
-    let f = |v: Lanes| v.map(clamp_unit);
+    let f = |v: phong_lighting::Lanes| v.map(clamp_unit);
     Vec3Lanes {
         x: f(c.x),
         y: f(c.y),
@@ -238,7 +255,7 @@ struct LightPoints<'a, 'b, F> {
     positions: &'a [Vec3],
     normals: &'a [Vec3],
     unit_normal: F,
-    /// Clamp each result to [0, 1] ([`clamp01_lanes`]).
+    /// Clamp each result to [0, 1] ([`clamp01_vectors`]).
     clamp: bool,
     out: &'a mut [Vec3],
 }
@@ -246,7 +263,7 @@ struct LightPoints<'a, 'b, F> {
 impl<F: Fn(Vec3) -> Vec3> WithSimd for LightPoints<'_, '_, F> {
     type Output = ();
     #[inline(always)]
-    fn with_simd<S: Simd>(self, _simd: S) {
+    fn with_simd<S: Simd>(self, simd: S) {
         let l = self.lighting;
         let m = &l.materials[self.material as usize];
         let eye = Vec3Lanes::splat(l.eye);
@@ -270,8 +287,12 @@ impl<F: Fn(Vec3) -> Vec3> WithSimd for LightPoints<'_, '_, F> {
                 normal,
                 to_viewer: unit_lanes(eye - position, active),
             };
-            let c = shade_lanes(m, l.ambient, l.lights, &points, active, &l.options);
-            let c = if self.clamp { clamp01_lanes(c) } else { c };
+            let c = shade_lanes_with(simd, m, l.ambient, l.lights, &points, active, &l.options);
+            let c = if self.clamp {
+                clamp01_vectors(simd, c)
+            } else {
+                c
+            };
             for (i, o) in self.out[k..k + count].iter_mut().enumerate() {
                 *o = c.lane(i);
             }
@@ -620,7 +641,7 @@ mod tests {
                 points.to_viewer.set_lane(i, unit(lighting.eye - p));
             }
             let active = LaneMask::first(n);
-            let expected = clamp01_lanes(shade_lanes(
+            let expected = clamp01_lanes(phong_lighting::shade_lanes(
                 &materials[0],
                 lighting.ambient,
                 &lights,
@@ -699,6 +720,52 @@ mod tests {
             [0.0f32, 1.0, 0.0].map(f32::to_bits),
             "the same in lanes"
         );
+    }
+
+    /// `clamp01_vectors` on every instruction set of this machine equals
+    /// the lane-by-lane clamp bit for bit, on the values where a clamp can
+    /// go wrong (NaN, both zeros, subnormals, 1 and its neighbours, infinities).
+    #[test]
+    fn clamp_vectors_equal_the_clamp_of_each_lane() {
+        struct Op(Vec3Lanes);
+        impl WithSimd for Op {
+            type Output = Vec3Lanes;
+            #[inline(always)]
+            fn with_simd<S: Simd>(self, simd: S) -> Vec3Lanes {
+                clamp01_vectors(simd, self.0)
+            }
+        }
+        let special = [
+            f32::NAN,
+            -f32::NAN,
+            0.0,
+            -0.0,
+            f32::from_bits(1),
+            -f32::from_bits(1),
+            f32::MIN_POSITIVE,
+            0.5,
+            f32::from_bits(1.0f32.to_bits() - 1),
+            1.0,
+            f32::from_bits(1.0f32.to_bits() + 1),
+            2.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            -1.0,
+            f32::MAX,
+        ];
+        let mut c = Vec3Lanes::ZERO;
+        for (i, &v) in special.iter().enumerate() {
+            let j = special[(i + 5) % LANES];
+            c.set_lane(i, Vec3::new(v, j, -v));
+        }
+        let expected = clamp01_lanes(c);
+        let bits = |l: &Vec3Lanes| [l.x.0, l.y.0, l.z.0].map(|a| a.map(f32::to_bits));
+        for path in SimdPath::ALL {
+            if path.is_available() {
+                let got = dispatch(path, Op(c));
+                assert_eq!(bits(&got), bits(&expected), "{path:?}");
+            }
+        }
     }
 
     /// 1/√ then a multiply: at most a few ULP from the exactly rounded unit vector.

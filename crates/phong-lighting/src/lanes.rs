@@ -2,12 +2,12 @@
 //!
 //! [`shade_lanes`] evaluates exactly the equation of [`shade`](crate::shade),
 //! with every option and the same hard-case policy, for sixteen points held
-//! as a structure of arrays ([`SurfaceLanes`]): one array per coordinate, so
-//! each operation of the equation is one loop over sixteen lanes that the
-//! compiler turns into vector instructions of whatever width the calling
-//! function is compiled for (one 512-bit register with AVX-512, two with
-//! AVX2, four with SSE2 or NEON). Every function here is
-//! `#[inline(always)]` and branch-free per lane (lanes are selected, not
+//! as a structure of arrays ([`SurfaceLanes`]): one array per coordinate.
+//! Its body is [`shade_lanes_with`](crate::shade_lanes_with) (`vector.rs`),
+//! which takes a `pulp` SIMD token and works on whole vectors of its width
+//! (one 512-bit register with AVX-512, two 256-bit ones with AVX2, one lane
+//! at a time on `pulp::Scalar`, which `shade_lanes` passes). Every function
+//! is `#[inline(always)]` and branch-free per lane (lanes are selected, not
 //! branched on), so a caller that compiles its hot loop for several
 //! instruction sets (as `phong-raster` does, with run-time dispatch) gets
 //! each of them from this one body.
@@ -433,7 +433,7 @@ pub(crate) fn power_floor(power: Power<f32>) -> f32 {
 #[inline(always)]
 #[must_use]
 pub fn specular_power_lanes(x: Lanes, n: f32, power: crate::SpecularPower) -> Lanes {
-    crate::vector::power_lanes(pulp::Scalar::new(), &x, Power::new(n, power))
+    crate::vector::power_lanes(&x, Power::new(n, power))
 }
 
 /// [`shade`](crate::shade) at sixteen surface points at once: the unclamped

@@ -119,7 +119,9 @@ impl<S: Simd> Ops<S> {
         self.0.equal_u32s(words, self.u(u32::MAX))
     }
     /// Whether any lane of `m` is set (an OR of its words, which the
-    /// compiler turns into one vector test).
+    /// compiler turns into one vector test). Used only to skip work whose
+    /// lanes would be discarded, so `true` in its place gives the same
+    /// bits (cargo-mutants' one equivalent mutant here).
     #[inline(always)]
     fn any(self, m: M<S>) -> bool {
         let words = self.words(m);
@@ -453,19 +455,15 @@ fn power_vector<S: Simd>(o: Ops<S>, x: F<S>, power: Power<f32>) -> F<S> {
     eval_power(o, x, power)
 }
 
-/// `specular_power_lanes` of every lane: the vector form on `simd`'s
-/// vectors, `Integer` on the whole lanes.
+/// `specular_power_lanes` of every lane: the vector form one lane at a
+/// time (`pulp::Scalar`), `Integer` on the whole lanes.
 #[inline(always)]
-pub(crate) fn power_lanes<S: Simd>(simd: S, x: &Lanes, power: Power<f32>) -> Lanes {
+pub(crate) fn power_lanes(x: &Lanes, power: Power<f32>) -> Lanes {
     if let Power::Integer(e) = power {
         return pow_integer(*x, e);
     }
-    let o = Ops(simd);
-    let mut r = Lanes::ZERO;
-    for k in 0..LANES / width::<S>() {
-        *vector_mut::<S>(&mut r, k) = eval_power(o, vector::<S>(x, k), power);
-    }
-    r
+    let o = Ops(pulp::Scalar::new());
+    Lanes(x.0.map(|x| eval_power(o, x, power)))
 }
 
 /// `2^(−32/n)·(1 − 10⁻⁴)`, the cosine below which `lanes::power_floor`
@@ -485,9 +483,44 @@ pub(crate) fn exp2_scalar(y: f32) -> f32 {
 /// `pulp::WithSimd::with_simd`); elsewhere its vector operations are not
 /// inlined and it is slow, though still correct.
 ///
-/// The lanes are lit a light at a time, one vector of `simd` after the
-/// other; a light's specular power is skipped for a vector in which no lit
+/// The lanes are lit one vector of `simd` after the other, every light on
+/// each; a light's specular power is skipped for a vector in which no lit
 /// lane reaches the power's flush floor (every such lane's power is 0).
+///
+/// ```
+/// use glam::Vec3;
+/// use phong_lighting::{
+///     LaneMask, Light, Material, ShadeOptions, SurfaceLanes, Vec3Lanes, shade_lanes,
+///     shade_lanes_with,
+/// };
+/// use pulp::{Simd, WithSimd};
+///
+/// /// The call as one operation, compiled for each instruction set.
+/// struct Shade<'a>(&'a Material, &'a [Light], &'a SurfaceLanes);
+///
+/// impl WithSimd for Shade<'_> {
+///     type Output = Vec3Lanes;
+///     #[inline(always)]
+///     fn with_simd<S: Simd>(self, simd: S) -> Vec3Lanes {
+///         let options = ShadeOptions::default();
+///         shade_lanes_with(simd, self.0, Vec3::splat(0.2), self.1, self.2, LaneMask::ALL, &options)
+///     }
+/// }
+///
+/// let m = Material { ks: Vec3::splat(0.5), shininess: 10.0, ..Material::default() };
+/// let lights = [Light::Point { position: Vec3::new(1.0, 2.0, 3.0), intensity: Vec3::ONE }];
+/// let points = SurfaceLanes {
+///     position: Vec3Lanes::splat(Vec3::ZERO),
+///     normal: Vec3Lanes::splat(Vec3::Z),
+///     to_viewer: Vec3Lanes::splat(Vec3::new(0.0, 0.6, 0.8)),
+/// };
+/// // The widest instruction set this CPU has, chosen at run time.
+/// let wide = pulp::Arch::new().dispatch(Shade(&m, &lights, &points));
+/// let options = ShadeOptions::default();
+/// let one_lane_at_a_time =
+///     shade_lanes(&m, Vec3::splat(0.2), &lights, &points, LaneMask::ALL, &options);
+/// assert_eq!(wide, one_lane_at_a_time);
+/// ```
 #[inline(always)]
 #[must_use]
 pub fn shade_lanes_with<S: Simd>(

@@ -620,6 +620,97 @@ fn point_lights_at_every_distance_match_shade() {
     );
 }
 
+/// Light directions whose squared length is exactly `1 ± 6ε`, the edge of
+/// the range that `normalize` keeps as it is (lengths within 6ε of 1), and
+/// just outside it (`1 ± 8ε`, scaled): each lane equal to `shade` bit for
+/// bit, so the lanes' edge is `normalize`'s to the last bit (a `<` for its
+/// `≤` keeps or scales the wrong lanes, and `N·L` moves in its last bit).
+#[test]
+fn light_directions_at_the_edge_of_unit_length_match_shade() {
+    let eps = f32::EPSILON;
+    // (1 + 3ε)² = 1 + 6ε + 9ε² rounds to 1 + 6ε; (1 − 3ε)² to 1 − 6ε
+    // (the spacing is ε/2 below 1); 1 ± 4ε give 1 ± 8ε.
+    let lengths = [
+        1.0 + 3.0 * eps,
+        1.0 - 3.0 * eps,
+        1.0 + 4.0 * eps,
+        1.0 - 4.0 * eps,
+    ];
+    for (k, want) in [6.0f32, -6.0, 8.0, -8.0].into_iter().enumerate() {
+        assert_eq!(
+            lengths[k] * lengths[k],
+            1.0 + want * eps,
+            "length {k}: its square is the intended edge"
+        );
+    }
+    let light = [Light::Point {
+        position: Vec3::ZERO,
+        intensity: Vec3::new(0.7, 0.6, 0.5),
+    }];
+    let m = material(
+        Vec3::splat(0.1),
+        Vec3::new(0.6, 0.5, 0.4),
+        Vec3::splat(0.5),
+        10.0,
+        Illum::Specular,
+    );
+    let axes = [Vec3::X, Vec3::Y, Vec3::Z, -Vec3::X];
+    let points: [SurfacePoint; LANES] = std::array::from_fn(|i| {
+        let (axis, length) = (axes[i % 4], lengths[i / 4]);
+        // The point at −length·axis: its direction to the light is
+        // length·axis, exactly. A normal between the axis and another, so
+        // that N·L is not 1 (where the clamp would hide the difference).
+        let other = axes[(i + 1) % 4];
+        let normal = (axis * 0.6 + other.cross(axis).normalize() * 0.8).normalize();
+        SurfacePoint {
+            position: -axis * length,
+            normal,
+            to_viewer: (normal * 2.0 + other).normalize(),
+        }
+    });
+    check_lanes_with(&light, &m, &points, LaneMask::ALL);
+}
+
+/// Finite but huge inputs whose channel sums `+∞` and `−∞` (an emission of
+/// `f32::MAX` against a diffuse term of `−∞`): the channel is 0 in every
+/// lane, as in `shade`, and no NaN reaches the caller.
+#[test]
+fn channels_that_overflow_both_ways_are_zero_as_in_shade() {
+    let m = Material {
+        ka: Vec3::ONE,
+        kd: Vec3::new(-f32::MAX, 0.5, 0.5),
+        ks: Vec3::splat(0.2),
+        ke: Vec3::new(f32::MAX, 0.0, 0.0),
+        shininess: 8.0,
+        illum: Illum::Specular,
+    };
+    let light = [Light::Point {
+        position: Vec3::new(0.0, 0.0, 2.0),
+        intensity: Vec3::splat(f32::MAX),
+    }];
+    let points: [SurfacePoint; LANES] = std::array::from_fn(|i| SurfacePoint {
+        position: Vec3::new(i as f32 * 0.01, 0.0, 0.0),
+        normal: Vec3::Z,
+        to_viewer: Vec3::Z,
+    });
+    let ambient = Vec3::splat(f32::MAX);
+    for power in POWERS {
+        let options = ShadeOptions {
+            specular: SpecularModel::Reflection,
+            power,
+        };
+        let out = shade_lanes(&m, ambient, &light, &pack(&points), LaneMask::ALL, &options);
+        for (i, p) in points.iter().enumerate() {
+            let one = shade(&m, ambient, &light, p, &options);
+            assert_eq!(
+                one.x, 0.0,
+                "{power:?}: shade's channel is the NaN policy's 0"
+            );
+            assert_eq!(bits(out.lane(i)), bits(one), "{power:?} lane {i}");
+        }
+    }
+}
+
 /// A result of exactly `FLUSH_THRESHOLD` = 2⁻³² is kept (only results
 /// below it are flushed), as by the scalar function: 0.5³² with `Powf`
 /// and `Fast` (n·log₂ x = −32 exactly, so 2ʸ is exact), and Schlick's

@@ -209,9 +209,7 @@ impl Sink for Rgba8<'_> {
         // are consecutive, one copy (a vector store) instead of a store
         // per pixel.
         let first = at[0];
-        let consecutive = (0u32..).zip(at).fold(true, |ok, (k, &i)| {
-            ok & (k as usize >= count || i == first.wrapping_add(k))
-        });
+        let consecutive = consecutive(simd, at, count);
         let start = first as usize;
         if consecutive && let Some(block) = self.bytes.get_mut(4 * start..4 * (start + count)) {
             for (px, w) in block.as_chunks_mut::<4>().0.iter_mut().zip(word) {
@@ -247,6 +245,29 @@ impl Sink for Rgba8<'_> {
             *px = w.to_le_bytes();
         }
     }
+}
+
+/// Whether the first `count` of `at` are `at[0], at[0] + 1, …`, a vector
+/// at a time: a vector compare with `at[0] + lane` per vector and one test
+/// of the words that differ.
+#[inline(always)]
+fn consecutive<S: Simd>(simd: S, at: &[u32; LANES], count: usize) -> bool {
+    let first = simd.splat_u32s(at[0]);
+    #[expect(clippy::cast_possible_truncation, reason = "count ≤ LANES")]
+    let count = simd.splat_u32s(count as u32);
+    let (none, all) = (simd.splat_u32s(0), simd.splat_u32s(u32::MAX));
+    let lanes = S::as_simd_u32s(&LANE_NUMBERS).0;
+    let mut off = none;
+    for (&v, &lane) in S::as_simd_u32s(at).0.iter().zip(lanes) {
+        let fits = simd.or_m32s(
+            simd.equal_u32s(v, simd.add_u32s(first, lane)),
+            simd.greater_than_or_equal_u32s(lane, count),
+        );
+        off = simd.or_u32s(off, simd.select_u32s(fits, none, all));
+    }
+    pulp::bytemuck::cast_slice::<_, u32>(core::slice::from_ref(&off))
+        .iter()
+        .all(|&w| w == 0)
 }
 
 /// The little-endian RGBA words (alpha 255) of lanes of clamped colours
@@ -1000,6 +1021,19 @@ fn span(r: i64, s: i64, last: i64) -> (i64, i64) {
     }
 }
 
+/// `0, 1, …, LANES − 1`: the lane numbers, to add to a vector of indices.
+const LANE_NUMBERS: [u32; LANES] = {
+    let mut k = [0; LANES];
+    let mut i = 0;
+    while i < LANES {
+        #[expect(clippy::cast_possible_truncation, reason = "< 16")]
+        let v = i as u32;
+        k[i] = v;
+        i += 1;
+    }
+    k
+};
+
 /// Queue capacity: every pixel of a tile, plus the tail of one lane block
 /// (a run's last block is stored whole and only its valid part counted).
 const QUEUE: usize = TILE_PIXELS + LANES;
@@ -1152,16 +1186,18 @@ impl PhongQueue {
                 self.p[c][at..at + LANES].copy_from_slice(&pos[c].0);
                 self.n[c][at..at + LANES].copy_from_slice(&nrm[c].0);
             }
-            for (i, (p, m)) in self.at[at..at + LANES]
-                .iter_mut()
-                .zip(&mut self.material[at..at + LANES])
-                .enumerate()
-            {
-                // A band has at most 16384 · TILE pixels.
-                #[expect(clippy::cast_possible_truncation, reason = "< 2³²")]
-                let k = (band_at + (s - x) + i) as u32;
-                *p = k;
-                *m = material;
+            // The pixels' indices in the band, `first + lane`, and their
+            // material, a vector at a time (as a loop over the lanes the
+            // optimiser stored some lanes one by one).
+            // A band has at most 16384 · TILE pixels.
+            #[expect(clippy::cast_possible_truncation, reason = "< 2³²")]
+            let first = simd.splat_u32s((band_at + (s - x)) as u32);
+            let lane = S::as_simd_u32s(&LANE_NUMBERS).0;
+            let at_vectors = S::as_mut_simd_u32s(&mut self.at[at..at + LANES]).0;
+            let material_vectors = S::as_mut_simd_u32s(&mut self.material[at..at + LANES]).0;
+            for ((p, m), &lane) in at_vectors.iter_mut().zip(material_vectors).zip(lane) {
+                *p = simd.add_u32s(first, lane);
+                *m = simd.splat_u32s(material);
             }
             self.len += count;
             s += count;

@@ -216,9 +216,12 @@ impl LaneMask {
         self.0.iter().fold(0, |a, &b| a | b) != 0
     }
 
-    /// The lanes' words (all ones or all zeros each).
+    /// The lanes' words: all ones for an active lane, all zeros for the
+    /// others (the form vector comparisons produce, so a caller with vector
+    /// operations can combine masks without taking them apart).
     #[inline(always)]
-    pub(crate) fn words(&self) -> &[u32; LANES] {
+    #[must_use]
+    pub fn words(&self) -> &[u32; LANES] {
         &self.0
     }
 

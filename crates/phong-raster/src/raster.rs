@@ -61,7 +61,7 @@ use crate::frame::quantize;
 use crate::options::Shading;
 use crate::par::prelude::*;
 use crate::setup::{Chunk, Payload, SetupTri, TILE};
-use crate::shader::{PixelShader, clamp01_vectors, unit_lanes};
+use crate::shader::{PixelShader, clamp01_vectors, unit_vectors};
 use crate::simd::{SimdPath, dispatch};
 
 /// Where a band's pixels go: linear floats or 8-bit RGBA, indexed by pixel
@@ -1236,8 +1236,12 @@ impl PhongQueue {
                 y: load(&self.n[1], k),
                 z: load(&self.n[2], k),
             };
-            let normal = if slerp { n } else { unit_lanes(n, active) };
-            let to_viewer = unit_lanes(eye - position, active);
+            let normal = if slerp {
+                n
+            } else {
+                unit_vectors(simd, &n, active)
+            };
+            let to_viewer = unit_vectors(simd, &(eye - position), active);
             let points = SurfaceLanes {
                 position,
                 normal,

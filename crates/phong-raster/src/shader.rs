@@ -111,8 +111,10 @@ pub(crate) fn unit(v: Vec3) -> Vec3 {
 }
 
 /// [`unit`] of every lane: the same operations where `‖v‖²` is in range,
-/// the scalar function in the other active lanes (inactive lanes: anything).
-#[inline(always)]
+/// the scalar function in the other active lanes (inactive lanes:
+/// anything), lane by lane: the definition [`unit_vectors`] is tested
+/// against.
+#[cfg(test)]
 pub(crate) fn unit_lanes(v: Vec3Lanes, active: LaneMask) -> Vec3Lanes {
     let l2 = v.dot(v);
     let inv = l2.map(|l2| 1.0 / l2.sqrt());
@@ -146,6 +148,74 @@ pub(crate) fn clamp01_vectors<S: Simd>(simd: S, mut c: Vec3Lanes) -> Vec3Lanes {
         }
     }
     c
+}
+
+/// [`unit`] of every lane with `simd`'s vector operations: `v·(1/√‖v‖²)`
+/// where `‖v‖²` is in range, the scalar function in the other `active`
+/// lanes (inactive lanes: anything), so the same bits as [`unit_lanes`].
+#[inline(always)]
+pub(crate) fn unit_vectors<S: Simd>(simd: S, v: &Vec3Lanes, active: LaneMask) -> Vec3Lanes {
+    let (lo, hi, one) = (
+        simd.splat_f32s(1e-30),
+        simd.splat_f32s(1e30),
+        simd.splat_f32s(1.0),
+    );
+    let (none, all) = (simd.splat_u32s(0), simd.splat_u32s(u32::MAX));
+    let mut out = Vec3Lanes::ZERO;
+    let mut slow = none;
+    {
+        let (x, y, z) = (
+            S::as_simd_f32s(&v.x.0).0,
+            S::as_simd_f32s(&v.y.0).0,
+            S::as_simd_f32s(&v.z.0).0,
+        );
+        let act = S::as_simd_u32s(active.words()).0;
+        let (ox, oy, oz) = (
+            S::as_mut_simd_f32s(&mut out.x.0).0,
+            S::as_mut_simd_f32s(&mut out.y.0).0,
+            S::as_mut_simd_f32s(&mut out.z.0).0,
+        );
+        for k in 0..x.len() {
+            let (x, y, z) = (x[k], y[k], z[k]);
+            // Vec3::dot's order: (x·x + y·y) + z·z.
+            let l2 = simd.add_f32s(
+                simd.add_f32s(simd.mul_f32s(x, x), simd.mul_f32s(y, y)),
+                simd.mul_f32s(z, z),
+            );
+            let inv = simd.div_f32s(one, simd.sqrt_f32s(l2));
+            ox[k] = simd.mul_f32s(x, inv);
+            oy[k] = simd.mul_f32s(y, inv);
+            oz[k] = simd.mul_f32s(z, inv);
+            let fits = simd.and_m32s(
+                simd.greater_than_or_equal_f32s(l2, lo),
+                simd.less_than_or_equal_f32s(l2, hi),
+            );
+            slow = simd.or_u32s(
+                slow,
+                simd.and_u32s(act[k], simd.select_u32s(fits, none, all)),
+            );
+        }
+    }
+    if pulp::bytemuck::cast_slice::<_, u32>(core::slice::from_ref(&slow))
+        .iter()
+        .any(|&w| w != 0)
+    {
+        unit_slow(v, &mut out, active);
+    }
+    out
+}
+
+/// The active lanes of [`unit_vectors`] whose `‖v‖²` is out of range, one
+/// by one through [`unit`] (rare: lengths near underflow or overflow).
+#[cold]
+#[inline(never)]
+fn unit_slow(v: &Vec3Lanes, out: &mut Vec3Lanes, active: LaneMask) {
+    for i in 0..LANES {
+        let l2 = v.lane(i).dot(v.lane(i));
+        if active.get(i) && !(1e-30..=1e30).contains(&l2) {
+            out.set_lane(i, unit(v.lane(i)));
+        }
+    }
 }
 
 /// [`clamp01`] of every lane (NaN and −0 → +0, then at most 1), lane by
@@ -285,7 +355,7 @@ impl<F: Fn(Vec3) -> Vec3> WithSimd for LightPoints<'_, '_, F> {
             let points = SurfaceLanes {
                 position,
                 normal,
-                to_viewer: unit_lanes(eye - position, active),
+                to_viewer: unit_vectors(simd, &(eye - position), active),
             };
             let c = shade_lanes_with(simd, m, l.ambient, l.lights, &points, active, &l.options);
             let c = if self.clamp {
@@ -789,5 +859,64 @@ mod tests {
         assert_eq!(unit(Vec3::ZERO), Vec3::ZERO, "zero");
         assert_eq!(unit(Vec3::new(f32::NAN, 0.0, 0.0)), Vec3::ZERO, "NaN");
         assert_eq!(unit(Vec3::new(f32::INFINITY, 0.0, 0.0)), Vec3::ZERO, "∞");
+    }
+
+    /// `unit_vectors` on every instruction set of this machine equals the
+    /// lane-by-lane `unit_lanes` bit for bit in the active lanes, at
+    /// squared lengths inside, at and past both ends of the fast range
+    /// (10⁻³⁰ and 10³⁰), zero, subnormal, huge and non-finite vectors. (The
+    /// ends are conservative: near them both formulas give the same bits,
+    /// so moving an end tenfold changes nothing; lengths whose square
+    /// underflows or overflows are what the fallback is for.)
+    #[test]
+    fn unit_vectors_equal_the_unit_of_each_lane() {
+        struct Op(Vec3Lanes, LaneMask);
+        impl WithSimd for Op {
+            type Output = Vec3Lanes;
+            #[inline(always)]
+            fn with_simd<S: Simd>(self, simd: S) -> Vec3Lanes {
+                unit_vectors(simd, &self.0, self.1)
+            }
+        }
+        let edge = 1e-15f32; // its square is about 1e-30
+        let vectors = [
+            Vec3::new(0.3, -0.4, 1.2),
+            Vec3::ZERO,
+            Vec3::new(edge, 0.0, 0.0),
+            Vec3::new(f32::from_bits(edge.to_bits() - 1), 0.0, 0.0),
+            Vec3::new(f32::from_bits(edge.to_bits() + 1), 0.0, 0.0),
+            Vec3::new(1e15, 0.0, 0.0),
+            Vec3::new(f32::from_bits(1e15f32.to_bits() + 1), 0.0, 0.0),
+            Vec3::new(1e-20, 2e-20, -3e-20),
+            Vec3::new(f32::from_bits(1), 0.0, 0.0),
+            Vec3::new(3e19, -4e19, 0.0),
+            Vec3::splat(f32::MAX),
+            Vec3::new(f32::NAN, 1.0, 0.0),
+            Vec3::new(f32::INFINITY, 0.0, 0.0),
+            Vec3::new(-2.0, 0.5, 0.25),
+            Vec3::new(1.0, 1.0, 1.0),
+            Vec3::new(0.0, 0.0, -7.0),
+        ];
+        let mut v = Vec3Lanes::ZERO;
+        for (i, &u) in vectors.iter().enumerate() {
+            v.set_lane(i, u);
+        }
+        let bits = |u: Vec3| u.to_array().map(f32::to_bits);
+        for active in [LaneMask::ALL, LaneMask::first(9)] {
+            let expected = unit_lanes(v, active);
+            for path in SimdPath::ALL {
+                if path.is_available() {
+                    let got = dispatch(path, Op(v, active));
+                    for i in (0..LANES).filter(|&i| active.get(i)) {
+                        assert_eq!(
+                            bits(got.lane(i)),
+                            bits(expected.lane(i)),
+                            "{path:?} lane {i}: {:?}",
+                            vectors[i]
+                        );
+                    }
+                }
+            }
+        }
     }
 }

@@ -40,83 +40,186 @@ const fn width<S: Simd>() -> usize {
 }
 
 /// `S`'s operations under short names, so that the equations below read
-/// as the scalar ones do.
+/// as the scalar ones do, and the power's constants.
 #[derive(Clone, Copy)]
-struct Ops<S>(S);
+struct Ops<S> {
+    s: S,
+    /// [`CONSTANTS`], through a reference the optimiser cannot see through
+    /// in the hot path ([`Ops::opaque`]).
+    c: &'static Constants,
+}
+
+/// One constant in each of sixteen lanes (the widest vector `pulp` has),
+/// so that a vector of any width reads it from memory.
+#[repr(C, align(64))]
+struct Splat([f32; LANES]);
+
+impl Splat {
+    const fn of(v: f32) -> Self {
+        Self([v; LANES])
+    }
+}
+
+/// The constants of the power's polynomials in memory. With AVX2 a
+/// constant written as a splat costs a broadcast instruction at each use
+/// (sixteen registers do not hold them all, and AVX2 arithmetic has no
+/// broadcast operands); read from memory through a reference the
+/// optimiser does not see through, it is the arithmetic instruction's
+/// memory operand instead: about a quarter of the power's instructions
+/// fewer (`docs/raster-performance.md`). The values are the ones the
+/// scalar functions use, so the bits do not change.
+struct Constants {
+    min_positive: Splat,
+    lift: Splat,
+    lifted: Splat,
+    magic: Splat,
+    e127: Splat,
+    sqrt_2: Splat,
+    half: Splat,
+    one: Splat,
+    minus_32: Splat,
+    ln_2: Splat,
+    /// `1/j!` for `j` = 2 … 7.
+    p: [Splat; 6],
+    c1: Splat,
+    c3: Splat,
+    c5: Splat,
+    c7: Splat,
+    c9: Splat,
+    flush: Splat,
+    /// `normalize`'s fast range and its near-unit tolerance.
+    min_l2: Splat,
+    max: Splat,
+    six_eps: Splat,
+}
+
+/// 2²³: adding it rounds a value in [0, 2²²] to an integer (ties to even),
+/// and its bits OR a small integer k are the float 2²³ + k.
+const MAGIC: f32 = 8_388_608.0;
+
+static CONSTANTS: Constants = Constants {
+    min_positive: Splat::of(f32::MIN_POSITIVE),
+    // 2²⁵: lifts subnormals into the normal range.
+    lift: Splat::of(33_554_432.0),
+    lifted: Splat::of(25.0),
+    magic: Splat::of(MAGIC),
+    e127: Splat::of(127.0),
+    sqrt_2: Splat::of(core::f32::consts::SQRT_2),
+    half: Splat::of(0.5),
+    one: Splat::of(1.0),
+    minus_32: Splat::of(-32.0),
+    ln_2: Splat::of(core::f32::consts::LN_2),
+    p: [
+        Splat::of(1.0 / 2.0),
+        Splat::of(1.0 / 6.0),
+        Splat::of(1.0 / 24.0),
+        Splat::of(1.0 / 120.0),
+        Splat::of(1.0 / 720.0),
+        Splat::of(1.0 / 5040.0),
+    ],
+    c1: Splat::of(C1),
+    c3: Splat::of(C3),
+    c5: Splat::of(C5),
+    c7: Splat::of(C7),
+    c9: Splat::of(C9),
+    flush: Splat::of(FLUSH_THRESHOLD),
+    min_l2: Splat::of(f32::MIN_POSITIVE / f32::EPSILON),
+    max: Splat::of(f32::MAX),
+    six_eps: Splat::of(6.0 * f32::EPSILON),
+};
 
 impl<S: Simd> Ops<S> {
+    /// The operations, the constants as the optimiser sees them.
+    #[inline(always)]
+    fn new(s: S) -> Self {
+        Self { s, c: &CONSTANTS }
+    }
+    /// The operations, the constants behind `black_box`, so that each use
+    /// is a load (a memory operand), not a broadcast.
+    #[inline(always)]
+    fn opaque(s: S) -> Self {
+        Self {
+            s,
+            c: core::hint::black_box(&CONSTANTS),
+        }
+    }
+    /// A constant of [`CONSTANTS`] as a vector.
+    #[inline(always)]
+    fn k(self, c: &Splat) -> F<S> {
+        S::as_simd_f32s(&c.0).0[0]
+    }
     #[inline(always)]
     fn f(self, v: f32) -> F<S> {
-        self.0.splat_f32s(v)
+        self.s.splat_f32s(v)
     }
     #[inline(always)]
     fn add(self, a: F<S>, b: F<S>) -> F<S> {
-        self.0.add_f32s(a, b)
+        self.s.add_f32s(a, b)
     }
     #[inline(always)]
     fn sub(self, a: F<S>, b: F<S>) -> F<S> {
-        self.0.sub_f32s(a, b)
+        self.s.sub_f32s(a, b)
     }
     #[inline(always)]
     fn mul(self, a: F<S>, b: F<S>) -> F<S> {
-        self.0.mul_f32s(a, b)
+        self.s.mul_f32s(a, b)
     }
     #[inline(always)]
     fn div(self, a: F<S>, b: F<S>) -> F<S> {
-        self.0.div_f32s(a, b)
+        self.s.div_f32s(a, b)
     }
     #[inline(always)]
     fn sqrt(self, a: F<S>) -> F<S> {
-        self.0.sqrt_f32s(a)
+        self.s.sqrt_f32s(a)
     }
     /// `-a` (the sign bit flipped, as Rust's negation).
     #[inline(always)]
     fn neg(self, a: F<S>) -> F<S> {
-        self.0.neg_f32s(a)
+        self.s.neg_f32s(a)
     }
     #[inline(always)]
     fn abs(self, a: F<S>) -> F<S> {
-        self.0.abs_f32s(a)
+        self.s.abs_f32s(a)
     }
     #[inline(always)]
     fn lt(self, a: F<S>, b: F<S>) -> M<S> {
-        self.0.less_than_f32s(a, b)
+        self.s.less_than_f32s(a, b)
     }
     #[inline(always)]
     fn le(self, a: F<S>, b: F<S>) -> M<S> {
-        self.0.less_than_or_equal_f32s(a, b)
+        self.s.less_than_or_equal_f32s(a, b)
     }
     #[inline(always)]
     fn gt(self, a: F<S>, b: F<S>) -> M<S> {
-        self.0.greater_than_f32s(a, b)
+        self.s.greater_than_f32s(a, b)
     }
     #[inline(always)]
     fn ge(self, a: F<S>, b: F<S>) -> M<S> {
-        self.0.greater_than_or_equal_f32s(a, b)
+        self.s.greater_than_or_equal_f32s(a, b)
     }
     /// `if m { a } else { b }`, lane by lane.
     #[inline(always)]
     fn sel(self, m: M<S>, a: F<S>, b: F<S>) -> F<S> {
-        self.0.select_f32s(m, a, b)
+        self.s.select_f32s(m, a, b)
     }
     #[inline(always)]
     fn and(self, a: M<S>, b: M<S>) -> M<S> {
-        self.0.and_m32s(a, b)
+        self.s.and_m32s(a, b)
     }
     /// `a && !b`, lane by lane.
     #[inline(always)]
     fn and_not(self, a: M<S>, b: M<S>) -> M<S> {
-        self.0.and_m32s(a, self.0.not_m32s(b))
+        self.s.and_m32s(a, self.s.not_m32s(b))
     }
     /// `m` as words, all ones where set (the form of [`LaneMask`]).
     #[inline(always)]
     fn words(self, m: M<S>) -> <S as Simd>::u32s {
-        self.0.select_u32s(m, self.u(u32::MAX), self.u(0))
+        self.s.select_u32s(m, self.u(u32::MAX), self.u(0))
     }
     /// The lanes of `words` that are all ones.
     #[inline(always)]
     fn mask_of(self, words: <S as Simd>::u32s) -> M<S> {
-        self.0.equal_u32s(words, self.u(u32::MAX))
+        self.s.equal_u32s(words, self.u(u32::MAX))
     }
     /// Whether any lane of `m` is set (an OR of its words, which the
     /// compiler turns into one vector test). Used only to skip work whose
@@ -138,16 +241,16 @@ impl<S: Simd> Ops<S> {
     /// The bits of each lane.
     #[inline(always)]
     fn bits(self, a: F<S>) -> <S as Simd>::u32s {
-        self.0.transmute_u32s_f32s(a)
+        self.s.transmute_u32s_f32s(a)
     }
     /// Lanes from their bits.
     #[inline(always)]
     fn float_of(self, a: <S as Simd>::u32s) -> F<S> {
-        self.0.transmute_f32s_u32s(a)
+        self.s.transmute_f32s_u32s(a)
     }
     #[inline(always)]
     fn u(self, v: u32) -> <S as Simd>::u32s {
-        self.0.splat_u32s(v)
+        self.s.splat_u32s(v)
     }
     #[inline(always)]
     fn dot(self, a: V3<S>, b: V3<S>) -> F<S> {
@@ -242,13 +345,13 @@ fn vector_mut<S: Simd>(l: &mut Lanes, k: usize) -> &mut F<S> {
 /// Vector `k` of a mask's lanes.
 #[inline(always)]
 fn mask<S: Simd>(simd: S, m: &LaneMask, k: usize) -> M<S> {
-    Ops(simd).mask_of(S::as_simd_u32s(m.words()).0[k])
+    Ops::new(simd).mask_of(S::as_simd_u32s(m.words()).0[k])
 }
 
 /// Writes vector `k` of a mask's lanes.
 #[inline(always)]
 fn set_mask<S: Simd>(simd: S, m: &mut LaneMask, k: usize, v: M<S>) {
-    S::as_mut_simd_u32s(m.words_mut()).0[k] = Ops(simd).words(v);
+    S::as_mut_simd_u32s(m.words_mut()).0[k] = Ops::new(simd).words(v);
 }
 
 /// `phong_math::normalize` of one vector of lanes: `v` unchanged within
@@ -257,11 +360,12 @@ fn set_mask<S: Simd>(simd: S, m: &mut LaneMask, k: usize, v: M<S>) {
 /// have a direction.
 #[inline(always)]
 fn normalize_vector<S: Simd>(o: Ops<S>, v: V3<S>, active: M<S>) -> (V3<S>, M<S>) {
-    const MIN_L2: f32 = f32::MIN_POSITIVE / f32::EPSILON;
+    let c = o.c;
     let l2 = o.dot(v, v);
-    let fast = o.and(o.ge(l2, o.f(MIN_L2)), o.le(l2, o.f(f32::MAX)));
-    let near_unit = o.le(o.abs(o.sub(l2, o.f(1.0))), o.f(6.0 * f32::EPSILON));
-    let s = o.div(o.f(1.0), o.sqrt(l2));
+    let fast = o.and(o.ge(l2, o.k(&c.min_l2)), o.le(l2, o.k(&c.max)));
+    let one = o.k(&c.one);
+    let near_unit = o.le(o.abs(o.sub(l2, one)), o.k(&c.six_eps));
+    let s = o.div(one, o.sqrt(l2));
     let mut out = V3::sel(o, near_unit, v, v.scale(o, s));
     let mut ok = fast;
     let slow = o.and_not(active, fast);
@@ -276,11 +380,11 @@ fn normalize_vector<S: Simd>(o: Ops<S>, v: V3<S>, active: M<S>) -> (V3<S>, M<S>)
         };
         v.store(&mut lanes.v, 0);
         out.store(&mut lanes.out, 0);
-        set_mask(o.0, &mut lanes.ok, 0, ok);
-        set_mask(o.0, &mut lanes.slow, 0, slow);
+        set_mask(o.s, &mut lanes.ok, 0, ok);
+        set_mask(o.s, &mut lanes.slow, 0, slow);
         lanes.normalize(width::<S>());
         out = V3::load(&lanes.out, 0);
-        ok = mask(o.0, &lanes.ok, 0);
+        ok = mask(o.s, &lanes.ok, 0);
     }
     (out, ok)
 }
@@ -315,18 +419,14 @@ impl SlowLanes {
 /// every option.
 #[inline(always)]
 fn power_policy<S: Simd>(o: Ops<S>, x: F<S>, inner: F<S>) -> F<S> {
-    let zero = o.f(0.0);
-    o.sel(
-        o.ge(x, o.f(1.0)),
-        o.f(1.0),
-        o.sel(o.gt(x, zero), inner, zero),
-    )
+    let (zero, one) = (o.f(0.0), o.k(&o.c.one));
+    o.sel(o.ge(x, one), one, o.sel(o.gt(x, zero), inner, zero))
 }
 
 /// Results below [`FLUSH_THRESHOLD`] become exactly 0.
 #[inline(always)]
 fn flush<S: Simd>(o: Ops<S>, p: F<S>) -> F<S> {
-    o.sel(o.lt(p, o.f(FLUSH_THRESHOLD)), o.f(0.0), p)
+    o.sel(o.lt(p, o.k(&o.c.flush)), o.f(0.0), p)
 }
 
 /// `(e, m)` with `x = 2ᵉ·m`, `m ∈ [√½, √2)`, for finite `x > 0`
@@ -336,24 +436,21 @@ fn flush<S: Simd>(o: Ops<S>, p: F<S>) -> F<S> {
 #[inline(always)]
 fn split_exponent<S: Simd>(o: Ops<S>, x: F<S>) -> (F<S>, F<S>) {
     const MANT_MASK: u32 = (1 << 23) - 1;
-    const LIFT: f32 = 33_554_432.0; // 2²⁵: lifts subnormals into the normal range
-    // 2²³: its bits OR a small integer k are the float 2²³ + k.
-    const MAGIC: f32 = 8_388_608.0;
-    let s = o.0;
-    let small = o.lt(x, o.f(f32::MIN_POSITIVE));
-    let xl = o.sel(small, o.mul(x, o.f(LIFT)), x);
-    let lifted = o.sel(small, o.f(25.0), o.f(0.0));
+    let (s, c) = (o.s, o.c);
+    let small = o.lt(x, o.k(&c.min_positive));
+    let xl = o.sel(small, o.mul(x, o.k(&c.lift)), x);
+    let lifted = o.sel(small, o.k(&c.lifted), o.f(0.0));
     let bits = o.bits(xl);
     let field = s.wrapping_dyn_shr_u32s(bits, o.u(23));
     let field = o.sub(
         o.float_of(s.or_u32s(field, o.u(MAGIC.to_bits()))),
-        o.f(MAGIC),
+        o.k(&c.magic),
     );
-    let e = o.sub(o.sub(field, o.f(127.0)), lifted);
+    let e = o.sub(o.sub(field, o.k(&c.e127)), lifted);
     let m = o.float_of(s.or_u32s(s.and_u32s(bits, o.u(MANT_MASK)), o.u(127 << 23)));
-    let big = o.gt(m, o.f(core::f32::consts::SQRT_2));
-    let m = o.sel(big, o.mul(m, o.f(0.5)), m);
-    let e = o.add(e, o.sel(big, o.f(1.0), o.f(0.0)));
+    let big = o.gt(m, o.k(&c.sqrt_2));
+    let m = o.sel(big, o.mul(m, o.k(&c.half)), m);
+    let e = o.add(e, o.sel(big, o.k(&c.one), o.f(0.0)));
     (e, m)
 }
 
@@ -362,30 +459,23 @@ fn split_exponent<S: Simd>(o: Ops<S>, x: F<S>) -> (F<S>, F<S>) {
 /// `lanes::specular_power_lanes` for the formula).
 #[inline(always)]
 fn exp2_poly<S: Simd>(o: Ops<S>, y: F<S>) -> F<S> {
-    // 2²³: adding it rounds a value in [0, 2²²] to an integer (ties to even).
-    const MAGIC: f32 = 8_388_608.0;
-    const P2: f32 = 1.0 / 2.0;
-    const P3: f32 = 1.0 / 6.0;
-    const P4: f32 = 1.0 / 24.0;
-    const P5: f32 = 1.0 / 120.0;
-    const P6: f32 = 1.0 / 720.0;
-    const P7: f32 = 1.0 / 5040.0;
-    let s = o.0;
-    let in_range = o.and(o.ge(y, o.f(-32.0)), o.le(y, o.f(0.0)));
+    let (s, c) = (o.s, o.c);
+    let in_range = o.and(o.ge(y, o.k(&c.minus_32)), o.le(y, o.f(0.0)));
     let y = o.sel(in_range, y, o.f(0.0));
     // k = ⌈y − ½⌉ as in `lanes`: u = −(y − ½), k = −⌊u⌋.
-    let u = o.neg(o.sub(y, o.f(0.5)));
-    let r = o.sub(o.add(u, o.f(MAGIC)), o.f(MAGIC));
-    let floor_u = o.sel(o.gt(r, u), o.sub(r, o.f(1.0)), r);
+    let u = o.neg(o.sub(y, o.k(&c.half)));
+    let r = o.sub(o.add(u, o.k(&c.magic)), o.k(&c.magic));
+    let floor_u = o.sel(o.gt(r, u), o.sub(r, o.k(&c.one)), r);
     let k = o.neg(floor_u);
-    let f = o.mul(o.sub(y, k), o.f(core::f32::consts::LN_2));
+    let f = o.mul(o.sub(y, k), o.k(&c.ln_2));
     // 1 + f·(1 + f·(P2 + f·(P3 + f·(P4 + f·(P5 + f·(P6 + f·P7)))))), inside out.
-    let mut p = o.f(P7);
-    for c in [P6, P5, P4, P3, P2, 1.0, 1.0] {
-        p = o.add(o.f(c), o.mul(f, p));
+    let [p2, p3, p4, p5, p6, p7] = &c.p;
+    let mut p = o.k(p7);
+    for coefficient in [p6, p5, p4, p3, p2, &c.one, &c.one] {
+        p = o.add(o.k(coefficient), o.mul(f, p));
     }
     // 2ᵏ from its exponent field k + 127 ∈ [94, 127], an exact small integer.
-    let biased = o.add(o.sub(o.f(127.0), floor_u), o.f(MAGIC));
+    let biased = o.add(o.sub(o.k(&c.e127), floor_u), o.k(&c.magic));
     let field = s.sub_u32s(o.bits(biased), o.u(MAGIC.to_bits()));
     let scale = o.float_of(s.wrapping_dyn_shl_u32s(field, o.u(23)));
     o.mul(p, scale)
@@ -401,18 +491,19 @@ const C9: f32 = C1 / 9.0;
 /// through `t⁷` (`accurate = false`, the `Fast` option) or `t⁹`.
 #[inline(always)]
 fn log2_poly<S: Simd>(o: Ops<S>, x: F<S>, accurate: bool) -> F<S> {
+    let c = o.c;
     let (e, m) = split_exponent(o, x);
     // m − 1 is exact (Sterbenz), so t keeps full relative accuracy near x = 1.
-    let t = o.div(o.sub(m, o.f(1.0)), o.add(m, o.f(1.0)));
+    let t = o.div(o.sub(m, o.k(&c.one)), o.add(m, o.k(&c.one)));
     let t2 = o.mul(t, t);
     let inner = if accurate {
-        o.add(o.f(C7), o.mul(t2, o.f(C9)))
+        o.add(o.k(&c.c7), o.mul(t2, o.k(&c.c9)))
     } else {
-        o.f(C7)
+        o.k(&c.c7)
     };
-    let inner = o.add(o.f(C5), o.mul(t2, inner));
-    let inner = o.add(o.f(C3), o.mul(t2, inner));
-    let series = o.mul(t, o.add(o.f(C1), o.mul(t2, inner)));
+    let inner = o.add(o.k(&c.c5), o.mul(t2, inner));
+    let inner = o.add(o.k(&c.c3), o.mul(t2, inner));
+    let series = o.mul(t, o.add(o.k(&c.c1), o.mul(t2, inner)));
     o.add(e, series)
 }
 
@@ -426,16 +517,16 @@ fn eval_power<S: Simd>(o: Ops<S>, x: F<S>, power: Power<f32>) -> F<S> {
         Power::Powf(n) => {
             let y = o.mul(o.f(n), log2_poly(o, x, true));
             // 2ʸ < 2⁻³² = FLUSH_THRESHOLD exactly when y < −32 (also catches NaN).
-            let r = o.sel(o.ge(y, o.f(-32.0)), flush(o, exp2_poly(o, y)), zero);
+            let r = o.sel(o.ge(y, o.k(&o.c.minus_32)), flush(o, exp2_poly(o, y)), zero);
             power_policy(o, x, r)
         }
         Power::Fast(n) => {
             let y = o.mul(o.f(n), log2_poly(o, x, false));
-            let r = o.sel(o.ge(y, o.f(-32.0)), exp2_poly(o, y), zero);
+            let r = o.sel(o.ge(y, o.k(&o.c.minus_32)), exp2_poly(o, y), zero);
             power_policy(o, x, r)
         }
         Power::Schlick(n) => {
-            let lobe = o.div(x, o.add(o.mul(o.f(n), o.sub(o.f(1.0), x)), x));
+            let lobe = o.div(x, o.add(o.mul(o.f(n), o.sub(o.k(&o.c.one), x)), x));
             power_policy(o, x, flush(o, lobe))
         }
         // Not reached: `Integer` goes through `lanes::pow_integer`.
@@ -462,7 +553,7 @@ pub(crate) fn power_lanes(x: &Lanes, power: Power<f32>) -> Lanes {
     if let Power::Integer(e) = power {
         return pow_integer(*x, e);
     }
-    let o = Ops(pulp::Scalar::new());
+    let o = Ops::new(pulp::Scalar::new());
     Lanes(x.0.map(|x| eval_power(o, x, power)))
 }
 
@@ -470,7 +561,7 @@ pub(crate) fn power_lanes(x: &Lanes, power: Power<f32>) -> Lanes {
 /// skips the power, with the same `2ʸ` as the lanes.
 #[inline(always)]
 pub(crate) fn exp2_scalar(y: f32) -> f32 {
-    exp2_poly(Ops(pulp::Scalar::new()), y)
+    exp2_poly(Ops::new(pulp::Scalar::new()), y)
 }
 
 /// [`shade_lanes`](crate::shade_lanes) with the vector operations of
@@ -540,7 +631,7 @@ pub fn shade_lanes_with<S: Simd>(
         Illum::Diffuse => false,
         Illum::Specular => m.ks != Vec3::ZERO,
     };
-    let o = Ops(simd);
+    let o = Ops::opaque(simd);
     let base = m.ke + m.ka * ambient;
     let power = Power::new(m.shininess, options.power);
     let floor = power_floor(power);
@@ -653,6 +744,6 @@ fn channel<S: Simd>(
         None => lit,
     };
     // A NaN is the one value not equal to itself.
-    let finite = o.sel(o.0.equal_f32s(total, total), total, o.f(0.0));
+    let finite = o.sel(o.s.equal_f32s(total, total), total, o.f(0.0));
     o.sel(active, finite, o.f(0.0))
 }

@@ -557,17 +557,9 @@ fn sphere_directions() -> [glam::DVec3; LANES] {
     })
 }
 
-/// A point light at every distance that changes `normalize`'s path, in
-/// sixteen directions that are not along an axis (so the rounding of each
-/// path shows): at and 2·10⁻⁷ beyond unit length, where most squared
-/// lengths are within 6ε of 1 (returned unchanged, not scaled),
-/// 10⁻³…10⁻⁴ (‖L‖² far below 6ε, scaled), and 2⁻⁵⁰…2⁻⁶³ (‖L‖² from
-/// 2⁻¹⁰⁰ to 2⁻¹²⁶, on both sides of the fast path's floor
-/// `MIN_POSITIVE/ε = 2⁻¹⁰³`, below which `normalize` rescales by a power
-/// of two first). Each lane equal to `shade` bit for bit (the exact
-/// options), as `check_lanes` requires.
-#[test]
-fn point_lights_at_every_distance_match_shade() {
+/// A point light at the origin and a shiny material, for the tests that
+/// place points at chosen distances from the light.
+fn light_at_the_origin() -> ([Light; 1], Material) {
     let light = [Light::Point {
         position: Vec3::ZERO,
         intensity: Vec3::new(0.7, 0.6, 0.5),
@@ -579,6 +571,21 @@ fn point_lights_at_every_distance_match_shade() {
         10.0,
         Illum::Specular,
     );
+    (light, m)
+}
+
+/// A point light at every distance that changes `normalize`'s path, in
+/// sixteen directions that are not along an axis (so the rounding of each
+/// path shows): at and 2·10⁻⁷ beyond unit length, where most squared
+/// lengths are within 6ε of 1 (returned unchanged, not scaled),
+/// 10⁻³…10⁻⁴ (‖L‖² far below 6ε, scaled), and 2⁻⁵⁰…2⁻⁶³ (‖L‖² from
+/// 2⁻¹⁰⁰ to 2⁻¹²⁶, on both sides of the fast path's floor
+/// `MIN_POSITIVE/ε = 2⁻¹⁰³`, below which `normalize` rescales by a power
+/// of two first). Each lane equal to `shade` bit for bit (the exact
+/// options), as `check_lanes` requires.
+#[test]
+fn point_lights_at_every_distance_match_shade() {
+    let (light, m) = light_at_the_origin();
     let dirs = sphere_directions();
     let mut unit_but_not_one = 0;
     for scale in [
@@ -643,17 +650,7 @@ fn light_directions_at_the_edge_of_unit_length_match_shade() {
             "length {k}: its square is the intended edge"
         );
     }
-    let light = [Light::Point {
-        position: Vec3::ZERO,
-        intensity: Vec3::new(0.7, 0.6, 0.5),
-    }];
-    let m = material(
-        Vec3::splat(0.1),
-        Vec3::new(0.6, 0.5, 0.4),
-        Vec3::splat(0.5),
-        10.0,
-        Illum::Specular,
-    );
+    let (light, m) = light_at_the_origin();
     let axes = [Vec3::X, Vec3::Y, Vec3::Z, -Vec3::X];
     let points: [SurfacePoint; LANES] = std::array::from_fn(|i| {
         let (axis, length) = (axes[i % 4], lengths[i / 4]);

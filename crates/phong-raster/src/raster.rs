@@ -62,7 +62,7 @@ use crate::options::Shading;
 use crate::par::prelude::*;
 use crate::setup::{Chunk, Payload, SetupTri, TILE};
 use crate::shader::{PixelShader, clamp01_vectors, unit_vectors};
-use crate::simd::{SimdPath, dispatch};
+use crate::simd::{SimdPath, any_word_set, dispatch};
 
 /// Where a band's pixels go: linear floats or 8-bit RGBA, indexed by pixel
 /// (`y·width + x` within the band).
@@ -265,9 +265,7 @@ fn consecutive<S: Simd>(simd: S, at: &[u32; LANES], count: usize) -> bool {
         );
         off = simd.or_u32s(off, simd.select_u32s(fits, none, all));
     }
-    pulp::bytemuck::cast_slice::<_, u32>(core::slice::from_ref(&off))
-        .iter()
-        .all(|&w| w == 0)
+    !any_word_set(simd, off)
 }
 
 /// The little-endian RGBA words (alpha 255) of lanes of clamped colours

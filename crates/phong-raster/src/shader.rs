@@ -23,7 +23,7 @@ use phong_lighting::{
 };
 use pulp::{Simd, WithSimd};
 
-use crate::simd::{SimdPath, dispatch};
+use crate::simd::{SimdPath, any_word_set, dispatch};
 
 use crate::options::Shading;
 use crate::setup::{Chunk, Payload, SetupTri};
@@ -97,13 +97,19 @@ pub(crate) fn clamp01(c: Vec3) -> Vec3 {
     Vec3::new(clamp_unit(c.x), clamp_unit(c.y), clamp_unit(c.z))
 }
 
+/// The squared lengths `‖v‖²` for which [`unit`] and its lane forms scale
+/// by `1/√‖v‖²` directly: far from underflow and overflow.
+const FAST_L2_MIN: f32 = 1e-30;
+/// The upper end of the range of [`FAST_L2_MIN`].
+const FAST_L2_MAX: f32 = 1e30;
+
 /// `v/‖v‖` by one square root and one reciprocal where `‖v‖²` is far from
 /// underflow and overflow (error ≤ 2 ULP per component), otherwise the robust
 /// `phong_math::normalize`; zero for a zero or non-finite `v`.
 #[inline]
 pub(crate) fn unit(v: Vec3) -> Vec3 {
     let l2 = v.dot(v);
-    if (1e-30..=1e30).contains(&l2) {
+    if (FAST_L2_MIN..=FAST_L2_MAX).contains(&l2) {
         v * (1.0 / l2.sqrt())
     } else {
         phong_math::normalize(v).unwrap_or(Vec3::ZERO)
@@ -123,7 +129,7 @@ pub(crate) fn unit_lanes(v: Vec3Lanes, active: LaneMask) -> Vec3Lanes {
         y: v.y * inv,
         z: v.z * inv,
     };
-    let slow = active.and_not(l2.test(|l2| (1e-30..=1e30).contains(&l2)));
+    let slow = active.and_not(l2.test(|l2| (FAST_L2_MIN..=FAST_L2_MAX).contains(&l2)));
     if slow.any() {
         for i in 0..LANES {
             if slow.get(i) {
@@ -156,8 +162,8 @@ pub(crate) fn clamp01_vectors<S: Simd>(simd: S, mut c: Vec3Lanes) -> Vec3Lanes {
 #[inline(always)]
 pub(crate) fn unit_vectors<S: Simd>(simd: S, v: &Vec3Lanes, active: LaneMask) -> Vec3Lanes {
     let (lo, hi, one) = (
-        simd.splat_f32s(1e-30),
-        simd.splat_f32s(1e30),
+        simd.splat_f32s(FAST_L2_MIN),
+        simd.splat_f32s(FAST_L2_MAX),
         simd.splat_f32s(1.0),
     );
     let (none, all) = (simd.splat_u32s(0), simd.splat_u32s(u32::MAX));
@@ -196,25 +202,20 @@ pub(crate) fn unit_vectors<S: Simd>(simd: S, v: &Vec3Lanes, active: LaneMask) ->
             );
         }
     }
-    if pulp::bytemuck::cast_slice::<_, u32>(core::slice::from_ref(&slow))
-        .iter()
-        .any(|&w| w != 0)
-    {
+    if any_word_set(simd, slow) {
         unit_slow(v, &mut out, active);
     }
     out
 }
 
-/// The active lanes of [`unit_vectors`] whose `‖v‖²` is out of range, one
-/// by one through [`unit`] (rare: lengths near underflow or overflow).
+/// Every active lane of [`unit_vectors`] through [`unit`] itself, when
+/// some `‖v‖²` is out of range (rare: lengths near underflow or overflow).
+/// In range `unit` is the vectors' formula, so those lanes keep their bits.
 #[cold]
 #[inline(never)]
 fn unit_slow(v: &Vec3Lanes, out: &mut Vec3Lanes, active: LaneMask) {
-    for i in 0..LANES {
-        let l2 = v.lane(i).dot(v.lane(i));
-        if active.get(i) && !(1e-30..=1e30).contains(&l2) {
-            out.set_lane(i, unit(v.lane(i)));
-        }
+    for i in (0..LANES).filter(|&i| active.get(i)) {
+        out.set_lane(i, unit(v.lane(i)));
     }
 }
 
@@ -447,7 +448,7 @@ impl Soa3 {
         let l2 = self.x * self.x + self.y * self.y + self.z * self.z;
         let inv = Vec4::ONE / l2.map(f32::sqrt);
         let (x, y, z) = (self.x * inv, self.y * inv, self.z * inv);
-        let ok = l2.cmpge(Vec4::splat(1e-30)) & l2.cmple(Vec4::splat(1e30));
+        let ok = l2.cmpge(Vec4::splat(FAST_L2_MIN)) & l2.cmple(Vec4::splat(FAST_L2_MAX));
         let mut out = [
             Vec3::new(x.x, y.x, z.x),
             Vec3::new(x.y, y.y, z.y),

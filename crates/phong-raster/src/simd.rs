@@ -123,6 +123,15 @@ fn best_available() -> SimdPath {
     SimdPath::Baseline
 }
 
+/// Whether any word of `words` is nonzero: an OR of its words, which the
+/// compiler turns into one vector test (the mask tests of the lane code).
+#[inline(always)]
+pub(crate) fn any_word_set<S: Simd>(_simd: S, words: S::u32s) -> bool {
+    pulp::bytemuck::cast_slice::<_, u32>(core::slice::from_ref(&words))
+        .iter()
+        .any(|&w| w != 0)
+}
+
 /// Runs `op` compiled for `path` (already resolved; `Scalar` and `Baseline`
 /// run the baseline code). `op.with_simd` and everything it calls must be
 /// `#[inline(always)]` for the target features to reach it.

@@ -1438,6 +1438,38 @@ mod tests {
     use crate::setup::Plane;
     use proptest::prelude::*;
 
+    /// `consecutive` on every path, against its definition: a run of
+    /// `count` offsets counts as contiguous exactly when no offset among the
+    /// first `count` breaks the sequence (a break beyond `count` does not
+    /// matter). A wrong `false` only loses the one-copy store, and a wrong
+    /// `true` is caught by the image tests; this test sees both.
+    #[test]
+    fn consecutive_is_true_exactly_for_runs_without_a_break() {
+        struct Op([u32; LANES], usize);
+        impl WithSimd for Op {
+            type Output = bool;
+            #[inline(always)]
+            fn with_simd<S: Simd>(self, simd: S) -> bool {
+                consecutive(simd, &self.0, self.1)
+            }
+        }
+        let run: [u32; LANES] = core::array::from_fn(|i| 1000 + i as u32);
+        for path in SimdPath::ALL.into_iter().filter(|p| p.is_available()) {
+            for count in 1..=LANES {
+                assert!(dispatch(path, Op(run, count)), "{path:?}: count {count}");
+                for broken in 1..LANES {
+                    let mut at = run;
+                    at[broken] += 7;
+                    assert_eq!(
+                        dispatch(path, Op(at, count)),
+                        broken >= count,
+                        "{path:?}: count {count}, lane {broken} off by 7"
+                    );
+                }
+            }
+        }
+    }
+
     /// A triangle with pixel corners `v` (any orientation) and depth plane
     /// `z`, set up as the rasterizer needs it, or `None` if it is degenerate
     /// or covers no pixel centre of a 16384² frame.

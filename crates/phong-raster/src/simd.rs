@@ -156,3 +156,38 @@ pub(crate) fn dispatch<Op: WithSimd>(path: SimdPath, op: Op) -> Op::Output {
     let _ = path;
     Simd::vectorize(pulp::Scalar::new(), op)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use phong_lighting::LANES;
+
+    /// `any_word_set` on every path: false for no word set, true for each
+    /// single word (each bit position of it) set. Every caller only skips
+    /// work on `false`, so a wrong `true` changes no image: this is the test
+    /// that sees it.
+    #[test]
+    fn any_word_set_sees_each_word_and_only_set_ones() {
+        struct Op([u32; LANES]);
+        impl WithSimd for Op {
+            type Output = bool;
+            #[inline(always)]
+            fn with_simd<S: Simd>(self, simd: S) -> bool {
+                S::as_simd_u32s(&self.0)
+                    .0
+                    .iter()
+                    .any(|&v| any_word_set(simd, v))
+            }
+        }
+        for path in SimdPath::ALL.into_iter().filter(|p| p.is_available()) {
+            assert!(!dispatch(path, Op([0; LANES])), "{path:?}: all zero");
+            for lane in 0..LANES {
+                for bit in [0, 17, 31] {
+                    let mut words = [0; LANES];
+                    words[lane] = 1 << bit;
+                    assert!(dispatch(path, Op(words)), "{path:?}: lane {lane} bit {bit}");
+                }
+            }
+        }
+    }
+}

@@ -1171,18 +1171,17 @@ impl PhongQueue {
             )]
             let px = x0 + s as i32;
             let at = self.len;
-            let (pos, mut nrm, [b0, b1, b2]) = phong_lanes(simd, t, a, px, py);
+            phong_lanes(simd, t, a, (px, py), count, self.slots(at));
             if slerp {
+                // The normals again, by SLERP (rare and slow): the same
+                // barycentrics as `phong_lanes`'.
                 for i in 0..count {
-                    let v = phong_math::barycentric_slerp(a.n, [b0.0[i], b1.0[i], b2.0[i]]);
-                    nrm[0].0[i] = v.x;
-                    nrm[1].0[i] = v.y;
-                    nrm[2].0[i] = v.z;
+                    let b = t.barycentrics(px + column_offset(i), py);
+                    let v = phong_math::barycentric_slerp(a.n, b);
+                    for (n, v) in self.n.iter_mut().zip(v.to_array()) {
+                        n[at + i] = v;
+                    }
                 }
-            }
-            for c in 0..3 {
-                self.p[c][at..at + LANES].copy_from_slice(&pos[c].0);
-                self.n[c][at..at + LANES].copy_from_slice(&nrm[c].0);
             }
             // The pixels' indices in the band, `first + lane`, and their
             // material, a vector at a time (as a loop over the lanes the
@@ -1200,6 +1199,20 @@ impl PhongQueue {
             self.len += count;
             s += count;
         }
+    }
+
+    /// The queue's position and normal channels (`p.x, p.y, p.z, n.x, n.y,
+    /// n.z`) at pixels `at..at + LANES`, where a run's block is written.
+    #[inline(always)]
+    fn slots(&mut self, at: usize) -> [&mut [f32; LANES]; 6] {
+        let [px, py, pz] = &mut self.p;
+        let [nx, ny, nz] = &mut self.n;
+        [px, py, pz, nx, ny, nz].map(|c| {
+            let block: &mut [f32] = &mut c[at..at + LANES];
+            block
+                .try_into()
+                .unwrap_or_else(|_| unreachable!("LANES lanes"))
+        })
     }
 
     /// Lights the queue in blocks of up to sixteen pixels of one material
@@ -1388,34 +1401,37 @@ fn barycentric_vector<S: Simd>(simd: S, t: &SetupTri, d: S::f32s, dy: f32) -> [S
 
 /// The interpolated positions `p₀ + β₁e₁ + β₂e₂` and normals `Σ βᵢnᵢ` of
 /// Phong attributes `a` at the sixteen pixels (`x`..`x + 15`, `y`) of
-/// triangle `t`, and the barycentrics, per channel, in the scalar path's
-/// order (so bit-identical to it), with `simd`'s vector operations, as
-/// [`gouraud_lanes`] does.
+/// triangle `t`, per channel, in the scalar path's order (so bit-identical
+/// to it), with `simd`'s vector operations, as [`gouraud_lanes`] does.
+/// They are written straight into `out` (the queue's `p.x, p.y, p.z, n.x,
+/// n.y, n.z` at the run's block): computed into a local block and copied,
+/// they went through the stack (about 1.5 instructions per pixel).
 #[inline(always)]
 fn phong_lanes<S: Simd>(
     simd: S,
     t: &SetupTri,
     a: &crate::setup::PhongAttrs,
-    x: i32,
-    y: i32,
-) -> ([Lanes; 3], [Lanes; 3], [Lanes; 3]) {
+    (x, y): (i32, i32),
+    count: usize,
+    out: [&mut [f32; LANES]; 6],
+) {
     let (d, dy) = lane_columns(t, x, y);
     let (p0, e1, e2) = (a.p0.to_array(), a.e1.to_array(), a.e2.to_array());
     let n = a.n.map(|v| v.to_array());
-    let mut pos = [Lanes::ZERO; 3];
-    let mut nrm = [Lanes::ZERO; 3];
-    let mut bary = [Lanes::ZERO; 3];
-    for (k, &d) in vectors::<S>(&d).iter().enumerate() {
+    let [ox, oy, oz, nx, ny, nz] = out.map(|o| S::as_mut_simd_f32s(o).0);
+    let (pos, nrm) = ([ox, oy, oz], [nx, ny, nz]);
+    let needed = count.div_ceil(size_of::<S::f32s>() / size_of::<f32>());
+    for (k, &d) in vectors::<S>(&d).iter().enumerate().take(needed) {
         let [b0, b1, b2] = barycentric_vector(simd, t, d, dy);
         for c in 0..3 {
-            vectors_mut::<S>(&mut pos[c])[k] = simd.add_f32s(
+            pos[c][k] = simd.add_f32s(
                 simd.add_f32s(
                     simd.splat_f32s(p0[c]),
                     simd.mul_f32s(b1, simd.splat_f32s(e1[c])),
                 ),
                 simd.mul_f32s(b2, simd.splat_f32s(e2[c])),
             );
-            vectors_mut::<S>(&mut nrm[c])[k] = simd.add_f32s(
+            nrm[c][k] = simd.add_f32s(
                 simd.add_f32s(
                     simd.mul_f32s(b0, simd.splat_f32s(n[0][c])),
                     simd.mul_f32s(b1, simd.splat_f32s(n[1][c])),
@@ -1423,11 +1439,7 @@ fn phong_lanes<S: Simd>(
                 simd.mul_f32s(b2, simd.splat_f32s(n[2][c])),
             );
         }
-        for (b, v) in bary.iter_mut().zip([b0, b1, b2]) {
-            vectors_mut::<S>(b)[k] = v;
-        }
     }
-    (pos, nrm, bary)
 }
 
 #[cfg(test)]

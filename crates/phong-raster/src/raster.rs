@@ -1171,17 +1171,19 @@ impl PhongQueue {
             )]
             let px = x0 + s as i32;
             let at = self.len;
-            phong_lanes(simd, t, a, (px, py), count, self.slots(at));
             if slerp {
-                // The normals again, by SLERP (rare and slow): the same
-                // barycentrics as `phong_lanes`'.
+                // The normals again, by SLERP (rare and slow).
+                let out = self.slots(at);
+                let [b0, b1, b2] = phong_lanes::<S, true>(simd, t, a, (px, py), count, out);
                 for i in 0..count {
-                    let b = t.barycentrics(px + column_offset(i), py);
+                    let b = [b0.0[i], b1.0[i], b2.0[i]];
                     let v = phong_math::barycentric_slerp(a.n, b);
                     for (n, v) in self.n.iter_mut().zip(v.to_array()) {
                         n[at + i] = v;
                     }
                 }
+            } else {
+                phong_lanes::<S, false>(simd, t, a, (px, py), count, self.slots(at));
             }
             // The pixels' indices in the band, `first + lane`, and their
             // material, a vector at a time (as a loop over the lanes the
@@ -1404,23 +1406,29 @@ fn barycentric_vector<S: Simd>(simd: S, t: &SetupTri, d: S::f32s, dy: f32) -> [S
 /// triangle `t`, per channel, in the scalar path's order (so bit-identical
 /// to it), with `simd`'s vector operations, as [`gouraud_lanes`] does.
 /// They are written straight into `out` (the queue's `p.x, p.y, p.z, n.x,
-/// n.y, n.z` at the run's block): computed into a local block and copied,
-/// they went through the stack (about 1.5 instructions per pixel).
+/// n.y, n.z` at the run's block), and only the vectors that hold one of
+/// the `count` pixels: computed whole into a local block and copied, they
+/// went through the stack (about 2.3 instructions per pixel). The lanes
+/// past `count` keep stale values, which the lighting masks off. With
+/// `KEEP_BARYCENTRICS` (Phong-SLERP) it returns the barycentrics
+/// `[β₀, β₁, β₂]` of the same lanes, else zeros (a run-time flag cost
+/// Phong half a million instructions a frame).
 #[inline(always)]
-fn phong_lanes<S: Simd>(
+fn phong_lanes<S: Simd, const KEEP_BARYCENTRICS: bool>(
     simd: S,
     t: &SetupTri,
     a: &crate::setup::PhongAttrs,
     (x, y): (i32, i32),
     count: usize,
     out: [&mut [f32; LANES]; 6],
-) {
+) -> [Lanes; 3] {
     let (d, dy) = lane_columns(t, x, y);
     let (p0, e1, e2) = (a.p0.to_array(), a.e1.to_array(), a.e2.to_array());
     let n = a.n.map(|v| v.to_array());
     let [ox, oy, oz, nx, ny, nz] = out.map(|o| S::as_mut_simd_f32s(o).0);
     let (pos, nrm) = ([ox, oy, oz], [nx, ny, nz]);
     let needed = count.div_ceil(size_of::<S::f32s>() / size_of::<f32>());
+    let mut bary = [Lanes::ZERO; 3];
     for (k, &d) in vectors::<S>(&d).iter().enumerate().take(needed) {
         let [b0, b1, b2] = barycentric_vector(simd, t, d, dy);
         for c in 0..3 {
@@ -1439,7 +1447,13 @@ fn phong_lanes<S: Simd>(
                 simd.mul_f32s(b2, simd.splat_f32s(n[2][c])),
             );
         }
+        if KEEP_BARYCENTRICS {
+            for (b, v) in bary.iter_mut().zip([b0, b1, b2]) {
+                vectors_mut::<S>(b)[k] = v;
+            }
+        }
     }
+    bary
 }
 
 #[cfg(test)]

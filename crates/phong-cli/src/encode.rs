@@ -127,7 +127,9 @@ fn encode_fast(width: u32, height: u32, rgba: &[u8], parts: usize) -> Result<Vec
     } else {
         zlib
     };
-    let mut out = Vec::new();
+    // The signature and the IHDR, IDAT and IEND chunks' headers and CRCs.
+    let chunks = zlib.len().div_ceil(MAX_CHUNK).max(1);
+    let mut out = Vec::with_capacity(zlib.len() + 8 + 25 + 12 * chunks + 12);
     let mut encoder = png::Encoder::new(&mut out, width, height);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
@@ -150,8 +152,13 @@ const MAX_CHUNK: usize = 0x7fff_ffff;
 /// as the `png` crate feeds it (its output depends on where the calls split
 /// the data).
 fn deflate_part(rows: &[u8], row_in: usize, row_out: usize) -> Result<Vec<u8>> {
+    // Room for the part's filtered bytes: a stream larger than that is
+    // replaced by stored blocks anyway, and the pages not written to cost
+    // nothing, where growing the vector copies it and faults its pages in
+    // anew at every doubling.
+    let room = rows.len() / row_in.max(1) * row_out + 64;
     let mut compressor =
-        fdeflate::Compressor::new(Vec::new()).context("encoding the PNG: deflate")?;
+        fdeflate::Compressor::new(Vec::with_capacity(room)).context("encoding the PNG: deflate")?;
     let mut filtered = vec![0u8; BAND_ROWS * row_out];
     for band in rows.chunks(row_in * BAND_ROWS) {
         for (o, row) in filtered
@@ -183,7 +190,9 @@ const ADLER_BASE: u128 = 65_521;
 /// One zlib stream of the parts' data in turn (the module docs say how).
 /// `None` when a stream is not as `fdeflate` writes it.
 fn join_streams(parts: &[Part]) -> Option<Vec<u8>> {
-    let mut out = Vec::new();
+    // Each part adds at most six bytes (a padding byte and an empty stored
+    // block) to its stream.
+    let mut out = Vec::with_capacity(parts.iter().map(|p| p.stream.len() + 6).sum());
     // The Adler-32 of no bytes.
     let mut adler = 1u32;
     for (k, part) in parts.iter().enumerate() {

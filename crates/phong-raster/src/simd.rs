@@ -1,8 +1,11 @@
 //! Which instruction set the tile loop runs with, chosen at run time.
 //!
 //! The hot loop (visibility, interpolation, lighting over
-//! [`phong_lighting::LANES`] lanes) is written once, as plain loops over
-//! fixed-size lane arrays with every function `#[inline(always)]`. The
+//! [`phong_lighting::LANES`] lanes) is written once, generic over a
+//! [`pulp::Simd`] token, with every function `#[inline(always)]`: the
+//! lighting, the interpolation, the unit vectors, the clamp and the colour
+//! packing with the token's vector operations, the visibility pass as plain
+//! loops over fixed-size lane arrays that the compiler vectorises. The
 //! [`pulp`] crate compiles that one body several times, each inside a
 //! function with different `#[target_feature]`s (AVX-512, AVX2 + FMA, the
 //! target's baseline: SSE2 on x86-64, NEON on aarch64), and picks the widest

@@ -156,7 +156,7 @@ fn deflate_part(rows: &[u8], row_in: usize, row_out: usize) -> Result<Vec<u8>> {
     // replaced by stored blocks anyway, and the pages not written to cost
     // nothing, where growing the vector copies it and faults its pages in
     // anew at every doubling.
-    let room = rows.len() / row_in.max(1) * row_out + 64;
+    let room = part_room(rows.len() / row_in.max(1), row_out);
     let mut compressor =
         fdeflate::Compressor::new(Vec::with_capacity(room)).context("encoding the PNG: deflate")?;
     let mut filtered = vec![0u8; BAND_ROWS * row_out];
@@ -172,6 +172,13 @@ fn deflate_part(rows: &[u8], row_in: usize, row_out: usize) -> Result<Vec<u8>> {
         }
     }
     compressor.finish().context("encoding the PNG: deflate")
+}
+
+/// The room reserved for the deflate stream of `rows` filtered rows of
+/// `row_out` bytes: their size and 64 bytes (the zlib header, the code
+/// table and the trailer).
+fn part_room(rows: usize, row_out: usize) -> usize {
+    rows * row_out + 64
 }
 
 /// One part's zlib stream, of `len` bytes before deflating.
@@ -436,6 +443,21 @@ mod tests {
             image::codecs::png::CompressionType::Fast,
         )
         .expect("the reference encoder takes any non-empty image")
+    }
+
+    /// A part's stream is written into the room reserved for it, its
+    /// filtered size and 64 bytes: the vector is never regrown (it would
+    /// then hold more than that), and the room is what it says.
+    #[test]
+    fn a_part_is_deflated_into_its_reserved_room() {
+        let (w, h) = (97u32, 130u32);
+        let rgba = render_like(w, h);
+        let (row_in, row_out) = (4 * w as usize, 1 + 3 * w as usize);
+        let stream = deflate_part(&rgba, row_in, row_out).expect("deflates");
+        let room = h as usize * (1 + 3 * w as usize) + 64;
+        assert!(stream.len() < room, "{} bytes", stream.len());
+        assert_eq!(stream.capacity(), room);
+        assert_eq!(part_room(h as usize, row_out), room);
     }
 
     /// An image of smooth gradients and flat areas, as renders are.

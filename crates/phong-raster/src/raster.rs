@@ -209,9 +209,9 @@ impl Sink for Rgba8<'_> {
         // are consecutive, one copy (a vector store) instead of a store
         // per pixel.
         let first = at[0];
-        let consecutive = consecutive(simd, at, count);
+        let contiguous = consecutive(simd, at, count);
         let start = first as usize;
-        if consecutive && let Some(block) = self.bytes.get_mut(4 * start..4 * (start + count)) {
+        if contiguous && let Some(block) = self.bytes.get_mut(4 * start..4 * (start + count)) {
             for (px, w) in block.as_chunks_mut::<4>().0.iter_mut().zip(word) {
                 *px = w.to_le_bytes();
             }
@@ -1407,9 +1407,10 @@ fn barycentric_vector<S: Simd>(simd: S, t: &SetupTri, d: S::f32s, dy: f32) -> [S
 /// to it), with `simd`'s vector operations, as [`gouraud_lanes`] does.
 /// They are written straight into `out` (the queue's `p.x, p.y, p.z, n.x,
 /// n.y, n.z` at the run's block), and only the vectors that hold one of
-/// the `count` pixels: computed whole into a local block and copied, they
-/// went through the stack (about 2.3 instructions per pixel). The lanes
-/// past `count` keep stale values, which the lighting masks off. With
+/// the `count` pixels. (Computed whole into a local block and then copied
+/// into the queue, they went through the stack: about 2.3 instructions per
+/// pixel.) The lanes past `count` keep stale values, which the lighting
+/// masks off. With
 /// `KEEP_BARYCENTRICS` (Phong-SLERP) it returns the barycentrics
 /// `[β₀, β₁, β₂]` of the same lanes, else zeros (a run-time flag cost
 /// Phong half a million instructions a frame).

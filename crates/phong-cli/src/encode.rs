@@ -2,10 +2,11 @@
 //!
 //! The default (`--png fast`) is the `png` crate's fast mode (the Sub filter,
 //! `fdeflate`'s compressor fed row by row), split across the machine's
-//! threads: the rows are cut into as many parts as there are threads (one
-//! part per 64 rows at most), each part is filtered and deflated on its own
-//! thread, and the parts' deflate streams are joined into one zlib stream,
-//! as `pigz` joins its blocks (Adler, *pigz*; RFC 1951 §3.2.3–3.2.4):
+//! threads: the rows are cut into four parts per thread (none under 64
+//! rows), the parts are filtered and deflated on rayon's pool, and their
+//! deflate streams are joined into one zlib stream, as `pigz` joins its
+//! blocks (Adler, *pigz*; RFC 1951 §3.2.3–3.2.4), each part's piece of it in
+//! IDAT chunks of its own (so the pieces are never copied into one buffer):
 //!
 //! - every part but the last has its one block marked not final (`BFINAL`,
 //!   the first bit after the zlib header, cleared);
@@ -31,17 +32,25 @@
 use std::sync::OnceLock;
 
 use anyhow::{Context, Result};
+use rayon::prelude::*;
 
 use crate::cli::PngSize;
 
-/// Rows filtered at a time, and the fewest rows a part gets: a band of a
-/// 1080p frame is 360 KB of RGB, which stays in the caches between the
-/// filter and deflate.
-const BAND_ROWS: usize = 64;
+/// The fewest rows a part gets: below that, its dispatch and its stream
+/// cost more than its share of the work.
+const PART_ROWS: usize = 64;
 
-/// At most this many parts (and threads): joining costs a few bytes and a
-/// copy of each part's stream.
-const MAX_PARTS: usize = 8;
+/// Parts per thread: a render's rows do not cost the same (flat background
+/// deflates as runs of zeros, eight bytes a step; shaded surfaces byte by
+/// byte), so with one part per thread one thread waited for the other. On
+/// the 1080p default render, one-shot, the encoding's median was 5.17 ms
+/// with one part per thread, 4.36 ms with two and 4.15 ms with four, for
+/// 420 bytes more in 460 KB.
+const PARTS_PER_THREAD: usize = 4;
+
+/// At most this many parts: each costs its block's code table (51 bytes)
+/// and 4 or 5 bytes to join.
+const MAX_PARTS: usize = 32;
 
 /// PNG bytes (RGB, 8 bits) of an RGBA8 buffer of `width`×`height` pixels
 /// (alpha is dropped).
@@ -63,20 +72,27 @@ pub fn encode_png(width: u32, height: u32, rgba: &[u8], size: PngSize) -> Result
     );
     match size {
         PngSize::Fast => {
-            let threads = std::thread::available_parallelism().map_or(1, usize::from);
+            let threads = rayon::current_num_threads();
             encode_fast(width, height, rgba, part_count(height, threads))
         }
         PngSize::Small => encode_small(width, height, rgba),
     }
 }
 
-/// Parts for an image of `height` rows on `threads` threads: one per thread,
-/// none shorter than a band, at most [`MAX_PARTS`]; one when joining
-/// streams does not work with this `fdeflate` (checked once per process).
+/// Parts for an image of `height` rows on `threads` threads: one on one
+/// thread, else [`PARTS_PER_THREAD`] per thread, none shorter than
+/// [`PART_ROWS`], at most [`MAX_PARTS`]; one when joining streams does not
+/// work with this `fdeflate` (checked once per process).
 fn part_count(height: u32, threads: usize) -> usize {
     static JOINS: OnceLock<bool> = OnceLock::new();
+    if threads <= 1 {
+        return 1;
+    }
     let rows = usize::try_from(height).unwrap_or(usize::MAX);
-    let parts = threads.min(rows / BAND_ROWS).clamp(1, MAX_PARTS);
+    let parts = threads
+        .saturating_mul(PARTS_PER_THREAD)
+        .min(rows / PART_ROWS)
+        .clamp(1, MAX_PARTS);
     if *JOINS.get_or_init(|| streams_join(fdeflate_stream)) {
         parts
     } else {
@@ -84,8 +100,10 @@ fn part_count(height: u32, threads: usize) -> usize {
     }
 }
 
-/// The `png` crate's fast mode in `parts` parts of rows, each deflated on a
-/// thread of its own (the last on the caller's).
+/// The `png` crate's fast mode in `parts` parts of rows, deflated on
+/// rayon's global pool (whose threads the frame has just run on: a thread
+/// spawned here started up to 3 ms late on a 2-vCPU virtual machine, queued
+/// behind its parent), each into the IDAT chunks of its own piece.
 fn encode_fast(width: u32, height: u32, rgba: &[u8], parts: usize) -> Result<Vec<u8>> {
     let w = usize::try_from(width).unwrap_or(0);
     let h = usize::try_from(height).unwrap_or(0);
@@ -94,51 +112,47 @@ fn encode_fast(width: u32, height: u32, rgba: &[u8], parts: usize) -> Result<Vec
     let row_out = 1 + 3 * w;
     // Part k: rows k·h/parts up to (k + 1)·h/parts.
     let rows_of = |k: usize| &rgba[k * h / parts * row_in..(k + 1) * h / parts * row_in];
-    let streams = std::thread::scope(|s| -> Result<Vec<Vec<u8>>> {
-        let others: Vec<_> = (0..parts - 1)
-            .map(|k| s.spawn(move || deflate_part(rows_of(k), row_in, row_out)))
-            .collect();
-        let last = deflate_part(rows_of(parts - 1), row_in, row_out);
-        let mut streams = Vec::with_capacity(parts);
-        for t in others {
-            streams.push(
-                t.join()
-                    .map_err(|_| anyhow::anyhow!("encoding the PNG: a deflate thread failed"))??,
-            );
-        }
-        streams.push(last?);
-        Ok(streams)
-    })?;
-    // One part's stream is kept as it is (its Adler-32 combined with that of
-    // no bytes is its own).
-    let parts: Vec<Part> = streams
-        .into_iter()
-        .enumerate()
-        .map(|(k, stream)| Part {
-            stream,
-            len: rows_of(k).len() / row_in * row_out,
+    let mut streams = (0..parts)
+        .into_par_iter()
+        .map(|k| {
+            let rows = rows_of(k);
+            Ok(Part {
+                stream: deflate_part(rows, row_in, row_out)?,
+                len: rows.len() / row_in * row_out,
+            })
         })
-        .collect();
-    let zlib = join_streams(&parts).context("encoding the PNG: joining the deflate streams")?;
+        .collect::<Result<Vec<Part>>>()?;
+    let pieces = seam(&mut streams).context("encoding the PNG: joining the deflate streams")?;
     // As the `png` crate does: stored blocks when deflate would be larger.
-    let raw_len = row_out * h;
-    let zlib = if zlib.len() > fdeflate::StoredOnlyCompressor::<()>::compressed_size(raw_len) {
-        stored(rgba, row_in)?
+    let deflated: usize = pieces.iter().map(|p| p.len()).sum();
+    if deflated > fdeflate::StoredOnlyCompressor::<()>::compressed_size(row_out * h) {
+        png_file(width, height, &[&stored(rgba, row_in)?])
     } else {
-        zlib
-    };
-    // The signature and the IHDR, IDAT and IEND chunks' headers and CRCs.
-    let chunks = zlib.len().div_ceil(MAX_CHUNK).max(1);
-    let mut out = Vec::with_capacity(zlib.len() + 8 + 25 + 12 * chunks + 12);
+        png_file(width, height, &pieces)
+    }
+}
+
+/// The PNG file of a `width`×`height` RGB image whose zlib stream is
+/// `pieces` in turn: the signature, the IHDR chunk, each piece in IDAT
+/// chunks of its own (a PNG's zlib stream may be cut between IDAT chunks
+/// anywhere, PNG §10.7), and the IEND chunk, in one allocation.
+fn png_file(width: u32, height: u32, pieces: &[&[u8]]) -> Result<Vec<u8>> {
+    let data: usize = pieces.iter().map(|p| p.len()).sum();
+    let chunks: usize = pieces.iter().map(|p| p.len().div_ceil(MAX_CHUNK)).sum();
+    // The signature (8 bytes), the IHDR (25) and IEND (12) chunks, and the
+    // length, type and CRC (12) around each IDAT chunk's data.
+    let mut out = Vec::with_capacity(8 + 25 + data + 12 * chunks + 12);
     let mut encoder = png::Encoder::new(&mut out, width, height);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
     let mut writer = encoder.write_header().context("encoding the PNG")?;
-    // One IDAT chunk holds up to 2³¹ − 1 bytes.
-    for chunk in zlib.chunks(MAX_CHUNK) {
-        writer
-            .write_chunk(png::chunk::IDAT, chunk)
-            .context("encoding the PNG")?;
+    for piece in pieces {
+        // One IDAT chunk holds up to 2³¹ − 1 bytes.
+        for chunk in piece.chunks(MAX_CHUNK) {
+            writer
+                .write_chunk(png::chunk::IDAT, chunk)
+                .context("encoding the PNG")?;
+        }
     }
     writer.finish().context("encoding the PNG")?;
     Ok(out)
@@ -159,17 +173,13 @@ fn deflate_part(rows: &[u8], row_in: usize, row_out: usize) -> Result<Vec<u8>> {
     let room = part_room(rows.len() / row_in.max(1), row_out);
     let mut compressor =
         fdeflate::Compressor::new(Vec::with_capacity(room)).context("encoding the PNG: deflate")?;
-    let mut filtered = vec![0u8; BAND_ROWS * row_out];
-    for band in rows.chunks(row_in * BAND_ROWS) {
-        for (o, row) in filtered
-            .chunks_exact_mut(row_out)
-            .zip(band.chunks_exact(row_in))
-        {
-            sub_filter(row, o);
-            compressor
-                .write_data(o)
-                .context("encoding the PNG: deflate")?;
-        }
+    // One row's buffer, which stays in the first-level cache.
+    let mut filtered = vec![0u8; row_out];
+    for row in rows.chunks_exact(row_in) {
+        sub_filter(row, &mut filtered);
+        compressor
+            .write_data(&filtered)
+            .context("encoding the PNG: deflate")?;
     }
     compressor.finish().context("encoding the PNG: deflate")
 }
@@ -194,42 +204,55 @@ const ADLER: usize = 4;
 /// The Adler-32 modulus (RFC 1950 §8.2).
 const ADLER_BASE: u128 = 65_521;
 
-/// One zlib stream of the parts' data in turn (the module docs say how).
-/// `None` when a stream is not as `fdeflate` writes it.
-fn join_streams(parts: &[Part]) -> Option<Vec<u8>> {
-    // Each part adds at most six bytes (a padding byte and an empty stored
-    // block) to its stream.
-    let mut out = Vec::with_capacity(parts.iter().map(|p| p.stream.len() + 6).sum());
+/// Makes the parts' zlib streams consecutive pieces of one zlib stream
+/// (the module docs say how), in place: each stream's Adler-32 trailer is
+/// cut, the combined one is put at the end of the last, and every stream
+/// but the last has its block marked not final and is padded to a byte
+/// boundary by an empty stored block. The pieces are the streams, less the
+/// zlib header of all but the first. `None` when a stream is not as
+/// `fdeflate` writes it.
+fn seam(parts: &mut [Part]) -> Option<Vec<&[u8]>> {
+    let count = parts.len();
     // The Adler-32 of no bytes.
     let mut adler = 1u32;
-    for (k, part) in parts.iter().enumerate() {
-        let (body, trailer) = part.stream.split_last_chunk::<ADLER>()?;
-        let (header, data) = body.split_first_chunk::<ZLIB_HEADER>()?;
-        let (&first, rest) = data.split_first()?;
-        let &last = data.last()?;
-        adler = adler32_combine(adler, u32::from_be_bytes(*trailer), part.len);
-        if k == 0 {
-            out.extend_from_slice(header);
+    for (k, part) in parts.iter_mut().enumerate() {
+        let stream = &mut part.stream;
+        // The header, one byte of deflate data at least, and the trailer.
+        if stream.len() < ZLIB_HEADER + 1 + ADLER {
+            return None;
         }
-        if k + 1 == parts.len() {
-            out.extend_from_slice(data);
+        let (body, trailer) = stream.split_last_chunk::<ADLER>()?;
+        adler = adler32_combine(adler, u32::from_be_bytes(*trailer), part.len);
+        let last = *body.last()?;
+        stream.truncate(stream.len() - ADLER);
+        if k + 1 == count {
+            stream.extend_from_slice(&adler.to_be_bytes());
             break;
         }
         // The block is not the last: BFINAL, bit 0 of its first byte, cleared.
-        out.push(first & !1);
-        out.extend_from_slice(rest);
+        stream[ZLIB_HEADER] &= !1;
         // The end-of-block code ends at the last byte's highest set bit.
         if last == 0 {
             return None;
         }
-        let pad = last.leading_zeros();
-        if pad < 3 {
-            out.push(0);
+        if last.leading_zeros() < 3 {
+            stream.push(0);
         }
-        out.extend_from_slice(&[0x00, 0x00, 0xff, 0xff]);
+        stream.extend_from_slice(&[0x00, 0x00, 0xff, 0xff]);
     }
-    out.extend_from_slice(&adler.to_be_bytes());
-    Some(out)
+    Some(
+        parts
+            .iter()
+            .enumerate()
+            .map(|(k, p)| &p.stream[if k == 0 { 0 } else { ZLIB_HEADER }..])
+            .collect(),
+    )
+}
+
+/// One zlib stream of the parts' data in turn: their [`seam`]ed pieces
+/// joined.
+fn join_streams(parts: &mut [Part]) -> Option<Vec<u8>> {
+    seam(parts).map(|pieces| pieces.concat())
 }
 
 /// The Adler-32 of `x ‖ y` from that of `x` (`a`) and that of `y` (`b`,
@@ -264,17 +287,19 @@ fn streams_join(compress: impl Fn(&[u8]) -> Option<Vec<u8>>) -> bool {
         })
         .collect();
     parts
-        .and_then(|p| join_streams(&p))
+        .and_then(|mut p| join_streams(&mut p))
         .and_then(|z| fdeflate::decompress_to_vec(&z).ok())
         .is_some_and(|got| got == samples.concat())
 }
 
-/// The samples of [`streams_join`]: runs of 0 to 23 bytes of a value that
+/// The samples of [`streams_join`]: runs of 0 to 8 bytes of a value that
 /// `fdeflate` codes in an odd number of bits, so that eight consecutive
-/// lengths end their streams' last codes at the eight bits of a byte.
+/// lengths end their streams' last codes at the eight bits of a byte. (Each
+/// sample is a block with its own code table, which inflating builds anew:
+/// the 24 samples this check had took 0.11 ms, once per process.)
 fn join_samples() -> Vec<Vec<u8>> {
     const BYTE: u8 = 7;
-    (0..24).map(|k| vec![BYTE; k]).collect()
+    (0..9).map(|k| vec![BYTE; k]).collect()
 }
 
 /// `data` as one `fdeflate` zlib stream.
@@ -460,6 +485,18 @@ mod tests {
         assert_eq!(part_room(h as usize, row_out), room);
     }
 
+    /// The file is written into the room reserved for it, which is its
+    /// size: in one part and in several, each its own IDAT chunk.
+    #[test]
+    fn the_file_is_written_into_room_of_its_size() {
+        let (w, h) = (97u32, 4 * PART_ROWS as u32);
+        let rgba = render_like(w, h);
+        for parts in [1, 2, 4] {
+            let png = encode_fast(w, h, &rgba, parts).expect("encodes");
+            assert_eq!(png.capacity(), png.len(), "{parts} parts");
+        }
+    }
+
     /// An image of smooth gradients and flat areas, as renders are.
     fn render_like(width: u32, height: u32) -> Vec<u8> {
         let mut rgba = Vec::new();
@@ -488,7 +525,7 @@ mod tests {
     /// of several bands (a partial last band included).
     #[test]
     fn fast_png_of_one_part_is_the_image_crates_fast_png_byte_for_byte() {
-        let (w, h) = (301, 2 * BAND_ROWS as u32 + 17);
+        let (w, h) = (301, 2 * PART_ROWS as u32 + 17);
         let rgba = render_like(w, h);
         let got = encode_fast(w, h, &rgba, 1).expect("encodes");
         assert_eq!(got, reference(w, h, &rgba), "fast PNG differs from image's");
@@ -508,13 +545,13 @@ mod tests {
         out
     }
 
-    /// In 2 to 8 parts (parts of unequal rows included), the file decodes
+    /// In 2 to [`MAX_PARTS`] parts (parts of unequal rows included), the file decodes
     /// to the input's pixels, and its zlib stream inflates, Adler-32 checked
     /// (PNG decoders skip that check), to the same filtered rows as one
     /// part's.
     #[test]
     fn fast_png_in_parts_decodes_to_the_pixels() {
-        let (w, h) = (301, 8 * BAND_ROWS as u32 + 17);
+        let (w, h) = (301, 8 * PART_ROWS as u32 + 17);
         let rgba = render_like(w, h);
         let rgb: Vec<u8> = rgba
             .chunks_exact(4)
@@ -527,24 +564,31 @@ mod tests {
             assert_eq!(decode(&png), (w, h, rgb.clone()), "{parts} parts");
             let got = fdeflate::decompress_to_vec(&idat(&png)).expect("a valid zlib stream");
             assert!(got == rows, "{parts} parts: other filtered rows");
-            // Each join adds 4 or 5 bytes to the parts' streams, whose own
-            // zlib wrapping (6 bytes) and block headers (51 bytes) remain.
+            // Each part after the first adds its block's code table (51
+            // bytes and 5 bits), 4 or 5 bytes to join it, the 12 bytes of
+            // its IDAT chunk's length, type and CRC, and a few bits where a
+            // run of zeros is cut in two at its first row.
             assert!(
-                png.len() <= one.len() + parts * 64,
+                png.len() <= one.len() + (parts - 1) * 72,
                 "{parts} parts: {} bytes",
                 png.len()
             );
         }
     }
 
-    /// The CLI's choice of parts: one per thread, none under a band of rows.
+    /// The CLI's choice of parts: four per thread on more than one, none
+    /// under a band of rows.
     #[test]
     fn parts_follow_the_threads_and_the_rows() {
-        assert_eq!(part_count(1080, 2), 2);
+        assert_eq!(part_count(1080, 2), 8);
+        assert_eq!(part_count(1080, 3), 12);
         assert_eq!(part_count(1080, 1), 1);
-        assert_eq!(part_count(1080, 64), MAX_PARTS);
-        assert_eq!(part_count(2 * BAND_ROWS as u32 - 1, 2), 1);
-        assert_eq!(part_count(2 * BAND_ROWS as u32, 2), 2);
+        assert_eq!(part_count(1080, 64), 1080 / PART_ROWS);
+        assert_eq!(part_count(u32::MAX, 64), MAX_PARTS);
+        assert_eq!(part_count(u32::MAX, usize::MAX), MAX_PARTS);
+        assert_eq!(part_count(2 * PART_ROWS as u32 - 1, 2), 1);
+        assert_eq!(part_count(2 * PART_ROWS as u32, 2), 2);
+        assert_eq!(part_count(5 * PART_ROWS as u32, 2), 5);
         assert_eq!(part_count(1, 8), 1);
     }
 
@@ -597,7 +641,7 @@ mod tests {
             stream: vec![0x78, 0x01, 0, 0, 0],
             len: 0,
         };
-        assert!(join_streams(&[short]).is_none());
+        assert!(join_streams(&mut [short]).is_none());
         let zero_end = Part {
             stream: vec![0x78, 0x01, 0xed, 0, 0, 0, 0, 1],
             len: 3,
@@ -606,7 +650,7 @@ mod tests {
             stream: vec![0x78, 0x01, 0xed, 1, 0, 0, 0, 1],
             len: 3,
         };
-        assert!(join_streams(&[zero_end, ok]).is_none());
+        assert!(join_streams(&mut [zero_end, ok]).is_none());
     }
 
     /// Noise does not deflate: both fall back to stored blocks, alike.
@@ -708,10 +752,10 @@ mod tests {
             data in prop::collection::vec(prop::collection::vec(
                 prop_oneof![Just(0u8), any::<u8>()], 0..200), 2..6),
         ) {
-            let parts: Vec<Part> = data.iter().map(|d| {
+            let mut parts: Vec<Part> = data.iter().map(|d| {
                 Part { stream: fdeflate_stream(d).expect("compresses"), len: d.len() }
             }).collect();
-            let z = join_streams(&parts).expect("fdeflate's streams join");
+            let z = join_streams(&mut parts).expect("fdeflate's streams join");
             prop_assert_eq!(fdeflate::decompress_to_vec(&z).expect("inflates"), data.concat());
         }
 

@@ -1,6 +1,6 @@
 //! PNG encoding of a rendered 1080p frame: `phong_cli::encode_png` (the
-//! CLI's default: the rows in one part per thread, each filtered and
-//! deflated on its own thread) against `image`'s PNG encoder with the same
+//! CLI's default: the rows in four parts per thread, filtered and deflated
+//! on rayon's pool) against `image`'s PNG encoder with the same
 //! settings (fast deflate, the Sub filter) on one thread. Both files decode
 //! to the same pixels. Results: `docs/raster-performance.md`.
 //!

@@ -48,8 +48,9 @@ const PART_ROWS: usize = 64;
 /// 420 bytes more in 460 KB.
 const PARTS_PER_THREAD: usize = 4;
 
-/// At most this many parts: each costs its block's code table (51 bytes)
-/// and 4 or 5 bytes to join.
+/// At most this many parts: each after the first costs about 70 bytes (its
+/// block's code table, 4 or 5 bytes to join it, its IDAT chunk's length,
+/// type and CRC).
 const MAX_PARTS: usize = 32;
 
 /// PNG bytes (RGB, 8 bits) of an RGBA8 buffer of `width`×`height` pixels
@@ -192,6 +193,7 @@ fn part_room(rows: usize, row_out: usize) -> usize {
 }
 
 /// One part's zlib stream, of `len` bytes before deflating.
+#[derive(Clone)]
 struct Part {
     stream: Vec<u8>,
     len: usize,
@@ -295,8 +297,9 @@ fn streams_join(compress: impl Fn(&[u8]) -> Option<Vec<u8>>) -> bool {
 /// The samples of [`streams_join`]: runs of 0 to 8 bytes of a value that
 /// `fdeflate` codes in an odd number of bits, so that eight consecutive
 /// lengths end their streams' last codes at the eight bits of a byte. (Each
-/// sample is a block with its own code table, which inflating builds anew:
-/// the 24 samples this check had took 0.11 ms, once per process.)
+/// sample is a block with its own code table, which inflating builds anew;
+/// the check had 24 samples, 0.11–0.15 ms once per process, and takes
+/// 0.07–0.13 ms with these nine.)
 fn join_samples() -> Vec<Vec<u8>> {
     const BYTE: u8 = 7;
     (0..9).map(|k| vec![BYTE; k]).collect()
@@ -650,7 +653,31 @@ mod tests {
             stream: vec![0x78, 0x01, 0xed, 1, 0, 0, 0, 1],
             len: 3,
         };
-        assert!(join_streams(&mut [zero_end, ok]).is_none());
+        assert!(join_streams(&mut [zero_end, ok.clone()]).is_none());
+        // A header and a trailer with no deflate data between them is not a
+        // stream, first or last; one byte of data is the shortest that is.
+        let empty = || Part {
+            stream: vec![0x78, 0x01, 0, 0, 0, 1],
+            len: 0,
+        };
+        assert!(join_streams(&mut [empty(), ok.clone()]).is_none());
+        assert!(join_streams(&mut [ok.clone(), empty()]).is_none());
+        let shortest = Part {
+            stream: vec![0x78, 0x01, 0x83, 0, 0, 0, 1],
+            len: 0,
+        };
+        let joined = join_streams(&mut [shortest, ok]).expect("the shortest shape joins");
+        // Its byte with BFINAL cleared; a zero byte, as its last code ends
+        // at bit 7 and leaves no pad bits for the stored block's header;
+        // the empty stored block's LEN and NLEN; then the second part's
+        // data and the combined trailer (both parts' Adler-32 is 1, and so
+        // is theirs combined).
+        assert_eq!(
+            joined,
+            [
+                0x78, 0x01, 0x82, 0x00, 0x00, 0x00, 0xff, 0xff, 0xed, 1, 0, 0, 0, 1
+            ]
+        );
     }
 
     /// Noise does not deflate: both fall back to stored blocks, alike.

@@ -45,7 +45,7 @@ const PART_ROWS: usize = 64;
 /// byte), so with one part per thread one thread waited for the other. On
 /// the 1080p default render, one-shot, the encoding's median was 5.17 ms
 /// with one part per thread, 4.36 ms with two and 4.15 ms with four, for
-/// 420 bytes more in 460 KB.
+/// 432 bytes more in 460 KB (460,095 → 460,527).
 const PARTS_PER_THREAD: usize = 4;
 
 /// At most this many parts: each after the first costs about 70 bytes (its

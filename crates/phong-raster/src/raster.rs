@@ -1410,10 +1410,9 @@ fn barycentric_vector<S: Simd>(simd: S, t: &SetupTri, d: S::f32s, dy: f32) -> [S
 /// the `count` pixels. (Computed whole into a local block and then copied
 /// into the queue, they went through the stack: about 2.3 instructions per
 /// pixel.) The lanes past `count` keep stale values, which the lighting
-/// masks off. With
-/// `KEEP_BARYCENTRICS` (Phong-SLERP) it returns the barycentrics
-/// `[β₀, β₁, β₂]` of the same lanes, else zeros (a run-time flag cost
-/// Phong half a million instructions a frame).
+/// masks off. With `KEEP_BARYCENTRICS` (Phong-SLERP) it returns the
+/// barycentrics `[β₀, β₁, β₂]` of the same lanes, else zeros (a run-time
+/// flag cost Phong half a million instructions a frame).
 #[inline(always)]
 fn phong_lanes<S: Simd, const KEEP_BARYCENTRICS: bool>(
     simd: S,
